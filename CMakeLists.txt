@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.20)
+project(ocmb VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(OCMB_BUILD_TESTS "Build the tests" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# --- core: the mathematics, Eigen only, no I/O ---------------------------------
+add_library(ocmb_core
+  src/core/error.cpp
+  src/core/linalg.cpp
+  src/core/mechanism.cpp
+  src/core/hexapod.cpp
+  src/core/fault.cpp
+  src/core/kinematics.cpp
+  src/core/analysis.cpp)
+add_library(ocmb::core ALIAS ocmb_core)
+set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_core)
+target_include_directories(ocmb_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen)
+target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
+target_compile_definitions(ocmb_core PUBLIC OCMB_VERSION="${PROJECT_VERSION}")
+
+# --- io: mechanism files and reports -------------------------------------------
+add_library(ocmb_io
+  src/io/yaml_node.cpp
+  src/io/load.cpp
+  src/io/report_json.cpp
+  src/io/report_text.cpp
+  src/io/report_yaml.cpp)
+add_library(ocmb::io ALIAS ocmb_io)
+target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
+
+# --- the executable: one file per subcommand ----------------------------------
+add_executable(ocmb
+  src/cli/main.cpp
+  src/cli/common.cpp
+  src/cli/analyze.cpp
+  src/cli/validate.cpp)
+target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
+target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
+
+# --- install: core library + headers + exported config ------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ocmb_core EXPORT ocmbTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ocmb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  PATTERN "io" EXCLUDE)
+install(TARGETS ocmb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT ocmbTargets NAMESPACE ocmb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
+configure_package_config_file(cmake/ocmbConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ocmbConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
+
+if(OCMB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,58 @@
+#pragma once
+/// Gough-Stewart platforms: strut geometry + pose → Mechanism, the inverse
+/// Jacobian M (paper eq. 28–29) and strut lengths.
+#include <Eigen/Dense>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ocmb/mechanism.hpp"
+
+namespace ocmb {
+
+/// Payload frame {P} in base frame {B}. rpy = fixed-axis roll, pitch, yaw in
+/// radians: R_BP = Rz(yaw) Ry(pitch) Rx(roll).
+struct Pose {
+  Vector3d p_BP_B = Vector3d::Zero();
+  Vector3d rpy = Vector3d::Zero();
+};
+Eigen::Matrix3d RotationFromRpy(const Vector3d& rpy);
+
+struct StrutSpec {
+  std::string name;
+  Vector3d p_BB_B = Vector3d::Zero();  ///< base attachment point, base frame
+  Vector3d p_PT_P = Vector3d::Zero();  ///< payload attachment point, payload frame
+  JointType base_joint = JointType::kSpherical;  ///< spherical or universal
+  JointType top_joint = JointType::kSpherical;   ///< spherical or universal
+  std::optional<Vector3d> base_axis_B;  ///< universal joints: first axis (default below)
+  std::optional<std::array<double, 2>> stroke;  ///< [min, max] displacement from home
+};
+
+struct HexapodSpec {
+  std::vector<StrutSpec> struts;  ///< six or more
+  Pose home;
+};
+
+/// Builds the S-P-S (or U-P-S, U-P-U …) mechanism at `pose`: per strut a chain
+/// named after it with joints `base`, `actuator` (active prismatic along the
+/// strut) and `top`. Spherical axes: base frame x, y, z at the base, payload
+/// frame x, y, z at the top. Universal first axis: `base_axis_B` or, by default,
+/// horizontal and perpendicular to the strut at home; second = first × strut.
+/// Throws InputError for a zero-length strut.
+Mechanism BuildHexapod(const HexapodSpec& spec, const Pose& pose, const std::string& name = "hexapod");
+
+/// Inverse Jacobian M (n×6), rows [((R p_i) × u_i)ᵀ, u_iᵀ] with R p_i from the
+/// payload origin to top point i and u_i the unit strut vector (paper eq. 29).
+/// Only the struts listed in `chains` (all when empty) appear, in that order.
+Eigen::MatrixXd InverseJacobian(const HexapodGeometry& geometry, const Vector3d& p_BO_B,
+                                const std::vector<std::string>& chains = {});
+Eigen::VectorXd StrutLengths(const HexapodGeometry& geometry);
+
+/// A cubic (mutually orthogonal) hexapod: the struts lie on the six cube edges
+/// that join the three vertices next to the bottom vertex to the three next to
+/// the top one, the body diagonal vertical, each strut inset by `inset`×edge at
+/// both ends; the home pose puts the payload origin at the cube centre.
+HexapodSpec MakeCubicHexapod(double edge, double inset, JointType base_joint, JointType top_joint);
+
+}  // namespace ocmb

@@ -1,0 +1,53 @@
+#pragma once
+/// Differential kinematics of a constrained multibody system in the paper's
+/// dense form (Wen & Wilfinger assembly, paper §2.1–2.2), computed on the
+/// non-dimensionalised problem: lengths divided by the characteristic length
+/// L, so V = [ω; v/L] and prismatic rates are divided by L too.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "ocmb/fault.hpp"
+#include "ocmb/linalg.hpp"
+#include "ocmb/mechanism.hpp"
+
+namespace ocmb {
+
+struct Options {
+  double rank_tol = 1e-9;  ///< relative tolerance of every rank decision
+};
+
+/// Chain Jacobian J_i (6×n_i), columns [u; u×(O−Q)/L] (revolute) or [0; u]
+/// (prismatic): the twist of each one-axis joint at the payload origin O.
+MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L);
+
+/// Everything of paper §2 for one fault set. Matrices are dimensionless.
+struct Kinematics {
+  std::vector<std::string> joint_names;  ///< θ: one-axis joints of the present chains
+  std::vector<int> active_ids, passive_ids;  ///< indices into θ
+  std::vector<bool> active_is_prismatic;
+  MatrixXd J_T, J_C;                     ///< eq. (1)–(2): 6×n and m×n
+  RankDecision rank_J_Cp, rank_unactuated, rank_constrained, rank_Jbar, rank_J_C;
+  MatrixXd unactuated_task_motion;       ///< 6×r orthonormal basis of range(J_Tp ᴿJ̃_Cp)
+  MatrixXd J;                            ///< eq. (6): J_Ta − J_Tp J_Cp⁺ J_Ca, 6×n_a
+  MatrixXd T;                            ///< eq. (25): n_a×n̄, TᵀT = I
+  MatrixXd Jbar;                         ///< eq. (10): J T, 6×n̄
+  MatrixXd tau_eta_directions;           ///< n_a×(n_a−n̄): range(ᴸT ᵀ), actuator torques that only fight
+  bool stable = true;                    ///< no unactuated task motion
+  int dof = 0;                           ///< rank J̄
+  int redundant_constraints = 0;         ///< n_a − n̄ = rank ᴸJ̃_Cp J_Ca
+  int case_number = 1;                   ///< 1: ᴸJ̃_Cp J_Ca = 0, 2: otherwise
+  int dependent_constraints = 0;         ///< dim N(J_Cᵀ): unresolvable internal force
+  int constraints() const { return static_cast<int>(J_C.rows()); }
+};
+
+/// The dense paper form: assembles J_T and J_C (one block row per chain 2..k,
+/// one row e_jᵀ per stuck axis) and works through eq. (5)–(25). Lost chains
+/// are left out. T's basis is canonical: the right singular vectors of J̄,
+/// signs fixed.
+Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, const Options& options);
+
+/// T ← T V, J̄ ← J̄ V with J̄ = U Σ Vᵀ, then each column's sign fixed by T.
+void CanonicalBasis(MatrixXd& T, MatrixXd& Jbar);
+
+}  // namespace ocmb

@@ -1,0 +1,62 @@
+#pragma once
+/// Linear algebra of the paper's notation: annihilators with orthonormal bases,
+/// pseudo-inverse, numeric rank with margins (SPEC §2 "Numerical rank").
+#include <Eigen/Dense>
+#include <string>
+
+namespace ocmb {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+/// Full singular value decomposition A = U diag(s) Vᵀ; U is m×m, V is n×n,
+/// s has min(m, n) entries in descending order. Empty matrices are allowed.
+struct Svd {
+  MatrixXd U, V;
+  VectorXd s;
+};
+Svd FullSvd(const MatrixXd& A);
+
+/// One rank decision and its margin. Singular values are divided by `scale`
+/// (the product of the norms of the factors, SPEC §2), so both margins are
+/// relative: `smallest_kept` (+inf when nothing is kept) and
+/// `largest_dropped` (0 when nothing is dropped).
+struct RankDecision {
+  std::string what;           ///< which matrix, e.g. "J_Cp"
+  int rank = 0;
+  double scale = 0;           ///< the norm the singular values are measured against
+  double smallest_kept = 0;   ///< relative; +inf when rank is 0
+  double largest_dropped = 0; ///< relative; 0 when full rank
+  /// True when a singular value lies within a factor 1e3 of the threshold
+  /// (rank_tol/1e3 < σ/scale < rank_tol·1e3): the decision is fragile.
+  bool ill_conditioned = false;
+};
+
+/// Rank of a matrix with singular values `s` (descending): the number of
+/// σ_i > rank_tol · scale. A zero scale gives rank 0.
+RankDecision DecideRank(const std::string& what, const VectorXd& s, double scale,
+                        double rank_tol);
+
+/// Spectral norm (largest singular value); 0 for an empty matrix.
+double SpectralNorm(const MatrixXd& A);
+
+/// Rows form an orthonormal basis of N(Aᵀ): the paper's ᴸÃ, with ᴸÃ A = 0.
+/// `rank` is A's numeric rank, decided by the caller from `svd`.
+MatrixXd LeftAnnihilator(const Svd& svd, int rank);
+/// Columns form an orthonormal basis of N(A): the paper's ᴿÃ, with A ᴿÃ = 0.
+MatrixXd RightAnnihilator(const Svd& svd, int rank);
+/// Moore-Penrose pseudo-inverse truncated at `rank` singular values.
+MatrixXd PseudoInverse(const Svd& svd, int rank);
+/// The first `rank` left singular vectors: an orthonormal basis of range(A).
+MatrixXd RangeBasis(const Svd& svd, int rank);
+
+/// Orthonormal basis of range(A) for a full-column-rank A (thin QR).
+MatrixXd Orthonormalize(const MatrixXd& A);
+
+/// True when the largest-magnitude entry (ties: the first) is negative.
+bool NeedsSignFlip(const Eigen::Ref<const VectorXd>& direction);
+/// Flips each column so that its largest-magnitude entry is positive (ties:
+/// the first), making reported directions deterministic.
+void FixSigns(MatrixXd& directions);
+
+}  // namespace ocmb

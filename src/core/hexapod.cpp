@@ -1,0 +1,125 @@
+#include "ocmb/hexapod.hpp"
+
+#include <cmath>
+
+#include "ocmb/error.hpp"
+
+namespace ocmb {
+
+Eigen::Matrix3d RotationFromRpy(const Vector3d& rpy) {
+  using Eigen::AngleAxisd;
+  return (AngleAxisd(rpy.z(), Vector3d::UnitZ()) * AngleAxisd(rpy.y(), Vector3d::UnitY()) *
+          AngleAxisd(rpy.x(), Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+namespace {
+
+// Horizontal and perpendicular to the strut; falls back to x when the strut is vertical.
+Vector3d DefaultFirstAxis(const Vector3d& u_home_B) {
+  Vector3d a = Vector3d::UnitZ().cross(u_home_B);
+  if (a.norm() < 1e-9) a = Vector3d::UnitX();
+  return a.normalized();
+}
+
+Joint EndJoint(const std::string& name, JointType type, const Vector3d& p_BJ_B,
+               const Eigen::Matrix3d& R_BA, const Vector3d& first_axis_B, const Vector3d& u_B) {
+  if (type == JointType::kUniversal) {
+    Vector3d second = first_axis_B.cross(u_B);
+    if (second.norm() < 1e-9)
+      throw InputError("universal joint '" + name + "': its first axis is along the strut; "
+                       "give a 'base_axis' that is not parallel to the strut");
+    return MakeUniversal(name, p_BJ_B, first_axis_B, second.normalized());
+  }
+  OCMB_DEMAND(type == JointType::kSpherical);
+  return MakeSpherical(name, p_BJ_B, R_BA);
+}
+
+}  // namespace
+
+Mechanism BuildHexapod(const HexapodSpec& spec, const Pose& pose, const std::string& name) {
+  Mechanism m;
+  m.name = name;
+  m.p_BO_B = pose.p_BP_B;
+  m.R_BP = RotationFromRpy(pose.rpy);
+  const Eigen::Matrix3d R_BP_home = RotationFromRpy(spec.home.rpy);
+  HexapodGeometry geometry;
+  for (const StrutSpec& s : spec.struts) {
+    const Vector3d p_BT_B = pose.p_BP_B + m.R_BP * s.p_PT_P;
+    const Vector3d p_BT_home_B = spec.home.p_BP_B + R_BP_home * s.p_PT_P;
+    const Vector3d strut_B = p_BT_B - s.p_BB_B;
+    const double home_length = (p_BT_home_B - s.p_BB_B).norm();
+    if (strut_B.norm() <= 1e-12 * (1 + s.p_BB_B.norm()) || home_length <= 0)
+      throw InputError("strut '" + s.name + "': top equals base; a strut needs non-zero length");
+    const Vector3d u_B = strut_B.normalized();
+    const Vector3d first_B = s.base_axis_B ? s.base_axis_B->normalized()
+                                           : DefaultFirstAxis((p_BT_home_B - s.p_BB_B).normalized());
+    Chain chain;
+    chain.name = s.name;
+    chain.joints.push_back(EndJoint("base", s.base_joint, s.p_BB_B, Eigen::Matrix3d::Identity(),
+                                    first_B, u_B));
+    chain.joints.push_back(MakePrismatic("actuator", u_B, /*active=*/true));
+    chain.joints.push_back(EndJoint("top", s.top_joint, p_BT_B, m.R_BP, first_B, u_B));
+    m.chains.push_back(chain);
+    geometry.struts.push_back(StrutGeometry{s.name, s.p_BB_B, p_BT_B, home_length, s.stroke});
+  }
+  m.hexapod = geometry;
+  m.characteristic_length = DefaultCharacteristicLength(m);
+  return m;
+}
+
+Eigen::MatrixXd InverseJacobian(const HexapodGeometry& geometry, const Vector3d& p_BO_B,
+                                const std::vector<std::string>& chains) {
+  std::vector<const StrutGeometry*> rows;
+  if (chains.empty()) {
+    for (const StrutGeometry& s : geometry.struts) rows.push_back(&s);
+  } else {
+    for (const std::string& c : chains)
+      for (const StrutGeometry& s : geometry.struts)
+        if (s.chain == c) rows.push_back(&s);
+  }
+  Eigen::MatrixXd M(rows.size(), 6);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const Vector3d u_B = (rows[i]->p_BT_B - rows[i]->p_BB_B).normalized();
+    const Vector3d p_OT_B = rows[i]->p_BT_B - p_BO_B;  // R p_i of eq. (29)
+    M.row(i) << p_OT_B.cross(u_B).transpose(), u_B.transpose();
+  }
+  return M;
+}
+
+Eigen::VectorXd StrutLengths(const HexapodGeometry& geometry) {
+  Eigen::VectorXd l(geometry.struts.size());
+  for (size_t i = 0; i < geometry.struts.size(); ++i)
+    l[i] = (geometry.struts[i].p_BT_B - geometry.struts[i].p_BB_B).norm();
+  return l;
+}
+
+HexapodSpec MakeCubicHexapod(double edge, double inset, JointType base_joint, JointType top_joint) {
+  // Cube {0,1}³ with bottom vertex 0 and top vertex (1,1,1); each strut runs from a
+  // vertex next to the bottom to one next to the top, along a cube axis.
+  const Vector3d lower[6] = {{1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}};
+  const Vector3d upper[6] = {{1, 1, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}};
+  // R_BC turns the body diagonal to z; the base origin lies under the cube centre,
+  // in the plane of the lower vertices.
+  const Eigen::Matrix3d R_BC =
+      Eigen::Quaterniond::FromTwoVectors(Vector3d::Ones().normalized(), Vector3d::UnitZ())
+          .toRotationMatrix();
+  const Vector3d centre_C = Vector3d::Constant(0.5);
+  const double base_height = 1.0 / std::sqrt(3.0);  // lower vertices' height along the diagonal
+  HexapodSpec spec;
+  spec.home.p_BP_B = Vector3d(0, 0, edge * (std::sqrt(3.0) / 2 - base_height));
+  for (int i = 0; i < 6; ++i) {
+    const Vector3d b_C = lower[i] + inset * (upper[i] - lower[i]);
+    const Vector3d t_C = upper[i] - inset * (upper[i] - lower[i]);
+    StrutSpec s;
+    s.name = "strut" + std::to_string(i + 1);
+    s.p_BB_B = edge * (R_BC * (b_C - centre_C)) + spec.home.p_BP_B;
+    s.p_PT_P = edge * (R_BC * (t_C - centre_C));
+    s.base_joint = base_joint;
+    s.top_joint = top_joint;
+    spec.struts.push_back(s);
+  }
+  return spec;
+}
+
+}  // namespace ocmb

@@ -1,0 +1,107 @@
+// Analyze(): verdicts and their reasons, ellipsoids, physical units, counting
+// estimate, and that nothing non-finite reaches a result.
+#include "ocmb/analysis.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "test_util.hpp"
+
+using namespace ocmb;
+
+TEST_CASE("force ellipsoid: reciprocal semi-axes, unbounded outside range(J̄)", "[analysis]") {
+  const Mechanism m = test::CubicHexapod();
+  const Analysis a = Analyze(m, ParseFaultList(m, "strut4-top"));
+  REQUIRE(a.velocity.semi_axes.size() == 4);
+  for (int i = 0; i < 4; ++i) CHECK(a.force.semi_axes[i] == Approx(1 / a.velocity.semi_axes[i]));
+  CHECK(a.force.unbounded_axes.cols() == 2);
+  // Unbounded directions: J̄ᵀ f = 0, a force the structure holds without torque.
+  CHECK((a.kinematics.Jbar.transpose() * a.force.unbounded_axes).norm() < 1e-10);
+  // Velocity ellipsoid: the semi-axes are J̄'s singular values, axes in its range.
+  CHECK(test::Gap(a.velocity.axes, a.kinematics.Jbar) < 1e-9);
+}
+
+TEST_CASE("verdict reasons are words, and a lost DOF without a task fails", "[analysis]") {
+  const Mechanism m = test::CubicHexapod();
+  const Analysis a = Analyze(m, ParseFaultList(m, "strut4-top"));
+  CHECK_FALSE(a.task.given);
+  CHECK_FALSE(a.verdict.tolerated);
+  REQUIRE(a.verdict.reasons.size() >= 2);
+  CHECK_THAT(a.verdict.reasons[1], Catch::Contains("DOF dropped from 6 to 4"));
+  Mechanism with_task = m;
+  with_task.task_required = {2};  // rz only
+  CHECK(Analyze(with_task, ParseFaultList(m, "strut4-top")).verdict.tolerated);
+}
+
+TEST_CASE("a manipulability threshold adds a failing reason", "[analysis]") {
+  Mechanism m = test::CubicHexapod();
+  m.task_required = {0, 1};
+  m.min_manipulability_ratio = 0.99;
+  const Analysis a = Analyze(m, ParseFaultList(m, "strut4-top"));
+  CHECK(a.task.available);
+  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_THAT(a.verdict.reasons.back(), Catch::Contains("too little manipulability"));
+}
+
+TEST_CASE("task semi-axes in physical units for homogeneous rows and actuators", "[analysis]") {
+  Mechanism m = test::CubicHexapod();
+  m.task_required = {0, 1};
+  const Analysis a = Analyze(m, {});
+  CHECK(a.task.physical_unit == "rad/mm");
+  // Independent: rows rx, ry of the physical J̄ (rad per mm of strut motion).
+  const MatrixXd SJ = a.Jbar.topRows(2);
+  const VectorXd s = SJ.jacobiSvd().singularValues();
+  CHECK(a.task.semi_axes_physical[0] == Approx(s[0]).epsilon(1e-9));
+  CHECK(a.task.semi_axes_physical[1] == Approx(s[1]).epsilon(1e-9));
+}
+
+TEST_CASE("strut stroke is checked at the pose", "[analysis]") {
+  HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kSpherical, JointType::kSpherical);
+  for (StrutSpec& s : spec.struts) s.stroke = std::array<double, 2>{-0.5, 0.5};
+  Pose pose = spec.home;
+  CHECK(Analyze(BuildHexapod(spec, pose), {}).hexapod->within_stroke);
+  pose.p_BP_B.z() += 2;  // every strut lengthens by about 2/√3
+  const Analysis a = Analyze(BuildHexapod(spec, pose), {});
+  CHECK_FALSE(a.hexapod->within_stroke);
+  CHECK_FALSE(a.verdict.tolerated);
+  CHECK(a.hexapod->out_of_stroke.size() == 6);
+}
+
+TEST_CASE("random mechanisms never produce non-finite results", "[analysis]") {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Mechanism m = test::RandomMechanism(rng);
+    const Analysis a = Analyze(m, test::RandomFaults(m, rng));
+    CHECK(a.T.allFinite());
+    CHECK(a.Jbar.allFinite());
+    CHECK(a.velocity.semi_axes.allFinite());
+    CHECK(a.force.semi_axes.allFinite());
+    CHECK(a.task.semi_axes.allFinite());
+    CHECK(std::isfinite(a.task.manipulability_ratio));
+    CHECK(a.redundant_constraints == a.active - a.T.cols());
+    CHECK_FALSE(a.verdict.reasons.empty());
+  }
+}
+
+TEST_CASE("mixed actuators: T is orthonormal in physical rates and spans the same motions",
+          "[analysis]") {
+  std::mt19937 rng(1234);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Mechanism m = test::RandomMechanism(rng);
+    const Analysis a = Analyze(m, {});
+    const Eigen::Index n = a.T.cols();
+    CHECK((a.T.transpose() * a.T - MatrixXd::Identity(n, n)).norm() < 1e-10);
+    // Physical ⇄ dimensionless: range(T_phys) = D_a range(T).
+    VectorXd D_a(a.active);
+    for (int i = 0; i < a.active; ++i) D_a[i] = a.kinematics.active_is_prismatic[i] ? m.characteristic_length : 1;
+    CHECK(test::Gap(a.T, D_a.asDiagonal() * a.kinematics.T) < 1e-8);
+  }
+}
+
+TEST_CASE("no chains left: unstable in every direction", "[analysis]") {
+  const Mechanism m = test::CubicHexapod();
+  const Analysis a = Analyze(m, ParseFaultList(m, "strut1:lost,strut2:lost,strut3:lost,strut4:lost,strut5:lost,strut6:lost"));
+  CHECK_FALSE(a.stable);
+  CHECK(a.kinematics.unactuated_task_motion.cols() == 6);
+  CHECK(a.dof == 0);
+  CHECK_FALSE(a.verdict.tolerated);
+}
