@@ -10,3 +10,27 @@ foreach(t ${OCMB_CORE_TESTS})
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   catch_discover_tests(${t})
 endforeach()
+
+# CLI tests: the real executable on the shipped files.
+find_package(nlohmann_json 3 REQUIRED)
+set(OCMB_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${OCMB_TEST_TMP})
+foreach(t cli_test invalid_input_test)
+  add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+  target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
+  target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
+    OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
+  add_dependencies(${t} ocmb)
+  catch_discover_tests(${t})
+endforeach()
+
+# Every shipped mechanism file validates against the JSON Schema of the format.
+add_test(NAME schema_validates_mechanisms
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/validate_schema.py
+          ${PROJECT_SOURCE_DIR}/schema/ocmb-mechanism.schema.json ${PROJECT_SOURCE_DIR})
+
+# SPEC §0: an outside project can find_package(ocmb) and link ocmb::core.
+add_test(NAME install_find_package
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2")

@@ -26,8 +26,10 @@ struct TaskResult {
   RankDecision rank;           ///< rank of S J̄
   bool available = false;
   VectorXd semi_axes;          ///< singular values of S J̄ (dimensionless), |required| of them
+  VectorXd nominal_semi_axes;  ///< the same without faults
   MatrixXd axes;               ///< their directions in task coordinates
   VectorXd semi_axes_physical; ///< the same in file units when rows and actuators are homogeneous
+  VectorXd nominal_semi_axes_physical;
   std::string physical_unit;   ///< e.g. "rad/mm"; empty when not homogeneous
   double manipulability = 0;   ///< product of the first `nominal rank` semi-axes
   double manipulability_ratio = 0;  ///< over the nominal mechanism's

@@ -1,1 +1,50 @@
+// ocmb analyze FILE [--fail F]… [--scenario NAME] [--format text|json|yaml] [-o OUT]
+//              [--require-tolerated] [--rank-tol TOL]
+#include "common.hpp"
+#include "ocmb/analysis.hpp"
+#include "ocmb/io/report.hpp"
 
+namespace ocmb::cli {
+
+namespace {
+struct AnalyzeArgs {
+  std::string file, format = "text", output;
+  std::vector<std::string> fails, scenarios;
+  bool require_tolerated = false;
+  double rank_tol = 1e-9;
+};
+}  // namespace
+
+void RegisterAnalyze(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<AnalyzeArgs>();
+  CLI::App* cmd = app.add_subcommand("analyze", "Analyse a mechanism, nominal or with faults: DOF, T, Jbar, "
+                                                "ellipsoids, internal force, verdict");
+  cmd->add_option("FILE", args->file, "mechanism file (.yaml, .yml or .json); '-' reads standard input")
+      ->required();
+  cmd->add_option("--fail", args->fails,
+                  "fault(s): CHAIN-JOINT[.AXIS][:stuck|:torque] or CHAIN:lost; repeatable or "
+                  "comma-separated, e.g. --fail strut4-top");
+  cmd->add_option("--scenario", args->scenarios, "a named fault set from the file's 'scenarios'");
+  cmd->add_option("--format", args->format, "report format")->check(CLI::IsMember({"text", "json", "yaml"}));
+  cmd->add_option("-o,--output", args->output, "write the report to this file instead of standard output");
+  cmd->add_flag("--require-tolerated", args->require_tolerated,
+                "exit 1 when the fault set is not tolerated (for scripts and CI)");
+  cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
+      ->check(CLI::Range(1e-15, 1e-2));
+  cmd->callback([args, &exit_code] {
+    const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
+    PrintWarnings(loaded);
+    const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
+    Options options;
+    options.rank_tol = args->rank_tol;
+    const Analysis analysis = Analyze(loaded.mechanism, faults, options);
+    Output out(args->output);
+    if (args->format == "json") io::WriteJsonReport(analysis, out.stream());
+    else if (args->format == "yaml") io::WriteYamlReport(analysis, out.stream());
+    else io::WriteTextReport(analysis, out.stream());
+    out.Close();
+    exit_code = args->require_tolerated && !analysis.verdict.tolerated ? kCheckFailed : kOk;
+  });
+}
+
+}  // namespace ocmb::cli

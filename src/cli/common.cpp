@@ -1,1 +1,53 @@
+#include "common.hpp"
 
+#include <iostream>
+
+#include "ocmb/error.hpp"
+
+namespace ocmb::cli {
+
+FaultSet CommandLineFaults(const io::LoadedMechanism& loaded, const std::vector<std::string>& scenarios,
+                           const std::vector<std::string>& fails) {
+  FaultSet faults;
+  auto add = [&](const Fault& f) {
+    if (std::find(faults.begin(), faults.end(), f) == faults.end()) faults.push_back(f);
+  };
+  for (const std::string& s : scenarios) {
+    try {
+      for (const Fault& f : io::FindScenario(loaded, s)) add(f);
+    } catch (const InputError& e) {
+      throw InputError("--scenario " + s + ": " + e.message(), "command line");
+    }
+  }
+  for (const std::string& item : fails) {
+    try {
+      for (const Fault& f : ParseFaultList(loaded.mechanism, item)) add(f);
+    } catch (const InputError& e) {
+      throw InputError("--fail " + item + ": " + e.message(), "command line");
+    }
+  }
+  if (const std::string why = Contradiction(loaded.mechanism, faults); !why.empty())
+    throw InputError("the faults " + why, "command line");
+  return faults;
+}
+
+Output::Output(const std::string& path) : path_(path) {
+  if (path.empty() || path == "-") return;
+  file_ = std::make_unique<std::ofstream>(path);
+  if (!*file_) throw InputError("cannot write '" + path + "': check that its folder exists and is writable", "command line");
+}
+
+void Output::Close() {
+  if (!file_) {
+    std::cout.flush();
+    return;
+  }
+  file_->close();
+  if (!*file_) throw InputError("writing '" + path_ + "' failed (disk full?)", "command line");
+}
+
+void PrintWarnings(const io::LoadedMechanism& loaded) {
+  for (const std::string& w : loaded.warnings) std::cerr << w << "\n";
+}
+
+}  // namespace ocmb::cli

@@ -1,1 +1,37 @@
-int main(){}
+// ocmb: analysis of over-constrained rigid multibody systems. main() is the one
+// place that turns exceptions into exit codes (SPEC §5).
+#include <iostream>
+
+#include "common.hpp"
+#include "ocmb/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ocmb;
+  CLI::App app{"ocmb " OCMB_VERSION
+               ": differential kinematics, static forces and fault tolerance of over-constrained "
+               "rigid multibody systems"};
+  app.set_version_flag("--version", "ocmb " OCMB_VERSION);
+  app.require_subcommand(1);
+  int exit_code = cli::kOk;
+  cli::RegisterAnalyze(app, exit_code);
+  cli::RegisterValidate(app, exit_code);
+  try {
+    app.parse(argc, argv);
+    return exit_code;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "command line: error: " << e.what() << "\n       run 'ocmb --help' or 'ocmb COMMAND --help'\n";
+    return cli::kBadInput;
+  } catch (const InputError& e) {
+    std::cerr << e.Formatted() << "\n";
+    return cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n  this is a bug in ocmb; please report it with the input file\n";
+    return cli::kInternal;
+  }
+}

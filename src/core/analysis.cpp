@@ -222,6 +222,8 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   TaskEllipse(m, k, t.required, options.rank_tol, t);
   TaskResult nominal_task;
   TaskEllipse(m, nominal, t.required, options.rank_tol, nominal_task);
+  t.nominal_semi_axes = nominal_task.semi_axes;
+  t.nominal_semi_axes_physical = nominal_task.semi_axes_physical;
   const int wanted = t.given ? static_cast<int>(t.required.size()) : nominal_task.rank.rank;
   t.available = t.given ? t.rank.rank == wanted : k.dof == nominal.dof;
   t.manipulability = Manipulability(t.semi_axes, nominal_task.rank.rank);

@@ -72,6 +72,17 @@ std::vector<std::string> NearestNames(const std::string& wanted, std::vector<std
   return names;
 }
 
+std::string Suggest(const std::string& wanted, const std::vector<std::string>& names,
+                    const std::string& what) {
+  std::string out = "; ";
+  if (!names.empty()) {
+    const std::string best = NearestNames(wanted, names)[0];
+    if (EditDistance(wanted, best) <= std::max<size_t>(2, wanted.size() / 2))
+      out += "did you mean '" + best + "'? ";
+  }
+  return out + "valid " + what + ": " + JoinNames(names);
+}
+
 std::string JoinNames(const std::vector<std::string>& names, size_t limit) {
   std::string out;
   for (size_t i = 0; i < names.size() && i < limit; ++i) out += (i ? ", " : "") + names[i];

@@ -22,12 +22,13 @@ Vector3d DefaultFirstAxis(const Vector3d& u_home_B) {
   return a.normalized();
 }
 
-Joint EndJoint(const std::string& name, JointType type, const Vector3d& p_BJ_B,
+Joint EndJoint(const std::string& strut, const std::string& name, JointType type, const Vector3d& p_BJ_B,
                const Eigen::Matrix3d& R_BA, const Vector3d& first_axis_B, const Vector3d& u_B) {
   if (type == JointType::kUniversal) {
     Vector3d second = first_axis_B.cross(u_B);
     if (second.norm() < 1e-9)
-      throw InputError("universal joint '" + name + "': its first axis is along the strut; "
+      throw InputError("strut '" + strut + "': the first axis of universal joint '" + name +
+                       "' is along the strut; "
                        "give a 'base_axis' that is not parallel to the strut");
     return MakeUniversal(name, p_BJ_B, first_axis_B, second.normalized());
   }
@@ -56,10 +57,10 @@ Mechanism BuildHexapod(const HexapodSpec& spec, const Pose& pose, const std::str
                                            : DefaultFirstAxis((p_BT_home_B - s.p_BB_B).normalized());
     Chain chain;
     chain.name = s.name;
-    chain.joints.push_back(EndJoint("base", s.base_joint, s.p_BB_B, Eigen::Matrix3d::Identity(),
+    chain.joints.push_back(EndJoint(s.name, "base", s.base_joint, s.p_BB_B, Eigen::Matrix3d::Identity(),
                                     first_B, u_B));
     chain.joints.push_back(MakePrismatic("actuator", u_B, /*active=*/true));
-    chain.joints.push_back(EndJoint("top", s.top_joint, p_BT_B, m.R_BP, first_B, u_B));
+    chain.joints.push_back(EndJoint(s.name, "top", s.top_joint, p_BT_B, m.R_BP, first_B, u_B));
     m.chains.push_back(chain);
     geometry.struts.push_back(StrutGeometry{s.name, s.p_BB_B, p_BT_B, home_length, s.stroke});
   }

@@ -1,1 +1,411 @@
+#include "ocmb/io/load.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "ocmb/hexapod.hpp"
+#include "yaml_node.hpp"
+
+namespace ocmb::io {
+
+namespace {
+
+struct Units {
+  std::string length = "m", angle = "rad";
+  double to_rad = 1;
+};
+
+const std::vector<std::string> kTopKeys = {"ocmb", "name", "description", "units",
+                                           "characteristic_length", "hexapod", "chains", "payload",
+                                           "pose", "task", "scenarios"};
+
+Units ReadUnits(const Node& root) {
+  Units u;
+  if (!root.Has("units")) return u;
+  const Node units = root.Child("units");
+  units.ExpectMap({"length", "angle"});
+  if (units.Has("length")) {
+    const Node n = units.Child("length");
+    u.length = n.String();
+    if (u.length != "m" && u.length != "mm" && u.length != "in")
+      throw n.Error("units.length '" + u.length + "' is not supported; use m, mm or in");
+  }
+  if (units.Has("angle")) {
+    const Node n = units.Child("angle");
+    u.angle = n.String();
+    if (u.angle != "deg" && u.angle != "rad")
+      throw n.Error("units.angle '" + u.angle + "' is not supported; use deg or rad");
+  }
+  u.to_rad = u.angle == "deg" ? 3.14159265358979323846 / 180 : 1.0;
+  return u;
+}
+
+Pose ReadPose(const Node& n, const Units& units) {
+  n.ExpectMap({"position", "rpy"});
+  Pose p;
+  p.p_BP_B = n.Get("position", "give the payload origin as position: [x, y, z]").Vector3();
+  if (n.Has("rpy")) p.rpy = n.Child("rpy").Vector3() * units.to_rad;
+  return p;
+}
+
+// A unit axis: zero or far from unit is an error; close to unit is normalised with a warning.
+Vector3d ReadAxis(const Node& n, std::vector<std::string>& warnings) {
+  const Vector3d a = n.Vector3();
+  const double norm = a.norm();
+  if (norm < 1e-12) throw n.Error(n.path() + " is the zero vector; an axis needs a direction, e.g. [0, 0, 1]");
+  if (std::abs(norm - 1) > 1e-3) {
+    const Vector3d u = a / norm;
+    std::ostringstream fix;
+    fix.precision(6);
+    fix << "[" << u.x() << ", " << u.y() << ", " << u.z() << "]";
+    std::ostringstream shown;
+    shown << norm;
+    throw n.Error(n.path() + " has norm " + shown.str() + "; axes must be unit vectors, e.g. " + fix.str());
+  }
+  if (std::abs(norm - 1) > 1e-9) {
+    const InputError w = n.Error("");
+    std::string where = w.Formatted();
+    where = where.substr(0, where.size() - std::string("error: ").size());
+    std::ostringstream shown;
+    shown.precision(10);
+    shown << norm;
+    warnings.push_back(where + "warning: " + n.path() + " has norm " + shown.str() +
+                       "; normalised to a unit vector");
+  }
+  return a / norm;
+}
+
+std::optional<std::array<double, 2>> ReadStroke(const Node& n) {
+  if (n.IsScalar()) {
+    const double s = n.Number();
+    if (s <= 0) throw n.Error(n.path() + " must be positive (± about the home length), not " + n.String());
+    return std::array<double, 2>{-s, s};
+  }
+  if (!n.IsSequence() || n.yaml().size() != 2)
+    throw n.Error(n.path() + " must be a number (±) or [min, max] about the home length");
+  const std::vector<Node> items = n.Items();
+  const double lo = items[0].Number(), hi = items[1].Number();
+  if (!(lo <= 0 && hi >= 0 && lo < hi))
+    throw n.Error(n.path() + " [" + items[0].String() + ", " + items[1].String() +
+                  "] must satisfy min ≤ 0 ≤ max and min < max (displacements from the home length)");
+  return std::array<double, 2>{lo, hi};
+}
+
+JointType ReadEndJoint(const Node& n) {
+  JointType t;
+  const std::string s = n.String();
+  if (!StringToJointType(s, &t) || (t != JointType::kSpherical && t != JointType::kUniversal))
+    throw n.Error(n.path() + " '" + s + "' is not a strut end joint; use spherical or universal");
+  return t;
+}
+
+void ReadHexapod(const Node& root, const Units& units, LoadedMechanism& out) {
+  const Node hex = root.Child("hexapod");
+  hex.ExpectMap({"joints", "struts", "stroke", "home"});
+  JointType base = JointType::kSpherical, top = JointType::kSpherical;
+  if (hex.Has("joints")) {
+    const Node j = hex.Child("joints");
+    j.ExpectMap({"base", "top"});
+    if (j.Has("base")) base = ReadEndJoint(j.Child("base"));
+    if (j.Has("top")) top = ReadEndJoint(j.Child("top"));
+  }
+  std::optional<std::array<double, 2>> stroke;
+  if (hex.Has("stroke")) stroke = ReadStroke(hex.Child("stroke"));
+
+  HexapodSpec spec;
+  const Node struts = hex.Get("struts", "list the struts as struts: [{name, base: [x, y, z], top: [x, y, z]}, …]");
+  std::set<std::string> names;
+  std::vector<Node> strut_nodes = struts.Items();
+  if (strut_nodes.size() < 6)
+    throw struts.Error("hexapod.struts has " + std::to_string(strut_nodes.size()) +
+                       " strut(s); a Gough-Stewart platform needs six or more (use 'chains' for "
+                       "other mechanisms)");
+  for (const Node& n : strut_nodes) {
+    n.ExpectMap({"name", "base", "top", "joints", "base_axis", "stroke"});
+    StrutSpec s;
+    const Node name = n.Get("name", "give each strut a name, e.g. name: strut1");
+    s.name = name.Name();
+    if (!names.insert(s.name).second) throw name.Error("strut name '" + s.name + "' is used twice; names must be unique");
+    s.p_BB_B = n.Get("base", "give the base point in the base frame, base: [x, y, z]").Vector3();
+    s.p_PT_P = n.Get("top", "give the payload point in the payload frame, top: [x, y, z]").Vector3();
+    s.base_joint = base;
+    s.top_joint = top;
+    if (n.Has("joints")) {
+      const Node j = n.Child("joints");
+      j.ExpectMap({"base", "top"});
+      if (j.Has("base")) s.base_joint = ReadEndJoint(j.Child("base"));
+      if (j.Has("top")) s.top_joint = ReadEndJoint(j.Child("top"));
+    }
+    if (n.Has("base_axis")) s.base_axis_B = ReadAxis(n.Child("base_axis"), out.warnings);
+    s.stroke = n.Has("stroke") ? ReadStroke(n.Child("stroke")) : stroke;
+    spec.struts.push_back(s);
+  }
+
+  const bool has_pose = root.Has("pose"), has_home = hex.Has("home");
+  if (!has_pose && !has_home)
+    throw hex.Error("a hexapod needs 'pose: {position: [x, y, z], rpy: [r, p, y]}' at the top level "
+                    "(or hexapod.home)");
+  const Pose pose = has_pose ? ReadPose(root.Child("pose"), units) : ReadPose(hex.Child("home"), units);
+  spec.home = has_home ? ReadPose(hex.Child("home"), units) : pose;
+  try {
+    out.mechanism = BuildHexapod(spec, pose);
+  } catch (const InputError& e) {
+    // Locate the zero-length strut.
+    for (size_t i = 0; i < spec.struts.size(); ++i)
+      if (e.message().find("strut '" + spec.struts[i].name + "'") != std::string::npos)
+        throw strut_nodes[i].Error(e.message());
+    throw hex.Error(e.message());
+  }
+  out.is_hexapod = true;
+}
+
+Joint ReadJoint(const Node& n, std::vector<std::string>& warnings) {
+  n.ExpectMap({"name", "type", "axis", "point", "axes", "active"});
+  const std::string name = n.Get("name", "give the joint a name, e.g. name: a").Name();
+  const Node type_node = n.Get("type", "give its type: " + JoinNames(JointTypeNames()));
+  JointType type;
+  if (!StringToJointType(type_node.String(), &type))
+    throw type_node.Error("joint type '" + type_node.String() + "' is unknown" +
+                          Suggest(type_node.String(), JointTypeNames(), "types"));
+  auto forbid = [&](const char* key, const std::string& why) {
+    if (n.Has(key)) throw n.Child(key).Error(std::string("a ") + ToString(type) + " joint takes no '" + key + "'; " + why);
+  };
+  bool active = false;
+  if (n.Has("active")) {
+    active = n.Child("active").Bool();
+    if (active && type != JointType::kRevolute && type != JointType::kPrismatic)
+      throw n.Child("active").Error("joint '" + name + "' is " + ToString(type) +
+                                    "; only one-axis joints (revolute, prismatic) may be active");
+  }
+  auto point = [&] { return n.Get("point", "give a point on the joint, point: [x, y, z]").Vector3(); };
+  auto axis = [&] { return ReadAxis(n.Get("axis", "give its unit axis, axis: [x, y, z]"), warnings); };
+  switch (type) {
+    case JointType::kRevolute:
+      forbid("axes", "use 'axis'");
+      return MakeRevolute(name, axis(), point(), active);
+    case JointType::kPrismatic:
+      forbid("axes", "use 'axis'");
+      forbid("point", "a sliding joint has a direction only");
+      return MakePrismatic(name, axis(), active);
+    case JointType::kCylindrical:
+      forbid("axes", "use 'axis'");
+      return MakeCylindrical(name, axis(), point());
+    case JointType::kUniversal: {
+      forbid("axis", "give both axes as axes: [[…], […]]");
+      const Node axes = n.Get("axes", "give both axes, axes: [[x, y, z], [x, y, z]]");
+      const std::vector<Node> items = axes.Items();
+      if (items.size() != 2) throw axes.Error("a universal joint has 2 axes; " + axes.path() + " lists " + std::to_string(items.size()));
+      const Vector3d u1 = ReadAxis(items[0], warnings), u2 = ReadAxis(items[1], warnings);
+      if (u1.cross(u2).norm() < 1e-6) throw axes.Error("the two axes of universal joint '" + name + "' are parallel; they must cross at an angle");
+      return MakeUniversal(name, point(), u1, u2);
+    }
+    case JointType::kSpherical: {
+      forbid("axis", "a spherical joint turns about every axis");
+      Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+      if (n.Has("axes")) {
+        const Node axes = n.Child("axes");
+        const std::vector<Node> items = axes.Items();
+        if (items.size() != 3) throw axes.Error("a spherical joint has 3 axes; " + axes.path() + " lists " + std::to_string(items.size()));
+        for (int c = 0; c < 3; ++c) R.col(c) = ReadAxis(items[c], warnings);
+        if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6)
+          throw axes.Error("the axes of spherical joint '" + name + "' must be mutually orthogonal");
+      }
+      return MakeSpherical(name, point(), R);
+    }
+  }
+  throw n.Error("unreachable joint type");
+}
+
+void ReadChains(const Node& root, LoadedMechanism& out) {
+  Mechanism& m = out.mechanism;
+  const Node payload = root.Get("payload", "give the payload frame origin, payload: {origin: [x, y, z]}");
+  payload.ExpectMap({"origin"});
+  m.p_BO_B = payload.Get("origin", "give origin: [x, y, z] in the base frame").Vector3();
+  const Node chains = root.Child("chains");
+  std::set<std::string> names;
+  for (const Node& c : chains.Items()) {
+    c.ExpectMap({"name", "joints"});
+    Chain chain;
+    const Node name = c.Get("name", "give the chain a name, e.g. name: left");
+    chain.name = name.Name();
+    if (!names.insert(chain.name).second) throw name.Error("chain name '" + chain.name + "' is used twice; names must be unique");
+    const Node joints = c.Get("joints", "list its joints from ground to payload");
+    std::set<std::string> joint_names;
+    for (const Node& j : joints.Items()) {
+      chain.joints.push_back(ReadJoint(j, out.warnings));
+      if (!joint_names.insert(chain.joints.back().name).second)
+        throw j.Child("name").Error("joint name '" + chain.joints.back().name + "' is used twice in chain '" +
+                                    chain.name + "'; names must be unique per chain");
+    }
+    if (chain.joints.empty()) throw joints.Error("chain '" + chain.name + "' has no joints; a chain joins ground to payload through at least one joint");
+    m.chains.push_back(chain);
+  }
+  if (m.chains.empty()) throw chains.Error("'chains' is empty; a mechanism needs at least one chain");
+}
+
+void ReadTask(const Node& root, Mechanism& m) {
+  if (!root.Has("task")) return;
+  const Node task = root.Child("task");
+  task.ExpectMap({"required", "min_manipulability_ratio"});
+  const Node required = task.Get("required", "list the required task coordinates, e.g. required: [rx, ry]");
+  std::vector<std::string> valid(kTaskCoordinateNames.begin(), kTaskCoordinateNames.end());
+  for (const Node& c : required.Items()) {
+    const std::string s = c.String();
+    const int index = TaskCoordinateIndex(s);
+    if (index < 0) throw c.Error("task coordinate '" + s + "' is unknown" + Suggest(s, valid, "coordinates"));
+    if (std::find(m.task_required.begin(), m.task_required.end(), index) != m.task_required.end())
+      throw c.Error("task coordinate '" + s + "' is listed twice");
+    m.task_required.push_back(index);
+  }
+  if (m.task_required.empty()) throw required.Error("task.required is empty; list at least one of " + JoinNames(valid) + " or drop 'task'");
+  std::sort(m.task_required.begin(), m.task_required.end());
+  if (task.Has("min_manipulability_ratio")) {
+    const Node r = task.Child("min_manipulability_ratio");
+    m.min_manipulability_ratio = r.Number();
+    if (!(m.min_manipulability_ratio > 0 && m.min_manipulability_ratio <= 1))
+      throw r.Error("min_manipulability_ratio must be in (0, 1], not " + r.String());
+  }
+}
+
+void ReadScenarios(const Node& root, LoadedMechanism& out) {
+  if (!root.Has("scenarios")) return;
+  const Node scenarios = root.Child("scenarios");
+  if (!scenarios.IsMap()) throw scenarios.Error("scenarios must be a mapping of NAME: [fault, …]");
+  std::set<std::string> names;
+  for (const auto& [key, value] : scenarios.Entries()) {
+    const std::string name = key.String();
+    if (name.empty() || name.find_first_of(" \t:,") != std::string::npos)
+      throw key.Error("scenario name '" + name + "' must be one word (letters, digits, '_' or '-')");
+    if (!names.insert(name).second) throw key.Error("scenario '" + name + "' is defined twice");
+    FaultSet faults;
+    std::vector<Node> items;
+    if (value.IsScalar()) items.push_back(value); else items = value.Items();
+    for (const Node& f : items) {
+      try {
+        for (const Fault& fault : ParseFaultList(out.mechanism, f.String())) faults.push_back(fault);
+      } catch (const InputError& e) {
+        throw f.Error("scenario '" + name + "': " + e.message());
+      }
+    }
+    if (const std::string why = Contradiction(out.mechanism, faults); !why.empty())
+      throw value.Error("scenario '" + name + "': " + why);
+    out.scenarios.emplace_back(name, faults);
+  }
+}
+
+LoadedMechanism Read(const YAML::Node& yaml, const std::string& file) {
+  const Node root(yaml, file, "the file");
+  if (!root.IsMap())
+    throw InputError("a mechanism file is a mapping starting with 'ocmb: 1'; this one holds " +
+                         std::string(yaml.IsNull() ? "nothing" : yaml.IsSequence() ? "a list" : "a single value"),
+                     file, 1, 1);
+  root.ExpectMap(kTopKeys);
+  const Node version = root.Get("ocmb", "start the file with 'ocmb: 1' (the format version)");
+  if (version.String() != "1") throw version.Error("format version " + version.String() + " is not supported; this ocmb reads 'ocmb: 1'");
+  LoadedMechanism out;
+  const Units units = ReadUnits(root);
+  out.angle_unit = units.angle;
+  const bool hex = root.Has("hexapod"), chains = root.Has("chains");
+  if (hex && chains) throw root.Child("chains").Error("give either 'hexapod' or 'chains', not both");
+  if (!hex && !chains) throw root.Error("missing the mechanism: add 'hexapod: {struts: […]}' or 'chains: […]'");
+  if (hex) {
+    if (root.Has("payload")) throw root.Child("payload").Error("'payload' is for general chains; a hexapod's payload frame is set by 'pose'");
+    ReadHexapod(root, units, out);
+  } else {
+    if (root.Has("pose")) throw root.Child("pose").Error("'pose' is for hexapods; general chains are given at the analysed configuration, with payload.origin");
+    ReadChains(root, out);
+  }
+  Mechanism& m = out.mechanism;
+  m.name = root.Has("name") ? root.Child("name").String() : file;
+  m.length_unit = units.length;
+  if (root.Has("characteristic_length")) {
+    const Node L = root.Child("characteristic_length");
+    m.characteristic_length = L.Number();
+    if (!(m.characteristic_length > 0)) throw L.Error("characteristic_length must be positive, not " + L.String());
+  } else {
+    m.characteristic_length = DefaultCharacteristicLength(m);
+  }
+  ReadTask(root, m);
+  ReadScenarios(root, out);
+  return out;
+}
+
+std::pair<int, int> LineColumn(const std::string& text, size_t byte) {
+  int line = 1, column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
+  }
+  return {line, column};
+}
+
+}  // namespace
+
+LoadedMechanism LoadMechanismText(const std::string& text, const std::string& display_name, bool json) {
+  constexpr size_t kMaxBytes = 64 << 20;
+  if (text.size() > kMaxBytes)
+    throw InputError("the file is " + std::to_string(text.size() >> 20) + " MiB; mechanism files are limited to 64 MiB", display_name);
+  std::string yaml_text = text;
+  if (json) {
+    // Strict JSON syntax first (nlohmann), then the same text through yaml-cpp for
+    // line and column of every node. JSON allows tabs only between tokens, so
+    // turning them into spaces keeps every position.
+    try {
+      const nlohmann::json parsed = nlohmann::json::parse(text);
+      (void)parsed;
+    } catch (const nlohmann::json::parse_error& e) {
+      const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+      std::string what = e.what();
+      if (const size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
+      throw InputError("invalid JSON: " + what, display_name, line, column);
+    }
+    std::replace(yaml_text.begin(), yaml_text.end(), '\t', ' ');
+  }
+  YAML::Node yaml;
+  try {
+    yaml = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError("invalid YAML: " + e.msg + " (check the brackets, quotes and indentation here)",
+                     display_name, e.mark.line + 1, e.mark.column + 1);
+  }
+  return Read(yaml, display_name);
+}
+
+LoadedMechanism LoadMechanismFile(const std::string& path) {
+  std::string text;
+  const std::string name = path == "-" ? "<stdin>" : path;
+  if (path == "-") {
+    std::ostringstream s;
+    s << std::cin.rdbuf();
+    text = s.str();
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open '" + path + "': no such file or not readable", path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  bool json = path.size() > 5 && path.substr(path.size() - 5) == ".json";
+  if (path == "-") {
+    const size_t first = text.find_first_not_of(" \t\r\n");
+    json = first != std::string::npos && text[first] == '{';
+  }
+  return LoadMechanismText(text, name, json);
+}
+
+const FaultSet& FindScenario(const LoadedMechanism& loaded, const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& [n, faults] : loaded.scenarios) {
+    if (n == name) return faults;
+    names.push_back(n);
+  }
+  throw InputError("no scenario '" + name + "'" +
+                   (names.empty() ? std::string("; this file defines no scenarios")
+                                  : "; valid scenarios: " + JoinNames(NearestNames(name, names))));
+}
+
+}  // namespace ocmb::io

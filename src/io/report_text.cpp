@@ -1,1 +1,153 @@
+// The text report: for a person reading a terminal. What the mechanism is, the
+// verdict and its reasons first, then the numbers behind them.
+#include <cmath>
+#include <cstdio>
+#include <string>
 
+#include "ocmb/io/report.hpp"
+
+namespace ocmb::io {
+
+namespace {
+
+std::string G(double x, int digits = 4) {
+  if (!std::isfinite(x)) return "unbounded";
+  if (std::abs(x) < 1e-13) x = 0;
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+
+// Small numbers as they are (residuals, margins): no snapping to zero.
+std::string E(double x) {
+  if (!std::isfinite(x)) return "-";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.2e", x);
+  return b;
+}
+
+std::string List(const Eigen::VectorXd& v, int digits = 4) {
+  std::string s;
+  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? ", " : "") + G(v[i], digits);
+  return s;
+}
+
+std::string Coordinates(const std::vector<int>& c) {
+  std::string s;
+  for (size_t i = 0; i < c.size(); ++i) s += (i ? ", " : "") + std::string(kTaskCoordinateNames[c[i]]);
+  return s;
+}
+
+// A matrix with row labels, fixed-width columns.
+void Matrix(std::ostream& out, const Eigen::MatrixXd& M, const std::vector<std::string>& labels) {
+  size_t width = 0;
+  for (const std::string& l : labels) width = std::max(width, l.size());
+  for (Eigen::Index r = 0; r < M.rows(); ++r) {
+    const std::string label = r < static_cast<Eigen::Index>(labels.size()) ? labels[r] : "";
+    out << "    " << label << std::string(width - label.size(), ' ') << "  ";
+    for (Eigen::Index c = 0; c < M.cols(); ++c) {
+      char b[24];
+      const double x = std::abs(M(r, c)) < 5e-7 ? 0.0 : M(r, c);
+      std::snprintf(b, sizeof b, "%10.6f", x);
+      out << b;
+    }
+    out << "\n";
+  }
+}
+
+std::string Direction(const Eigen::VectorXd& v) {
+  // A 6-vector [ω; v/L] named by its coordinates, largest first.
+  std::string s;
+  for (int i = 0; i < 6 && i < v.size(); ++i) {
+    if (std::abs(v[i]) < 1e-6) continue;
+    s += (s.empty() ? "" : " ") + std::string(v[i] < 0 ? "-" : "+") + G(std::abs(v[i]), 3) +
+         kTaskCoordinateNames[i];
+  }
+  return s.empty() ? "0" : s;
+}
+
+}  // namespace
+
+void WriteTextReport(const Analysis& a, std::ostream& out) {
+  const std::string& unit = a.length_unit;
+  out << "ocmb analyze: " << a.mechanism << "\n";
+  out << "  " << a.joints << " one-axis joints (" << a.active << " active, " << a.passive
+      << " passive), " << a.constraints << " constraint rows; L = " << G(a.characteristic_length)
+      << " " << unit << "\n";
+  out << "  faults: ";
+  if (a.faults.empty()) out << "none (nominal)";
+  for (size_t i = 0; i < a.faults.size(); ++i) out << (i ? ", " : "") << a.faults[i];
+  out << "\n\n";
+
+  out << "Verdict: " << (a.verdict.tolerated ? "TOLERATED" : "NOT TOLERATED")
+      << (a.ill_conditioned ? " (ill-conditioned)" : "") << "\n";
+  for (const std::string& r : a.verdict.reasons) out << "  - " << r << "\n";
+  out << "\n";
+
+  out << "Degrees of freedom: " << a.dof << " (nominal " << a.nominal_dof << ")\n";
+  out << "Redundant constraints: " << a.redundant_constraints;
+  if (a.case_number == 2)
+    out << " (case 2: the actuators are constrained; T is " << a.T.rows() << "x" << a.T.cols() << ")\n";
+  else
+    out << " (case 1: the actuators move freely; T = I)\n";
+  out << "Stable: " << (a.stable ? "yes" : "no");
+  if (!a.stable) {
+    out << "; unactuated task motion along";
+    for (Eigen::Index c = 0; c < a.kinematics.unactuated_task_motion.cols(); ++c)
+      out << " [" << Direction(a.kinematics.unactuated_task_motion.col(c)) << "]";
+  }
+  out << "\n";
+  const TaskResult& t = a.task;
+  out << "Task " << (t.given ? Coordinates(t.required) : "(none given: all six coordinates)") << ": rank "
+      << t.rank.rank << " of " << (t.given ? t.required.size() : static_cast<size_t>(a.nominal_dof))
+      << (t.available ? ", available" : ", NOT available") << "\n";
+  if (!t.physical_unit.empty())
+    out << "  semi-axes: " << List(t.semi_axes_physical) << " " << t.physical_unit << " (nominal "
+        << List(t.nominal_semi_axes_physical) << ")\n";
+  out << "  semi-axes (dimensionless): " << List(t.semi_axes) << " (nominal " << List(t.nominal_semi_axes) << ")\n";
+  out << "  manipulability: " << G(t.manipulability_ratio) << " x nominal\n\n";
+
+  std::vector<std::string> rows = {"rx", "ry", "rz", "x", "y", "z"};
+  out << "Constrained active-joint map T (theta_a = T theta_bar; columns orthonormal, any "
+         "orthonormal basis of the same span is equally valid):\n";
+  Matrix(out, a.T, a.active_names);
+  out << "Jbar = J T (V = Jbar theta_bar; rows rx ry rz in rad, x y z in " << unit << ", per unit of actuator motion):\n";
+  Matrix(out, a.Jbar, rows);
+  out << "\n";
+
+  out << "Velocity ellipsoid (dimensionless, lengths / L):\n";
+  for (Eigen::Index i = 0; i < a.velocity.semi_axes.size(); ++i)
+    out << "  " << G(a.velocity.semi_axes[i]) << " along [" << Direction(a.velocity.axes.col(i)) << "]\n";
+  out << "Force ellipsoid (dimensionless):\n";
+  for (Eigen::Index i = 0; i < a.force.semi_axes.size(); ++i)
+    out << "  " << G(a.force.semi_axes[i]) << " along [" << Direction(a.force.axes.col(i)) << "]\n";
+  for (Eigen::Index i = 0; i < a.force.unbounded_axes.cols(); ++i)
+    out << "  unbounded along [" << Direction(a.force.unbounded_axes.col(i))
+        << "] (held by the structure, no actuator torque)\n";
+  out << "\n";
+
+  out << "Internal force: " << a.internal_redundant_dimension
+      << " redundant direction(s) (actuator torques that only make the chains fight); "
+      << (a.internal_force_resolvable ? "resolvable" : "NOT resolvable: " +
+                                                           std::to_string(a.internal_dependent_dimension) +
+                                                           " dependent constraint(s)")
+      << "\n";
+  if (a.hexapod) {
+    const HexapodResult& h = *a.hexapod;
+    out << "Stewart relation (eq. 32): ||M Jbar - T|| = " << E(h.residual_M_Jbar_minus_T) << "\n";
+    out << "Strut lengths [" << unit << "]: ";
+    for (Eigen::Index i = 0; i < h.strut_lengths.size(); ++i)
+      out << (i ? ", " : "") << h.strut_names[i] << " " << G(h.strut_lengths[i], 6);
+    out << "\n";
+    if (h.has_stroke) out << "Within stroke: " << (h.within_stroke ? "yes" : "no") << "\n";
+  }
+  out << "Counting estimate (paper 3.3): n = " << a.counting.n << ", m1 = " << a.counting.m1
+      << ", m2 = " << a.counting.m2 << " -> " << (a.counting.stable ? "stable" : "unstable") << "\n";
+  out << "Rank decisions (singular values relative to the factors' norms; rank_tol = " << G(a.rank_tol, 3) << "):\n";
+  for (const RankDecision& d : a.rank_margins)
+    out << "  " << d.what << ": rank " << d.rank << ", smallest kept " << E(d.smallest_kept)
+        << ", largest dropped " << E(d.largest_dropped) << (d.ill_conditioned ? "  ILL-CONDITIONED" : "")
+        << "\n";
+}
+
+}  // namespace ocmb::io

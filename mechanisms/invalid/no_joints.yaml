@@ -1,0 +1,5 @@
+ocmb: 1
+payload: {origin: [0, 0, 1]}
+chains:
+  - name: arm
+    joints: []

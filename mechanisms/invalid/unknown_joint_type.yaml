@@ -1,0 +1,6 @@
+ocmb: 1
+payload: {origin: [0, 0, 1]}
+chains:
+  - name: arm
+    joints:
+      - {name: a, type: ball, point: [0, 0, 0]}

@@ -1,0 +1,4 @@
+ocmb: 1
+hexapod:
+  strust: []
+pose: {position: [0, 0, 1]}

@@ -1,0 +1,40 @@
+#pragma once
+// Shared by the subcommands: exit codes, faults from the command line, output files.
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ocmb/io/load.hpp"
+
+namespace ocmb::cli {
+
+enum ExitCode { kOk = 0, kCheckFailed = 1, kBadInput = 2, kInternal = 3 };
+
+/// The fault set of `--scenario` names then `--fail` items (each may be comma
+/// separated), duplicates dropped. Errors name the offending option value.
+FaultSet CommandLineFaults(const io::LoadedMechanism& loaded, const std::vector<std::string>& scenarios,
+                           const std::vector<std::string>& fails);
+
+/// Standard output, or the file `path` (throws InputError when it cannot be written).
+class Output {
+ public:
+  explicit Output(const std::string& path);
+  std::ostream& stream() { return file_ ? *file_ : std::cout; }
+  void Close();
+
+ private:
+  std::string path_;
+  std::unique_ptr<std::ofstream> file_;
+};
+
+/// Prints the loader's warnings to stderr.
+void PrintWarnings(const io::LoadedMechanism& loaded);
+
+void RegisterAnalyze(CLI::App& app, int& exit_code);
+void RegisterValidate(CLI::App& app, int& exit_code);
+
+}  // namespace ocmb::cli

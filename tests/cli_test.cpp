@@ -1,0 +1,175 @@
+// Runs the ocmb executable on the shipped files, as a user would, and checks the
+// paper's figures, formats, options and exit codes (SPEC §5).
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "cli_util.hpp"
+
+using nlohmann::json;
+using ocmb::test::Run;
+
+namespace {
+json AnalyzeJson(const std::string& args) {
+  const auto r = Run("analyze " + args + " --format json");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  return json::parse(r.out);
+}
+
+json Projector(const json& T) {
+  // T Tᵀ from a report's T rows; basis-independent.
+  const size_t n = T.size();
+  json P = json::array();
+  for (size_t i = 0; i < n; ++i) {
+    json row = json::array();
+    for (size_t j = 0; j < n; ++j) {
+      double s = 0;
+      for (size_t c = 0; c < T[i].size(); ++c) s += T[i][c].get<double>() * T[j][c].get<double>();
+      row.push_back(s);
+    }
+    P.push_back(row);
+  }
+  return P;
+}
+
+double MaxDifference(const json& a, const json& b) {
+  if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>());
+  REQUIRE(a.is_array());
+  REQUIRE(a.size() == b.size());
+  double m = 0;
+  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, MaxDifference(a[i], b[i]));
+  return m;
+}
+}  // namespace
+
+TEST_CASE("uw_hexapod: nominal 6 DOF; strut4-top gives the paper's figures", "[cli]") {
+  const json nominal = AnalyzeJson("mechanisms/uw_hexapod.yaml");
+  CHECK(nominal["dof"] == 6);
+  CHECK(nominal["verdict"]["tolerated"] == true);
+  const json r = AnalyzeJson("mechanisms/uw_hexapod.yaml --fail strut4-top");
+  CHECK(r["format"] == "ocmb-report");
+  CHECK(r["faults"] == json::array({"strut4-top"}));
+  CHECK(r["dof"] == 4);
+  CHECK(r["redundant_constraints"] == 2);
+  CHECK(r["stable"] == true);
+  CHECK(r["task"]["available"] == true);
+  CHECK(r["verdict"]["tolerated"] == true);
+  CHECK(r["hexapod"]["residual_M_Jbar_minus_T"].get<double>() < 1e-9);
+  CHECK(r["T"].size() == 6);
+  CHECK(r["T"][0].size() == 4);
+  // Fig. 2: smaller on both axes than the isotropic nominal ellipse.
+  const json s = r["task"]["semi_axes"], s0 = r["task"]["nominal_semi_axes"];
+  CHECK(s0[0].get<double>() == Approx(s0[1].get<double>()));
+  CHECK(s[0].get<double>() < s0[1].get<double>());
+  CHECK(s[1].get<double>() < s[0].get<double>());
+}
+
+TEST_CASE("the hexapod shorthand and general chains give the same invariants", "[cli]") {
+  for (const char* fault : {"", " --fail strut4-top", " --fail strut2-actuator", " --fail strut1-top.2,strut3-base"}) {
+    INFO(fault);
+    const json a = AnalyzeJson(std::string("mechanisms/uw_hexapod.yaml") + fault);
+    const json b = AnalyzeJson(std::string("tests/data/uw_hexapod_chains.yaml") + fault);
+    for (const char* key : {"dof", "redundant_constraints", "stable", "case", "counts"}) CHECK(a[key] == b[key]);
+    CHECK(a["verdict"] == b["verdict"]);
+    CHECK(MaxDifference(a["task"]["semi_axes"], b["task"]["semi_axes"]) < 1e-6);
+    CHECK(MaxDifference(a["velocity_ellipsoid"]["semi_axes"], b["velocity_ellipsoid"]["semi_axes"]) < 1e-6);
+    CHECK(MaxDifference(Projector(a["T"]), Projector(b["T"])) < 1e-6);
+  }
+}
+
+TEST_CASE("YAML and JSON files give the same report", "[cli]") {
+  const auto y = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-top --format json");
+  const auto j = Run("analyze tests/data/uw_hexapod.json --fail strut4-top --format json");
+  CHECK(y.code == 0);
+  CHECK(y.out == j.out);
+  const auto t1 = Run("analyze mechanisms/uw_hexapod.yaml --scenario top4-stuck");
+  const auto t2 = Run("analyze tests/data/uw_hexapod.json --scenario top4-stuck");
+  CHECK(t1.out == t2.out);
+}
+
+TEST_CASE("standard input, scenarios, output files and YAML reports", "[cli]") {
+  const auto file = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-top --format json");
+  const auto in = Run("analyze - --fail strut4-top --format json < mechanisms/uw_hexapod.yaml");
+  CHECK(in.code == 0);
+  CHECK(json::parse(in.out)["dof"] == 4);
+  const auto json_in = Run("analyze - --fail strut4-top --format json < tests/data/uw_hexapod.json");
+  CHECK(json_in.out == in.out);
+  const auto scenario = Run("analyze mechanisms/uw_hexapod.yaml --scenario top4-stuck --format json");
+  CHECK(scenario.out == file.out);
+  const std::string out = ocmb::test::TempPath("report.json");
+  CHECK(Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-top --format json -o " + out).code == 0);
+  std::ifstream f(out);
+  std::stringstream s;
+  s << f.rdbuf();
+  CHECK(s.str() == file.out);
+  const auto yaml = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-top --format yaml");
+  CHECK(yaml.code == 0);
+  CHECK_THAT(yaml.out, Catch::Contains("\ndof: 4\n"));
+  CHECK_THAT(yaml.out, Catch::Contains("\nredundant_constraints: 2\n"));
+}
+
+TEST_CASE("require-tolerated exits 1 on a failing set, 0 on a tolerated one", "[cli]") {
+  CHECK(Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-top --require-tolerated").code == 0);
+  const auto lost = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4:lost --require-tolerated");
+  CHECK(lost.code == 1);
+  CHECK_THAT(lost.out, Catch::Contains("NOT TOLERATED"));
+  CHECK_THAT(lost.out, Catch::Contains("unstable"));
+  CHECK(Run("analyze mechanisms/uw_hexapod.yaml --fail strut4:lost").code == 0);  // ran
+}
+
+TEST_CASE("the shipped mechanisms analyse, with their scenarios", "[cli]") {
+  const json octo = AnalyzeJson("mechanisms/redundant_octopod.yaml --scenario s3-lost");
+  CHECK(octo["dof"] == 6);
+  CHECK(octo["verdict"]["tolerated"] == true);
+  CHECK(AnalyzeJson("mechanisms/redundant_octopod.yaml --scenario three-lost")["stable"] == false);
+  const json grasp = AnalyzeJson("mechanisms/three_finger_grasp.yaml");
+  CHECK(grasp["internal_force"]["redundant_dimension"] == 3);
+  const json five = AnalyzeJson("mechanisms/planar_five_bar.yaml");
+  CHECK(five["dof"] == 2);
+  CHECK(five["internal_force"]["dependent_dimension"] == 3);  // out-of-plane constraints
+  CHECK(AnalyzeJson("mechanisms/planar_five_bar.yaml --scenario c-stuck")["verdict"]["tolerated"] == false);
+  const json general = AnalyzeJson("mechanisms/general_6_6_hexapod.yaml --scenario leg2-top-stuck");
+  CHECK(general["hexapod"]["residual_M_Jbar_minus_T"].get<double>() < 1e-9);
+}
+
+TEST_CASE("the rank tolerance option reaches the analysis", "[cli]") {
+  CHECK(AnalyzeJson("mechanisms/uw_hexapod.yaml --rank-tol 1e-6")["rank_tol"] == 1e-6);
+  CHECK(Run("analyze mechanisms/uw_hexapod.yaml --rank-tol 2").code == 2);
+}
+
+TEST_CASE("help, version and usage errors", "[cli]") {
+  CHECK(Run("--help").code == 0);
+  const auto help = Run("analyze --help");
+  CHECK(help.code == 0);
+  CHECK_THAT(help.out, Catch::Contains("--require-tolerated"));
+  const auto version = Run("--version");
+  CHECK(version.code == 0);
+  CHECK_THAT(version.out, Catch::Contains("ocmb 0."));
+  CHECK(Run("").code == 2);
+  CHECK(Run("frobnicate").code == 2);
+  CHECK(Run("analyze mechanisms/uw_hexapod.yaml --format pdf").code == 2);
+  CHECK(Run("validate mechanisms/uw_hexapod.yaml mechanisms/planar_five_bar.yaml").code == 0);
+}
+
+TEST_CASE("bad faults on the command line list the valid names", "[cli]") {
+  const auto r = Run("analyze mechanisms/uw_hexapod.yaml --fail strut9-top");
+  CHECK(r.code == 2);
+  CHECK(r.err == "command line: error: --fail strut9-top: fault 'strut9-top': no chain 'strut9'; valid chains: "
+                 "strut1, strut2, strut3, strut4, strut5, strut6\n");
+  const auto joint = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-tap");
+  CHECK_THAT(joint.err, Catch::Contains("valid joints: strut4-top,"));
+  const auto s = Run("analyze mechanisms/uw_hexapod.yaml --scenario top4");
+  CHECK(s.code == 2);
+  CHECK_THAT(s.err, Catch::Contains("no scenario 'top4'; valid scenarios: top4-stuck"));
+  const auto c = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4:lost --fail strut4-top");
+  CHECK(c.code == 2);
+  CHECK_THAT(c.err, Catch::Contains("contradict each other"));
+  CHECK(Run("analyze mechanisms/nonexistent.yaml").code == 2);
+}
