@@ -23,8 +23,10 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("--fail", args->fails,
                   "fault(s): CHAIN-JOINT[.AXIS][:stuck|:torque] or CHAIN:lost; repeatable or "
-                  "comma-separated, e.g. --fail strut4-top");
-  cmd->add_option("--scenario", args->scenarios, "a named fault set from the file's 'scenarios'");
+                  "comma-separated, e.g. --fail strut4-top")
+      ->allow_extra_args(false);
+  cmd->add_option("--scenario", args->scenarios, "a named fault set from the file's 'scenarios'; repeatable")
+      ->allow_extra_args(false);
   cmd->add_option("--format", args->format, "report format")->check(CLI::IsMember({"text", "json", "yaml"}));
   cmd->add_option("-o,--output", args->output, "write the report to this file instead of standard output");
   cmd->add_flag("--require-tolerated", args->require_tolerated,
