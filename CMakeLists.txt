@@ -25,7 +25,9 @@ add_library(ocmb_core
   src/core/hexapod.cpp
   src/core/fault.cpp
   src/core/kinematics.cpp
-  src/core/analysis.cpp)
+  src/core/fast.cpp
+  src/core/analysis.cpp
+  src/core/track.cpp)
 add_library(ocmb::core ALIAS ocmb_core)
 set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_core)
 target_include_directories(ocmb_core PUBLIC
@@ -38,10 +40,13 @@ target_compile_definitions(ocmb_core PUBLIC OCMB_VERSION="${PROJECT_VERSION}")
 # --- io: mechanism files and reports -------------------------------------------
 add_library(ocmb_io
   src/io/yaml_node.cpp
+  src/io/diff.cpp
   src/io/load.cpp
   src/io/report_json.cpp
   src/io/report_text.cpp
-  src/io/report_yaml.cpp)
+  src/io/report_yaml.cpp
+  src/io/svg.cpp
+  src/io/track_report.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
 target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
@@ -51,8 +56,11 @@ target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
 add_executable(ocmb
   src/cli/main.cpp
   src/cli/common.cpp
+  src/cli/diff.cpp
   src/cli/analyze.cpp
-  src/cli/validate.cpp)
+  src/cli/validate.cpp
+  src/cli/plot.cpp
+  src/cli/track.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 

@@ -144,6 +144,22 @@ TEST_CASE("the rank tolerance option reaches the analysis", "[cli]") {
   CHECK(Run("analyze mechanisms/uw_hexapod.yaml --rank-tol 2").code == 2);
 }
 
+TEST_CASE("dense and fast methods give the same verdicts and figures", "[cli]") {
+  for (const char* f : {"", " --fail strut4-top", " --fail strut4:lost", " --scenario two-actuators-stuck"}) {
+    INFO(f);
+    const json a = AnalyzeJson(std::string("mechanisms/uw_hexapod.yaml --method dense") + f);
+    const json b = AnalyzeJson(std::string("mechanisms/uw_hexapod.yaml --method fast") + f);
+    CHECK(a["method"] == "dense");
+    CHECK(b["method"] == "fast");
+    for (const char* key : {"dof", "redundant_constraints", "stable", "verdict", "counts", "internal_force"})
+      if (std::string(key) != "internal_force") CHECK(a[key] == b[key]);
+    CHECK(a["internal_force"]["redundant_dimension"] == b["internal_force"]["redundant_dimension"]);
+    CHECK(MaxDifference(a["T_projector"], b["T_projector"]) < 1e-9);
+    CHECK(MaxDifference(a["task"]["semi_axes"], b["task"]["semi_axes"]) < 1e-9);
+  }
+  CHECK(Run("analyze mechanisms/uw_hexapod.yaml --method sparse").code == 2);
+}
+
 TEST_CASE("help, version and usage errors", "[cli]") {
   CHECK(Run("--help").code == 0);
   const auto help = Run("analyze --help");

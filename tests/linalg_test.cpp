@@ -19,7 +19,7 @@ TEST_CASE("annihilators are orthonormal and annihilate", "[linalg]") {
   for (auto [m, n, r] : {std::tuple{8, 5, 3}, {5, 8, 4}, {6, 6, 6}, {4, 7, 0}}) {
     const MatrixXd A = RandomMatrix(m, n, r, rng);
     const Svd svd = FullSvd(A);
-    const RankDecision d = DecideRank("A", svd.s, SpectralNorm(A), 1e-9);
+    const RankDecision d = DecideRank("A", "A", svd.s, SpectralNorm(A), 1e-9);
     REQUIRE(d.rank == r);
     const MatrixXd L = LeftAnnihilator(svd, d.rank), R = RightAnnihilator(svd, d.rank);
     CHECK(L.rows() == m - r);
@@ -56,8 +56,8 @@ TEST_CASE("a product that should be zero has rank 0 under the product rule", "[l
   const MatrixXd L = LeftAnnihilator(svd, 2);
   const MatrixXd product = L * A;
   const Svd svd_p = FullSvd(product);
-  CHECK(DecideRank("L*A", svd_p.s, SpectralNorm(product), 1e-9).rank > 0);  // the wrong rule
-  const RankDecision d = DecideRank("L*A", svd_p.s, SpectralNorm(A), 1e-9);  // ‖L‖ = 1
+  CHECK(DecideRank("L*A", "L*A", svd_p.s, SpectralNorm(product), 1e-9).rank > 0);  // the wrong rule
+  const RankDecision d = DecideRank("L*A", "L*A", svd_p.s, SpectralNorm(A), 1e-9);  // ‖L‖ = 1
   CHECK(d.rank == 0);
   CHECK(d.largest_dropped < 1e-12);
 }
@@ -65,16 +65,16 @@ TEST_CASE("a product that should be zero has rank 0 under the product rule", "[l
 TEST_CASE("rank margins and ill-conditioning flags", "[linalg]") {
   VectorXd s(4);
   s << 1.0, 0.5, 1e-3, 1e-17;
-  RankDecision d = DecideRank("x", s, 1.0, 1e-9);
+  RankDecision d = DecideRank("x", "x", s, 1.0, 1e-9);
   CHECK(d.rank == 3);
   CHECK(d.smallest_kept == Approx(1e-3));
   CHECK(d.largest_dropped == Approx(1e-17));
   CHECK_FALSE(d.ill_conditioned);
   s << 1.0, 0.5, 1e-7, 1e-17;  // kept, but within 1e3 × rank_tol
-  CHECK(DecideRank("x", s, 1.0, 1e-9).ill_conditioned);
+  CHECK(DecideRank("x", "x", s, 1.0, 1e-9).ill_conditioned);
   s << 1.0, 0.5, 1e-3, 1e-11;  // dropped, but within 1e3 × rank_tol
-  CHECK(DecideRank("x", s, 1.0, 1e-9).ill_conditioned);
-  CHECK(DecideRank("x", s, 0.0, 1e-9).rank == 0);
+  CHECK(DecideRank("x", "x", s, 1.0, 1e-9).ill_conditioned);
+  CHECK(DecideRank("x", "x", s, 0.0, 1e-9).rank == 0);
 }
 
 TEST_CASE("empty matrices are handled", "[linalg]") {

@@ -64,6 +64,7 @@ struct Analysis {
   std::vector<std::string> faults;  ///< canonical names
   double characteristic_length = 1;
   double rank_tol = 1e-9;
+  std::string method;                     ///< "fast" or "dense"
   int joints = 0, active = 0, passive = 0, constraints = 0;
   bool stable = true;
   int dof = 0, nominal_dof = 0, redundant_constraints = 0, case_number = 1;
@@ -82,6 +83,9 @@ struct Analysis {
   Verdict verdict;
   Kinematics kinematics;                  ///< the dimensionless internals
 };
+
+/// The kinematics by the method in `options` (fast per-chain path or dense paper form).
+Kinematics Solve(const Mechanism& mechanism, const FaultedState& state, const Options& options);
 
 /// Analyses `mechanism` with `faults` (and, for comparison, without).
 /// Throws InputError when the fault set contradicts itself.

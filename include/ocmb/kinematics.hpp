@@ -13,8 +13,13 @@
 
 namespace ocmb {
 
+enum class Method { kFast, kDense };
+std::string ToString(Method method);
+bool StringToMethod(const std::string& text, Method* method);
+
 struct Options {
-  double rank_tol = 1e-9;  ///< relative tolerance of every rank decision
+  double rank_tol = 1e-9;         ///< relative tolerance of every rank decision
+  Method method = Method::kFast;  ///< fast per-chain path, or the paper's dense form
 };
 
 /// Chain Jacobian J_i (6×n_i), columns [u; u×(O−Q)/L] (revolute) or [0; u]
@@ -30,6 +35,7 @@ struct Kinematics {
   RankDecision rank_J_Cp, rank_unactuated, rank_constrained, rank_Jbar, rank_J_C;
   MatrixXd unactuated_task_motion;       ///< 6×r orthonormal basis of range(J_Tp ᴿJ̃_Cp)
   MatrixXd J;                            ///< eq. (6): J_Ta − J_Tp J_Cp⁺ J_Ca, 6×n_a
+  double scale_J = 0;                    ///< norm of J's factors: the scale of J̄'s rank decisions
   MatrixXd T;                            ///< eq. (25): n_a×n̄, TᵀT = I
   MatrixXd Jbar;                         ///< eq. (10): J T, 6×n̄
   MatrixXd tau_eta_directions;           ///< n_a×(n_a−n̄): range(ᴸT ᵀ), actuator torques that only fight
@@ -38,7 +44,8 @@ struct Kinematics {
   int redundant_constraints = 0;         ///< n_a − n̄ = rank ᴸJ̃_Cp J_Ca
   int case_number = 1;                   ///< 1: ᴸJ̃_Cp J_Ca = 0, 2: otherwise
   int dependent_constraints = 0;         ///< dim N(J_Cᵀ): unresolvable internal force
-  int constraints() const { return static_cast<int>(J_C.rows()); }
+  int constraint_rows = 0;               ///< rows of J_C: 6(k−1) + stuck axes
+  int constraints() const { return constraint_rows; }
 };
 
 /// The dense paper form: assembles J_T and J_C (one block row per chain 2..k,

@@ -22,7 +22,8 @@ Svd FullSvd(const MatrixXd& A);
 /// relative: `smallest_kept` (+inf when nothing is kept) and
 /// `largest_dropped` (0 when nothing is dropped).
 struct RankDecision {
-  std::string what;           ///< which matrix, e.g. "J_Cp"
+  std::string what;           ///< what is decided, e.g. "stability"
+  std::string matrix;         ///< on which matrix, e.g. "J_Tp*R(J_Cp)"
   int rank = 0;
   double scale = 0;           ///< the norm the singular values are measured against
   double smallest_kept = 0;   ///< relative; +inf when rank is 0
@@ -34,8 +35,8 @@ struct RankDecision {
 
 /// Rank of a matrix with singular values `s` (descending): the number of
 /// σ_i > rank_tol · scale. A zero scale gives rank 0.
-RankDecision DecideRank(const std::string& what, const VectorXd& s, double scale,
-                        double rank_tol);
+RankDecision DecideRank(const std::string& what, const std::string& matrix, const VectorXd& s,
+                        double scale, double rank_tol);
 
 /// Spectral norm (largest singular value); 0 for an empty matrix.
 double SpectralNorm(const MatrixXd& A);

@@ -12,6 +12,7 @@ struct AnalyzeArgs {
   std::vector<std::string> fails, scenarios;
   bool require_tolerated = false;
   double rank_tol = 1e-9;
+  std::string method = "fast";
 };
 }  // namespace
 
@@ -33,12 +34,16 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
                 "exit 1 when the fault set is not tolerated (for scripts and CI)");
   cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
       ->check(CLI::Range(1e-15, 1e-2));
+  cmd->add_option("--method", args->method,
+                  "fast (per-chain reciprocal wrenches, default) or dense (the paper's stacked J_C form)")
+      ->check(CLI::IsMember({"fast", "dense"}));
   cmd->callback([args, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
     const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
     Options options;
     options.rank_tol = args->rank_tol;
+    StringToMethod(args->method, &options.method);
     const Analysis analysis = Analyze(loaded.mechanism, faults, options);
     Output out(args->output);
     if (args->format == "json") io::WriteJsonReport(analysis, out.stream());

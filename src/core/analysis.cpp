@@ -4,9 +4,15 @@
 #include <cstdio>
 
 #include "ocmb/error.hpp"
+#include "ocmb/fast.hpp"
 #include "ocmb/hexapod.hpp"
 
 namespace ocmb {
+
+Kinematics Solve(const Mechanism& mechanism, const FaultedState& state, const Options& options) {
+  if (options.method == Method::kDense) return SolveDense(mechanism, state, options);
+  return FastAnalyzer(mechanism, options).Solve(state);
+}
 
 namespace {
 
@@ -32,7 +38,9 @@ void ToPhysical(const Mechanism& m, const Kinematics& k, Analysis& a) {
   VectorXd D_V(6);
   D_V << 1, 1, 1, L, L, L;
   a.T = Orthonormalize(D_a.asDiagonal() * k.T);
-  a.Jbar = D_V.asDiagonal() * k.J * D_a.cwiseInverse().asDiagonal() * a.T;
+  // D_a⁻¹ T_phys = T' G with G = T'ᵀ D_a⁻¹ T_phys, so J̄_phys = D_V J̄' G.
+  const MatrixXd G = k.T.transpose() * D_a.cwiseInverse().asDiagonal() * a.T;
+  a.Jbar = D_V.asDiagonal() * k.Jbar * G;
   CanonicalBasis(a.T, a.Jbar);
   a.T_projector = a.T * a.T.transpose();
   // τ_η directions: the orthogonal complement of range(T) in physical rates.
@@ -60,7 +68,7 @@ void TaskEllipse(const Mechanism& m, const Kinematics& k, const std::vector<int>
   MatrixXd SJbar(rows.size(), k.Jbar.cols());
   for (size_t r = 0; r < rows.size(); ++r) SJbar.row(r) = k.Jbar.row(rows[r]);
   const Svd svd = FullSvd(SJbar);
-  t.rank = DecideRank("S*Jbar", svd.s, SpectralNorm(k.J), tol);
+  t.rank = DecideRank("task", "S*Jbar", svd.s, k.scale_J, tol);
   t.semi_axes = VectorXd::Zero(rows.size());
   t.semi_axes.head(svd.s.size()) = svd.s;
   t.axes = svd.U;
@@ -116,7 +124,7 @@ CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Opti
   FaultSet stuck_only;
   for (const Fault& f : faults)
     if (f.kind == FaultKind::kStuck) stuck_only.push_back(f);
-  c.n = SolveDense(m, ApplyFaults(m, stuck_only), options).redundant_constraints;
+  c.n = Solve(m, ApplyFaults(m, stuck_only), options).redundant_constraints;
   const FaultedState state = ApplyFaults(m, faults);
   for (size_t ch = 0; ch < m.chains.size(); ++ch) {
     const Chain& chain = m.chains[ch];
@@ -130,7 +138,7 @@ CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Opti
     if (state.chain_lost[ch]) {
       const MatrixXd J_i = ChainJacobian(chain, m.p_BO_B, m.characteristic_length);
       const Svd svd = FullSvd(J_i);
-      c.m2 += 6 - DecideRank("J_i", svd.s, SpectralNorm(J_i), options.rank_tol).rank;
+      c.m2 += 6 - DecideRank("chain_mobility", "J_i", svd.s, SpectralNorm(J_i), options.rank_tol).rank;
     }
   }
   c.stable = c.n >= c.m1 + c.m2;
@@ -197,8 +205,9 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   a.characteristic_length = m.characteristic_length;
   a.rank_tol = options.rank_tol;
 
-  const Kinematics nominal = SolveDense(m, ApplyFaults(m, {}), options);
-  a.kinematics = SolveDense(m, ApplyFaults(m, faults), options);
+  a.method = ToString(options.method);
+  const Kinematics nominal = Solve(m, ApplyFaults(m, {}), options);
+  a.kinematics = Solve(m, ApplyFaults(m, faults), options);
   const Kinematics& k = a.kinematics;
   a.joints = static_cast<int>(k.joint_names.size());
   a.active = static_cast<int>(k.active_ids.size());

@@ -4,6 +4,14 @@
 
 namespace ocmb {
 
+std::string ToString(Method method) { return method == Method::kFast ? "fast" : "dense"; }
+
+bool StringToMethod(const std::string& text, Method* method) {
+  if (text != "fast" && text != "dense") return false;
+  *method = text == "fast" ? Method::kFast : Method::kDense;
+  return true;
+}
+
 MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L) {
   MatrixXd J_i(6, chain.AxisCount());
   int c = 0;
@@ -93,14 +101,14 @@ Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, con
 
   // eq. (5): ᴸJ̃_Cp, ᴿJ̃_Cp and J_Cp⁺ from one SVD.
   const Svd svd_Cp = FullSvd(J_Cp);
-  k.rank_J_Cp = DecideRank("J_Cp", svd_Cp.s, SpectralNorm(J_Cp), tol);
+  k.rank_J_Cp = DecideRank("passive_mobility", "J_Cp", svd_Cp.s, SpectralNorm(J_Cp), tol);
   const MatrixXd L_Cp = LeftAnnihilator(svd_Cp, k.rank_J_Cp.rank);
   const MatrixXd R_Cp = RightAnnihilator(svd_Cp, k.rank_J_Cp.rank);
 
   // eq. (6): unactuated task motion J_Tp ᴿJ̃_Cp; scale by its factors' norms.
   const MatrixXd unactuated = J_Tp * R_Cp;
   const Svd svd_U = FullSvd(unactuated);
-  k.rank_unactuated = DecideRank("J_Tp*R(J_Cp)", svd_U.s, SpectralNorm(J_Tp), tol);
+  k.rank_unactuated = DecideRank("unactuated_motion", "J_Tp*R(J_Cp)", svd_U.s, SpectralNorm(J_Tp), tol);
   k.unactuated_task_motion = RangeBasis(svd_U, k.rank_unactuated.rank);
   if (k.active_ids.empty() && k.passive_ids.empty()) {
     k.unactuated_task_motion = MatrixXd::Identity(6, 6);  // nothing holds the payload
@@ -115,7 +123,7 @@ Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, con
   // eq. (7), (9), (25): constrained active joints T = ᴿ(ᴸJ̃_Cp J_Ca).
   const MatrixXd A = L_Cp * J_Ca;
   const Svd svd_A = FullSvd(A);
-  k.rank_constrained = DecideRank("L(J_Cp)*J_Ca", svd_A.s, A.rows() > 0 ? SpectralNorm(J_Ca) : 0, tol);
+  k.rank_constrained = DecideRank("constrained_actuators", "L(J_Cp)*J_Ca", svd_A.s, A.rows() > 0 ? SpectralNorm(J_Ca) : 0, tol);
   k.redundant_constraints = k.rank_constrained.rank;
   k.case_number = k.redundant_constraints == 0 ? 1 : 2;
   k.T = k.redundant_constraints == 0 ? MatrixXd::Identity(n_a, n_a)
@@ -123,17 +131,22 @@ Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, con
   k.tau_eta_directions = svd_A.V.leftCols(k.redundant_constraints);
   FixSigns(k.tau_eta_directions);
 
-  // eq. (10): J̄ = J T and DOF = rank J̄.
+  // eq. (10): J̄ = J T and DOF = rank J̄. With unactuated motion, J̄ depends on
+  // the metric of J_Cp⁺; its part orthogonal to that motion does not, so keep that.
   k.Jbar = k.J * k.T;
+  if (!k.stable)
+    k.Jbar -= k.unactuated_task_motion * (k.unactuated_task_motion.transpose() * k.Jbar);
   CanonicalBasis(k.T, k.Jbar);
   const Svd svd_Jbar = FullSvd(k.Jbar);
-  k.rank_Jbar = DecideRank("Jbar", svd_Jbar.s, SpectralNorm(k.J), tol);
+  k.scale_J = SpectralNorm(k.J);
+  k.rank_Jbar = DecideRank("dof", "Jbar", svd_Jbar.s, k.scale_J, tol);
   k.dof = k.rank_Jbar.rank;
 
   // eq. (11), (20): internal force is resolvable iff N(J_Cᵀ) = {0}.
   const Svd svd_C = FullSvd(k.J_C);
-  k.rank_J_C = DecideRank("J_C", svd_C.s, SpectralNorm(k.J_C), tol);
-  k.dependent_constraints = k.constraints() - k.rank_J_C.rank;
+  k.rank_J_C = DecideRank("resolvability", "J_C", svd_C.s, SpectralNorm(k.J_C), tol);
+  k.constraint_rows = static_cast<int>(k.J_C.rows());
+  k.dependent_constraints = k.constraint_rows - k.rank_J_C.rank;
   return k;
 }
 

@@ -22,10 +22,11 @@ Svd FullSvd(const MatrixXd& A) {
   return out;
 }
 
-RankDecision DecideRank(const std::string& what, const VectorXd& s, double scale,
-                        double rank_tol) {
+RankDecision DecideRank(const std::string& what, const std::string& matrix, const VectorXd& s,
+                        double scale, double rank_tol) {
   RankDecision d;
   d.what = what;
+  d.matrix = matrix;
   d.scale = scale;
   const double inf = std::numeric_limits<double>::infinity();
   if (!(scale > 0)) {

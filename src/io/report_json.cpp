@@ -54,6 +54,7 @@ ordered_json ReportTree(const Analysis& a) {
   r["faults"] = a.faults;
   r["characteristic_length"] = Number(a.characteristic_length);
   r["rank_tol"] = a.rank_tol;
+  r["method"] = a.method;
   r["counts"] = {{"joints", a.joints}, {"active", a.active}, {"passive", a.passive},
                  {"constraints", a.constraints}};
   r["stable"] = a.stable;
@@ -101,7 +102,7 @@ ordered_json ReportTree(const Analysis& a) {
   }
   ordered_json margins;
   for (const RankDecision& d : a.rank_margins)
-    margins[d.what] = {{"rank", d.rank}, {"smallest_kept", Number(d.smallest_kept)},
+    margins[d.what] = {{"matrix", d.matrix}, {"rank", d.rank}, {"smallest_kept", Number(d.smallest_kept)},
                        {"largest_dropped", Number(d.largest_dropped)},
                        {"ill_conditioned", d.ill_conditioned}};
   r["rank_margins"] = margins;

@@ -145,7 +145,7 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
       << ", m2 = " << a.counting.m2 << " -> " << (a.counting.stable ? "stable" : "unstable") << "\n";
   out << "Rank decisions (singular values relative to the factors' norms; rank_tol = " << G(a.rank_tol, 3) << "):\n";
   for (const RankDecision& d : a.rank_margins)
-    out << "  " << d.what << ": rank " << d.rank << ", smallest kept " << E(d.smallest_kept)
+    out << "  " << d.what << " (" << d.matrix << "): rank " << d.rank << ", smallest kept " << E(d.smallest_kept)
         << ", largest dropped " << E(d.largest_dropped) << (d.ill_conditioned ? "  ILL-CONDITIONED" : "")
         << "\n";
 }

@@ -1,0 +1,53 @@
+#pragma once
+/// The fast path: the same invariants as SolveDense (paper §2) from per-chain
+/// reciprocal wrenches instead of the stacked 6(k−1)-row J_C.
+///
+/// Chain i with non-stuck passive columns J_ip admits a payload twist V for
+/// actuator rates θ̇_ia iff W_i (V − J_ia θ̇_ia) = 0, where the rows of W_i span
+/// N(J_ipᵀ) (the wrenches the passive joints transmit). Stacking W V = B θ̇_a:
+///   stable            ⇔ rank W = 6 (else N(W) is the unactuated task motion)
+///   T                 = ᴿ[ᴸW̃ B; E_stuck]    (feasible actuator rates)
+///   J̄                 = W⁺ B T
+/// so every rank decision is on a matrix with 6 columns or n_a columns, and a
+/// fault changes only its own chain's W_i, B_i (cached per chain and local state).
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "ocmb/kinematics.hpp"
+
+namespace ocmb {
+
+class FastAnalyzer {
+ public:
+  /// Keeps a reference to `mechanism`, which must outlive the analyzer.
+  FastAnalyzer(const Mechanism& mechanism, const Options& options);
+
+  /// The invariants of SolveDense (J_T and J_C are left empty; J = W⁺ B).
+  Kinematics Solve(const FaultedState& state);
+
+  const Mechanism& mechanism() const { return mechanism_; }
+
+ private:
+  /// One chain under one local fault state.
+  struct Variant {
+    MatrixXd W;                     ///< (6−r)×6, orthonormal rows spanning N(J_ipᵀ)
+    MatrixXd B;                     ///< W J_ia, columns: the chain's actives in order
+    double active_norm = 0;         ///< ‖J_ia‖: with ‖W‖ = 1, the scale of B (product rule)
+    std::vector<int> active_axes;   ///< chain-local indices of the (still) active axes
+    std::vector<bool> active_stuck;
+    RankDecision rank_passive;
+    MatrixXd W_all;                 ///< rows spanning N(J_i'ᵀ), J_i' = every non-stuck column
+    int free_axes = 0;              ///< non-stuck axes
+    int free_rank = 0;              ///< rank J_i'
+  };
+  const Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
+  Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
+
+  const Mechanism& mechanism_;
+  Options options_;
+  std::vector<MatrixXd> J_;  ///< per chain, dimensionless
+  std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
+};
+
+}  // namespace ocmb

@@ -1,0 +1,173 @@
+#include "ocmb/fast.hpp"
+
+#include "ocmb/error.hpp"
+
+namespace ocmb {
+
+FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
+    : mechanism_(mechanism), options_(options), cache_(mechanism.chains.size()) {
+  OCMB_DEMAND(mechanism.characteristic_length > 0);
+  for (const Chain& c : mechanism.chains)
+    J_.push_back(ChainJacobian(c, mechanism.p_BO_B, mechanism.characteristic_length));
+}
+
+FastAnalyzer::Variant FastAnalyzer::MakeVariant(int chain, const std::vector<bool>& stuck,
+                                                const std::vector<bool>& active) const {
+  const MatrixXd& J_i = J_[chain];
+  const int n = static_cast<int>(J_i.cols());
+  Variant v;
+  std::vector<int> passive, free;
+  for (int a = 0; a < n; ++a) {
+    if (active[a]) {
+      v.active_axes.push_back(a);
+      v.active_stuck.push_back(stuck[a]);
+    } else if (!stuck[a]) {
+      passive.push_back(a);
+    }
+    if (!stuck[a]) free.push_back(a);
+  }
+  auto columns = [&](const std::vector<int>& ids) {
+    MatrixXd out(6, ids.size());
+    for (size_t j = 0; j < ids.size(); ++j) out.col(j) = J_i.col(ids[j]);
+    return out;
+  };
+  const MatrixXd J_p = columns(passive);
+  const Svd svd = FullSvd(J_p);
+  v.rank_passive = DecideRank("passive_mobility", "J_ip", svd.s, SpectralNorm(J_p), options_.rank_tol);
+  v.W = LeftAnnihilator(svd, v.rank_passive.rank);
+  const MatrixXd J_a = columns(v.active_axes);
+  v.B = v.W * J_a;
+  v.active_norm = SpectralNorm(J_a);
+  const MatrixXd J_free = columns(free);
+  const Svd svd_free = FullSvd(J_free);
+  v.free_axes = static_cast<int>(free.size());
+  v.free_rank = DecideRank("resolvability", "J_i'", svd_free.s, SpectralNorm(J_free), options_.rank_tol).rank;
+  v.W_all = LeftAnnihilator(svd_free, v.free_rank);
+  return v;
+}
+
+const FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<bool>& stuck,
+                                                        const std::vector<bool>& active) {
+  // Key: stuck bits, then active bits; chains of more than 32 axes are not cached.
+  const size_t n = stuck.size();
+  if (n > 32) {
+    static thread_local Variant scratch;
+    scratch = MakeVariant(chain, stuck, active);
+    return scratch;
+  }
+  std::uint64_t key = 0;
+  for (size_t a = 0; a < n; ++a)
+    key |= (std::uint64_t{stuck[a]} << a) | (std::uint64_t{active[a]} << (32 + a));
+  auto& cache = cache_[chain];
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, MakeVariant(chain, stuck, active)).first;
+  return it->second;
+}
+
+Kinematics FastAnalyzer::Solve(const FaultedState& state) {
+  const Mechanism& m = mechanism_;
+  const double tol = options_.rank_tol;
+  Kinematics k;
+  std::vector<const Variant*> variants;
+  std::vector<int> first_active;  // per present chain: its first column in θ̇_a
+  int rows = 0, n_a = 0, theta = 0, stuck_rows = 0, free_dims = 0, all_rows = 0;
+  double worst_kept = std::numeric_limits<double>::infinity(), worst_dropped = 0;
+  bool passive_ill = false;
+  double active_norm = 0;  // max ‖J_ia‖: the scale of B = W J_a
+  for (size_t c = 0; c < m.chains.size(); ++c) {
+    if (state.chain_lost[c]) continue;
+    const Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
+    variants.push_back(&v);
+    first_active.push_back(n_a);
+    const Chain& chain = m.chains[c];
+    int axis = 0;
+    for (const Joint& joint : chain.joints) {
+      for (size_t a = 0; a < joint.axes.size(); ++a, ++axis, ++theta) {
+        k.joint_names.push_back(chain.name + "-" + joint.AxisName(static_cast<int>(a)));
+        if (state.active[c][axis]) {
+          k.active_ids.push_back(theta);
+          k.active_is_prismatic.push_back(joint.axes[a].kind == AxisKind::kPrismatic);
+        } else {
+          k.passive_ids.push_back(theta);
+        }
+        stuck_rows += state.stuck[c][axis] ? 1 : 0;
+      }
+    }
+    rows += static_cast<int>(v.W.rows());
+    all_rows += static_cast<int>(v.W_all.rows());
+    n_a += static_cast<int>(v.active_axes.size());
+    free_dims += v.free_axes - v.free_rank;
+    worst_kept = std::min(worst_kept, v.rank_passive.smallest_kept);
+    worst_dropped = std::max(worst_dropped, v.rank_passive.largest_dropped);
+    passive_ill = passive_ill || v.rank_passive.ill_conditioned;
+    active_norm = std::max(active_norm, v.active_norm);
+  }
+  k.rank_J_Cp.what = "passive_mobility";
+  k.rank_J_Cp.matrix = "J_ip (worst chain)";
+  k.rank_J_Cp.rank = static_cast<int>(k.passive_ids.size());
+  k.rank_J_Cp.smallest_kept = worst_kept;
+  k.rank_J_Cp.largest_dropped = worst_dropped;
+  k.rank_J_Cp.ill_conditioned = passive_ill;
+
+  // W V = B θ̇_a, and E θ̇_a = 0 for stuck actuators.
+  MatrixXd W(rows, 6), B = MatrixXd::Zero(rows, n_a), W_all(all_rows, 6);
+  std::vector<int> stuck_actives;
+  for (size_t i = 0, r = 0, ra = 0; i < variants.size(); ++i) {
+    const Variant& v = *variants[i];
+    W.middleRows(r, v.W.rows()) = v.W;
+    B.block(r, first_active[i], v.B.rows(), v.B.cols()) = v.B;
+    W_all.middleRows(ra, v.W_all.rows()) = v.W_all;
+    for (size_t j = 0; j < v.active_stuck.size(); ++j)
+      if (v.active_stuck[j]) stuck_actives.push_back(first_active[i] + static_cast<int>(j));
+    r += v.W.rows();
+    ra += v.W_all.rows();
+  }
+
+  // Stability: N(W) is the payload motion with every actuator locked.
+  const Svd svd_W = FullSvd(W);
+  k.rank_unactuated = DecideRank("unactuated_motion", "W", svd_W.s, SpectralNorm(W), tol);
+  const int rank_W = k.rank_unactuated.rank;
+  k.unactuated_task_motion = RightAnnihilator(svd_W, rank_W);
+  if (W.rows() == 0) k.unactuated_task_motion = MatrixXd::Identity(6, 6);
+  FixSigns(k.unactuated_task_motion);
+  k.rank_unactuated.rank = static_cast<int>(k.unactuated_task_motion.cols());
+  k.stable = k.unactuated_task_motion.cols() == 0;
+
+  // Feasible actuator rates: B θ̇_a ∈ range(W) and stuck actuators at rest.
+  const MatrixXd L_W = LeftAnnihilator(svd_W, rank_W);
+  MatrixXd A(L_W.rows() + static_cast<Eigen::Index>(stuck_actives.size()), n_a);
+  A.topRows(L_W.rows()) = L_W * B;
+  A.bottomRows(stuck_actives.size()).setZero();
+  for (size_t s = 0; s < stuck_actives.size(); ++s) A(L_W.rows() + s, stuck_actives[s]) = 1.0;
+  const Svd svd_A = FullSvd(A);
+  const double scale_A = A.rows() == 0 ? 0 : std::max(active_norm, stuck_actives.empty() ? 0.0 : 1.0);
+  k.rank_constrained = DecideRank("constrained_actuators", "[L(W)*B; E]", svd_A.s, scale_A, tol);
+  k.redundant_constraints = k.rank_constrained.rank;
+  k.case_number = k.redundant_constraints == 0 ? 1 : 2;
+  k.T = k.redundant_constraints == 0 ? MatrixXd::Identity(n_a, n_a)
+                                     : RightAnnihilator(svd_A, k.redundant_constraints);
+  k.tau_eta_directions = svd_A.V.leftCols(k.redundant_constraints);
+  FixSigns(k.tau_eta_directions);
+
+  // J̄ = W⁺ B T: the minimum-norm twist, orthogonal to any unactuated motion.
+  k.J = PseudoInverse(svd_W, rank_W) * B;
+  k.Jbar = k.J * k.T;
+  CanonicalBasis(k.T, k.Jbar);
+  const Svd svd_Jbar = FullSvd(k.Jbar);
+  // Product rule: J = W⁺ B is scaled by ‖W⁺‖ ‖B‖, not by its own (possibly noise) norm.
+  k.scale_J = rank_W > 0 ? active_norm / svd_W.s[rank_W - 1] : 0.0;
+  k.rank_Jbar = DecideRank("dof", "Jbar", svd_Jbar.s, k.scale_J, tol);
+  k.dof = k.rank_Jbar.rank;
+
+  // dim N(J_C) = dim ∩ range(J_i') + Σ dim N(J_i'); N(J_Cᵀ) follows from the row count.
+  const Svd svd_all = FullSvd(W_all);
+  k.rank_J_C = DecideRank("resolvability", "W_all", svd_all.s, SpectralNorm(W_all), tol);
+  const int intersection = 6 - k.rank_J_C.rank;
+  const int constraints = 6 * std::max(static_cast<int>(variants.size()) - 1, 0) + stuck_rows;
+  const int rank_J_C = theta - (intersection + free_dims);
+  k.dependent_constraints = variants.empty() ? 0 : constraints - rank_J_C;
+  k.constraint_rows = constraints;
+  return k;
+}
+
+}  // namespace ocmb
