@@ -35,3 +35,24 @@ add_test(NAME install_find_package
   COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/install_check)
 set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2")
+
+# ocmb plot / track / --export-controller: the core math (track_test) and the
+# commands (plot_test); every SVG they write is parsed and rendered by
+# tests/svg_check.py (rsvg-convert), and so are the pictures committed in docs/.
+add_executable(track_test track_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+target_link_libraries(track_test PRIVATE ocmb_io Catch2::Catch2)
+target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(track_test PRIVATE ${OCMB_WARNINGS})
+target_compile_definitions(track_test PRIVATE OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(track_test)
+add_executable(plot_test plot_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+target_link_libraries(plot_test PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_compile_options(plot_test PRIVATE ${OCMB_WARNINGS})
+target_compile_definitions(plot_test PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
+  OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
+add_dependencies(plot_test ocmb)
+catch_discover_tests(plot_test)
+file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/*.svg)
+if(ocmb_doc_svgs)
+  add_test(NAME svg_docs_render COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
+endif()

@@ -3,6 +3,7 @@
 #include "common.hpp"
 #include "ocmb/analysis.hpp"
 #include "ocmb/io/report.hpp"
+#include "ocmb/io/track_report.hpp"
 
 namespace ocmb::cli {
 
@@ -13,6 +14,7 @@ struct AnalyzeArgs {
   bool require_tolerated = false;
   double rank_tol = 1e-9;
   std::string method = "fast";
+  std::string export_controller;
 };
 }  // namespace
 
@@ -37,6 +39,8 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
   cmd->add_option("--method", args->method,
                   "fast (per-chain reciprocal wrenches, default) or dense (the paper's stacked J_C form)")
       ->check(CLI::IsMember({"fast", "dense"}));
+  cmd->add_option("--export-controller", args->export_controller,
+                  "also write what a controller needs (T, Jbar, S, T (S Jbar)^+, T N(S Jbar)) as JSON to this file");
   cmd->callback([args, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
@@ -50,6 +54,11 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
     else if (args->format == "yaml") io::WriteYamlReport(analysis, out.stream());
     else io::WriteTextReport(analysis, out.stream());
     out.Close();
+    if (!args->export_controller.empty()) {
+      Output controller(args->export_controller);
+      io::WriteControllerJson(analysis, controller.stream());
+      controller.Close();
+    }
     exit_code = args->require_tolerated && !analysis.verdict.tolerated ? kCheckFailed : kOk;
   });
 }

@@ -1,0 +1,29 @@
+#pragma once
+/// SVG pictures (SPEC §5 `ocmb plot`, `ocmb track`): the paper's Fig. 2 (task
+/// ellipses, nominal vs faulted) and Fig. 3 (tracking a spiral with and
+/// without the corrected Jacobian). Self-contained SVG 1.1, deterministic,
+/// every number finite (degenerate and unbounded cases are drawn and labelled).
+#include <array>
+#include <ostream>
+
+#include "ocmb/analysis.hpp"
+#include "ocmb/track.hpp"
+
+namespace ocmb::io {
+
+enum class EllipseLayout { kSideBySide, kOverlay };
+
+/// The ellipse of `kind` in the plane of `coordinates` (two task coordinate
+/// indices) for `nominal` and, when it has faults, `faulted`: side by side on
+/// one scale (the nominal outline dashed in the faulted panel) or overlaid.
+/// Titles give the DOF and the verdict; axes are in physical units when the
+/// rows and the actuators are homogeneous (see SelectTaskRows), else
+/// dimensionless.
+void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std::array<int, 2>& coordinates,
+                     EllipseKind kind, EllipseLayout layout, std::ostream& out);
+
+/// Three panels (nominal, uncorrected, corrected): the traced path against
+/// the desired spiral, on one scale, with each case's RMS error.
+void WriteTrackSvg(const TrackResult& result, const std::string& mechanism_name, std::ostream& out);
+
+}  // namespace ocmb::io

@@ -1,0 +1,66 @@
+// ocmb plot FILE [--fail F]… [--scenario NAME]… [--coords rx,ry] [--kind velocity|force]
+//           [--overlay] [--rank-tol TOL] -o OUT.svg
+// The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism.
+#include "common.hpp"
+#include "ocmb/analysis.hpp"
+#include "ocmb/error.hpp"
+#include "ocmb/io/svg.hpp"
+#include "ocmb/track.hpp"
+
+namespace ocmb::cli {
+
+namespace {
+struct PlotArgs {
+  std::string file, output, coords, kind = "velocity";
+  std::vector<std::string> fails, scenarios;
+  bool overlay = false;
+  double rank_tol = 1e-9;
+};
+}  // namespace
+
+void RegisterPlot(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PlotArgs>();
+  CLI::App* cmd = app.add_subcommand("plot", "SVG of the task ellipse, nominal vs faulted (the paper's Fig. 2)");
+  cmd->add_option("FILE", args->file, "mechanism file (.yaml, .yml or .json); '-' reads standard input")
+      ->required();
+  cmd->add_option("--fail", args->fails, "fault(s), as for analyze; repeatable or comma-separated")
+      ->allow_extra_args(false);
+  cmd->add_option("--scenario", args->scenarios, "a named fault set from the file's 'scenarios'; repeatable")
+      ->allow_extra_args(false);
+  cmd->add_option("--coords", args->coords,
+                  "the two task coordinates of the plane, e.g. rx,ry (default: the file's task when it "
+                  "requires exactly two, else rx,ry)");
+  cmd->add_option("--kind", args->kind, "velocity ellipse {S Jbar q : |q| = 1} or force ellipse "
+                                        "{f : (S Jbar)^T f = tau, |tau| = 1}")
+      ->check(CLI::IsMember({"velocity", "force"}));
+  cmd->add_flag("--overlay", args->overlay, "one panel with both ellipses instead of side by side");
+  cmd->add_option("-o,--output", args->output, "write the SVG to this file (default: standard output)");
+  cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
+      ->check(CLI::Range(1e-15, 1e-2));
+  cmd->callback([args, &exit_code] {
+    const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
+    PrintWarnings(loaded);
+    const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
+    std::array<int, 2> coordinates = DefaultCoordinatePair(loaded.mechanism);
+    if (!args->coords.empty()) {
+      try {
+        coordinates = ParseCoordinatePair(args->coords);
+      } catch (const InputError& e) {
+        throw InputError("--coords " + args->coords + ": " + e.message(), "command line");
+      }
+    }
+    EllipseKind kind = EllipseKind::kVelocity;
+    StringToEllipseKind(args->kind, &kind);
+    Options options;
+    options.rank_tol = args->rank_tol;
+    const Analysis nominal = Analyze(loaded.mechanism, {}, options);
+    const Analysis faulted = Analyze(loaded.mechanism, faults, options);
+    Output out(args->output);
+    io::WriteEllipseSvg(nominal, faulted, coordinates, kind,
+                        args->overlay ? io::EllipseLayout::kOverlay : io::EllipseLayout::kSideBySide, out.stream());
+    out.Close();
+    exit_code = kOk;
+  });
+}
+
+}  // namespace ocmb::cli

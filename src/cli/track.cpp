@@ -1,0 +1,80 @@
+// ocmb track FILE [--fail F]… [--scenario NAME]… [--coords rx,ry]
+//            [--spiral turns=…,amplitude=…,samples=…] [--format text|csv|json] [-o OUT] [--svg OUT.svg]
+// The paper's Fig. 3: a spiral tracked nominal, faulted uncorrected and faulted corrected.
+#include "common.hpp"
+#include "ocmb/error.hpp"
+#include "ocmb/io/svg.hpp"
+#include "ocmb/io/track_report.hpp"
+#include "ocmb/track.hpp"
+
+namespace ocmb::cli {
+
+namespace {
+struct TrackArgs {
+  std::string file, output, svg, coords, spiral, format = "text";
+  std::vector<std::string> fails, scenarios;
+  double rank_tol = 1e-9;
+};
+}  // namespace
+
+void RegisterTrack(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<TrackArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "track", "Simulate tracking a spiral: nominal, faulted uncorrected, faulted corrected (the paper's Fig. 3; "
+               "hexapods)");
+  cmd->add_option("FILE", args->file, "mechanism file (.yaml, .yml or .json) with a 'hexapod' section; '-' reads "
+                                      "standard input")
+      ->required();
+  cmd->add_option("--fail", args->fails, "fault(s), as for analyze; repeatable or comma-separated")
+      ->allow_extra_args(false);
+  cmd->add_option("--scenario", args->scenarios, "a named fault set from the file's 'scenarios'; repeatable")
+      ->allow_extra_args(false);
+  cmd->add_option("--coords", args->coords,
+                  "the two task coordinates of the spiral, e.g. rx,ry (default: the file's task when it "
+                  "requires exactly two, else rx,ry)");
+  cmd->add_option("--spiral", args->spiral,
+                  "turns=N,amplitude=A,samples=S (defaults 3 turns, 200 steps, amplitude 0 = half the "
+                  "smallest stroke times the smallest task semi-axis); amplitude in rad or the file's length unit");
+  cmd->add_option("--format", args->format, "report format")->check(CLI::IsMember({"text", "csv", "json"}));
+  cmd->add_option("-o,--output", args->output, "write the report to this file instead of standard output");
+  cmd->add_option("--svg", args->svg, "also write the three traced paths vs the desired spiral as SVG");
+  cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
+      ->check(CLI::Range(1e-15, 1e-2));
+  cmd->callback([args, &exit_code] {
+    const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
+    PrintWarnings(loaded);
+    const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
+    TrackOptions options;
+    options.coordinates = DefaultCoordinatePair(loaded.mechanism);
+    options.analysis.rank_tol = args->rank_tol;
+    try {
+      if (!args->coords.empty()) options.coordinates = ParseCoordinatePair(args->coords);
+    } catch (const InputError& e) {
+      throw InputError("--coords " + args->coords + ": " + e.message(), "command line");
+    }
+    try {
+      options.spiral = ParseSpiral(args->spiral, options.spiral);
+    } catch (const InputError& e) {
+      throw InputError("--spiral " + args->spiral + ": " + e.message(), "command line");
+    }
+    TrackResult result;
+    try {
+      result = Track(loaded.mechanism, faults, options);
+    } catch (const InputError& e) {
+      throw InputError(e.message(), e.file().empty() ? args->file : e.file(), e.line(), e.column());
+    }
+    Output out(args->output);
+    if (args->format == "json") io::WriteTrackJson(result, loaded.mechanism, out.stream());
+    else if (args->format == "csv") io::WriteTrackCsv(result, out.stream());
+    else io::WriteTrackText(result, loaded.mechanism, out.stream());
+    out.Close();
+    if (!args->svg.empty()) {
+      Output svg(args->svg);
+      io::WriteTrackSvg(result, loaded.mechanism.name, svg.stream());
+      svg.Close();
+    }
+    exit_code = kOk;
+  });
+}
+
+}  // namespace ocmb::cli

@@ -1,0 +1,488 @@
+#include "ocmb/track.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "ocmb/error.hpp"
+
+namespace ocmb {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+bool IsRotation(int coordinate) { return coordinate < 3; }
+
+MatrixXd Rows(const MatrixXd& A, const std::vector<int>& rows) {
+  MatrixXd out(rows.size(), A.cols());
+  for (size_t r = 0; r < rows.size(); ++r) out.row(static_cast<Eigen::Index>(r)) = A.row(rows[r]);
+  return out;
+}
+
+std::string Format(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+}  // namespace
+
+// --- task rows and units -----------------------------------------------------
+
+TaskRows SelectTaskRows(const Analysis& analysis, const std::vector<int>& coordinates) {
+  const Kinematics& k = analysis.kinematics;
+  TaskRows t;
+  t.coordinates = coordinates;
+  const MatrixXd SJbar_dimensionless = Rows(k.Jbar, coordinates);
+  const VectorXd s = FullSvd(SJbar_dimensionless).s;
+  const double threshold = analysis.rank_tol * SpectralNorm(k.J);
+  while (t.rank < s.size() && s[t.rank] > threshold) ++t.rank;
+
+  bool rotational = true, translational = true;
+  for (int c : coordinates) (IsRotation(c) ? translational : rotational) = false;
+  bool prismatic = true, revolute = true;
+  for (bool p : k.active_is_prismatic) (p ? revolute : prismatic) = false;
+  t.physical = (rotational || translational) && (prismatic || revolute) && !k.active_is_prismatic.empty();
+  if (t.physical) {
+    t.SJbar = Rows(analysis.Jbar, coordinates);
+    t.unit = std::string(rotational ? "rad" : analysis.length_unit) + "/" +
+             (prismatic ? analysis.length_unit : std::string("rad"));
+  } else {
+    t.SJbar = SJbar_dimensionless;
+    t.unit = "1";
+  }
+  return t;
+}
+
+namespace {
+std::vector<std::string> Split(const std::string& text) {
+  std::vector<std::string> items;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    std::string item = text.substr(start, comma - start);
+    const size_t b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    items.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
+    start = comma + 1;
+  }
+  return items;
+}
+}  // namespace
+
+std::array<int, 2> ParseCoordinatePair(const std::string& text) {
+  const std::vector<std::string> valid(kTaskCoordinateNames.begin(), kTaskCoordinateNames.end());
+  const std::vector<std::string> items = Split(text);
+  if (items.size() != 2)
+    throw InputError("'" + text + "' must name exactly two task coordinates, e.g. rx,ry (valid: " +
+                     JoinNames(valid) + ")");
+  std::array<int, 2> pair{};
+  for (int i = 0; i < 2; ++i) {
+    pair[i] = TaskCoordinateIndex(items[i]);
+    if (pair[i] < 0)
+      throw InputError("'" + items[i] + "' is not a task coordinate" + Suggest(items[i], valid, "coordinates"));
+  }
+  if (pair[0] == pair[1]) throw InputError("'" + text + "' names " + items[0] + " twice; give two different coordinates");
+  return pair;
+}
+
+std::array<int, 2> DefaultCoordinatePair(const Mechanism& m) {
+  if (m.task_required.size() == 2) return {m.task_required[0], m.task_required[1]};
+  return {0, 1};
+}
+
+std::string ForceUnit(const std::string& velocity_unit) {
+  const size_t slash = velocity_unit.find('/');
+  if (slash == std::string::npos) return velocity_unit;
+  const std::string numerator = velocity_unit.substr(0, slash), denominator = velocity_unit.substr(slash + 1);
+  // τ̄ = J̄ᵀ f: task force per actuator force is the inverse unit; rad is 1
+  // (a torque per unit force is a length).
+  if (numerator == "rad" && denominator == "rad") return "1";
+  if (denominator == "rad") return "1/" + numerator;
+  if (numerator == "rad") return denominator;
+  return denominator + "/" + numerator;
+}
+
+// --- 2-D task ellipses ----------------------------------------------------------
+
+std::string ToString(EllipseKind kind) { return kind == EllipseKind::kVelocity ? "velocity" : "force"; }
+
+bool StringToEllipseKind(const std::string& text, EllipseKind* kind) {
+  if (text == "velocity") *kind = EllipseKind::kVelocity;
+  else if (text == "force") *kind = EllipseKind::kForce;
+  else return false;
+  return true;
+}
+
+PlaneEllipse TaskPlaneEllipse(const TaskRows& rows, EllipseKind kind) {
+  OCMB_DEMAND(rows.SJbar.rows() == 2);
+  PlaneEllipse e;
+  e.kind = kind;
+  e.rank = std::min(rows.rank, 2);
+  if (rows.SJbar.cols() > 0) {
+    const Svd svd = FullSvd(rows.SJbar);
+    e.axes = svd.U;
+    for (int i = 0; i < 2; ++i) {
+      const double sigma = i < e.rank ? svd.s[i] : 0.0;
+      e.semi_axes[i] = kind == EllipseKind::kVelocity ? sigma : (i < e.rank ? 1.0 / sigma : kInf);
+    }
+  } else {
+    e.semi_axes = kind == EllipseKind::kVelocity ? Eigen::Vector2d::Zero() : Eigen::Vector2d::Constant(kInf);
+  }
+  MatrixXd axes = e.axes;
+  FixSigns(axes);
+  e.axes = axes;
+  return e;
+}
+
+// --- controller maps ------------------------------------------------------------
+
+ControllerMaps ControllerFor(const Analysis& analysis) {
+  ControllerMaps c;
+  c.coordinates = analysis.task.required;
+  c.S = MatrixXd::Zero(static_cast<Eigen::Index>(c.coordinates.size()), 6);
+  for (size_t r = 0; r < c.coordinates.size(); ++r) c.S(static_cast<Eigen::Index>(r), c.coordinates[r]) = 1;
+  c.T = analysis.T;
+  c.T_projector = analysis.T_projector;
+  c.Jbar = analysis.Jbar;
+  c.SJbar = c.S * c.Jbar;
+  c.task_rank = analysis.task.rank.rank;
+  const Svd svd = FullSvd(c.SJbar);
+  c.command_map = c.T * PseudoInverse(svd, c.task_rank);
+  c.task_null_motions = c.T * RightAnnihilator(svd, c.task_rank);
+  FixSigns(c.task_null_motions);
+  return c;
+}
+
+// --- hexapod rebuilt along a path -------------------------------------------------
+
+Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
+  // R = Rz(y) Ry(p) Rx(r): R(2,0) = −sin p, R(2,1) = cos p sin r, R(1,0) = sin y cos p.
+  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  const double roll = std::atan2(R(2, 1), R(2, 2));
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  return Vector3d(roll, pitch, yaw);
+}
+
+HexapodSpec HexapodSpecOf(const Mechanism& m) {
+  if (!m.hexapod)
+    throw InputError("'" + m.name + "' is not a hexapod (no 'hexapod' section): tracking is simulated for "
+                     "Gough-Stewart platforms only; use 'ocmb analyze' or 'ocmb plot' for this mechanism");
+  HexapodSpec spec;
+  spec.home.p_BP_B = m.p_BO_B;
+  spec.home.rpy = RpyFromRotation(m.R_BP);
+  for (const StrutGeometry& g : m.hexapod->struts) {
+    const int ch = m.ChainIndex(g.chain);
+    OCMB_DEMAND(ch >= 0);
+    const Chain& chain = m.chains[ch];
+    OCMB_DEMAND(chain.joints.size() == 3);
+    StrutSpec s;
+    s.name = g.chain;
+    s.p_BB_B = g.p_BB_B;
+    s.p_PT_P = m.R_BP.transpose() * (g.p_BT_B - m.p_BO_B);
+    s.base_joint = chain.joints[0].type;
+    s.top_joint = chain.joints[2].type;
+    // Both universal joints of a strut share the first axis, fixed in the base frame.
+    if (s.base_joint == JointType::kUniversal) s.base_axis_B = chain.joints[0].axes[0].u_B;
+    else if (s.top_joint == JointType::kUniversal) s.base_axis_B = chain.joints[2].axes[0].u_B;
+    s.stroke = g.stroke;
+    spec.struts.push_back(s);
+  }
+  return spec;
+}
+
+Mechanism HexapodAtPose(const Mechanism& original, const HexapodSpec& spec, const Pose& pose) {
+  OCMB_DEMAND(original.hexapod && original.hexapod->struts.size() == spec.struts.size());
+  Mechanism m = BuildHexapod(spec, pose, original.name);
+  m.length_unit = original.length_unit;
+  m.characteristic_length = original.characteristic_length;
+  m.task_required = original.task_required;
+  m.min_manipulability_ratio = original.min_manipulability_ratio;
+  for (size_t i = 0; i < spec.struts.size(); ++i)
+    m.hexapod->struts[i].home_length = original.hexapod->struts[i].home_length;
+  return m;
+}
+
+// --- tracking ---------------------------------------------------------------------
+
+std::string ToString(TrackCaseKind kind) {
+  switch (kind) {
+    case TrackCaseKind::kNominal: return "nominal";
+    case TrackCaseKind::kUncorrected: return "uncorrected";
+    case TrackCaseKind::kCorrected: return "corrected";
+  }
+  return "?";
+}
+
+Spiral ParseSpiral(const std::string& text, Spiral spiral) {
+  const std::vector<std::string> keys = {"turns", "amplitude", "samples"};
+  for (const std::string& item : Split(text)) {
+    if (item.empty()) continue;
+    const size_t eq = item.find('=');
+    const std::string key = item.substr(0, std::min(eq, item.size()));
+    if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw InputError("spiral item '" + item + "' must be KEY=VALUE with KEY one of turns, amplitude, samples" +
+                       (eq == std::string::npos ? std::string() : Suggest(key, keys, "keys")));
+    const std::string value = item.substr(eq + 1);
+    char* end = nullptr;
+    const double x = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(x))
+      throw InputError("spiral " + key + "=" + value + " is not a finite number");
+    if (key == "turns") spiral.turns = x;
+    else if (key == "amplitude") spiral.amplitude = x;
+    else {
+      if (x != std::floor(x) || x < 0 || x > 1e9)
+        throw InputError("spiral samples=" + value + " must be a whole number of steps, e.g. samples=200");
+      spiral.samples = static_cast<int>(x);
+    }
+  }
+  return spiral;
+}
+
+namespace {
+
+// The payload pose on SO(3) × R³: Ṙ_BP = [ω]× R_BP, ṗ_BO = v (V = [ω; v], base frame).
+struct State {
+  Eigen::Matrix3d R_BP = Eigen::Matrix3d::Identity();
+  Vector3d p_BO_B = Vector3d::Zero();
+};
+
+// State advanced by the algebra element u = [φ; d]: (exp([φ]×) R, p + d).
+State Advance(const State& x, const Vector6d& u) {
+  State out;
+  const Vector3d phi = u.head<3>();
+  const double angle = phi.norm();
+  const Eigen::Matrix3d R_step =
+      angle > 0 ? Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  out.R_BP = R_step * x.R_BP;
+  out.p_BO_B = x.p_BO_B + u.tail<3>();
+  return out;
+}
+
+// dexp⁻¹_u(k) to the order RKMK4 needs: k − ½[u, k] + 1/12 [u, [u, k]], with the
+// bracket acting on the rotation part only (R³ is abelian).
+Vector6d DexpInv(const Vector6d& u, const Vector6d& k) {
+  Vector6d out = k;
+  const Vector3d a = u.head<3>(), w = k.head<3>();
+  out.head<3>() = w - 0.5 * a.cross(w) + a.cross(a.cross(w)) / 12.0;
+  return out;
+}
+
+struct Problem {
+  const Mechanism& mechanism;
+  HexapodSpec spec;
+  FaultSet faults;
+  TrackOptions options;
+  Eigen::Vector2d weight;  // scaled task coordinate = weight ⊙ physical
+};
+
+// The spiral in scaled task coordinates and its time derivative.
+Eigen::Vector2d Desired(const Spiral& s, double t) {
+  const double w = 2 * kPi * s.turns;
+  return s.amplitude * t * Eigen::Vector2d(std::cos(w * t), std::sin(w * t));
+}
+Eigen::Vector2d DesiredRate(const Spiral& s, double t) {
+  const double w = 2 * kPi * s.turns;
+  return s.amplitude * Eigen::Vector2d(std::cos(w * t) - w * t * std::sin(w * t),
+                                       std::sin(w * t) + w * t * std::cos(w * t));
+}
+
+struct Rates {
+  Vector6d V = Vector6d::Zero();  // realised payload twist, file units
+  double fight = 0;               // ‖(I − T Tᵀ) θ̇_cmd‖
+  double command = 0;             // ‖θ̇_cmd‖
+};
+
+Mechanism AtState(const Problem& p, const State& x) {
+  Pose pose;
+  pose.p_BP_B = x.p_BO_B;
+  pose.rpy = RpyFromRotation(x.R_BP);
+  return HexapodAtPose(p.mechanism, p.spec, pose);
+}
+
+Rates Evaluate(const Problem& p, TrackCaseKind kind, const State& x, double t) {
+  const Mechanism m = AtState(p, x);
+  const FaultSet none;
+  const Analysis a = Analyze(m, kind == TrackCaseKind::kNominal ? none : p.faults, p.options.analysis);
+  if (!a.stable)
+    throw InputError("at t = " + Format(t) + " of the spiral the " + ToString(kind) +
+                     " mechanism is unstable (the payload moves with every actuator locked), so the "
+                     "actuator commands do not determine its motion; choose faults the mechanism tolerates");
+  const std::vector<int> coordinates(p.options.coordinates.begin(), p.options.coordinates.end());
+  const Eigen::Vector2d rate_scaled = DesiredRate(p.options.spiral, t);
+  const Eigen::Vector2d rate = rate_scaled.cwiseQuotient(p.weight);  // physical task rates
+  VectorXd theta_cmd;
+  if (kind == TrackCaseKind::kCorrected) {
+    const MatrixXd SJbar = Rows(a.Jbar, coordinates);
+    const int rank = SelectTaskRows(a, coordinates).rank;
+    theta_cmd = a.T * (PseudoInverse(FullSvd(SJbar), rank) * rate);
+  } else {
+    Vector6d V_d = Vector6d::Zero();  // S⁺ ẋ_d: the other task coordinates zero
+    for (int i = 0; i < 2; ++i) V_d[coordinates[i]] = rate[i];
+    theta_cmd = a.hexapod->M * V_d;
+  }
+  const VectorXd theta_bar = a.T.transpose() * theta_cmd;  // the nearest feasible motion
+  Rates r;
+  r.V = a.Jbar * theta_bar;
+  r.command = theta_cmd.norm();
+  r.fight = (theta_cmd - a.T * theta_bar).norm();
+  if (r.fight <= 1e-12 * r.command) r.fight = 0;  // rounding of T Tᵀ = I on range(T)
+  return r;
+}
+
+// Strut displacement and stroke use of the present struts at state x.
+void StrokeAt(const Problem& p, TrackCaseKind kind, const State& x, TrackCase& c, bool& has_stroke) {
+  const Mechanism m = AtState(p, x);
+  const VectorXd lengths = StrutLengths(*m.hexapod);
+  for (size_t i = 0; i < m.hexapod->struts.size(); ++i) {
+    const StrutGeometry& g = m.hexapod->struts[i];
+    bool lost = false;
+    if (kind != TrackCaseKind::kNominal)
+      for (const Fault& f : p.faults)
+        lost = lost || (f.kind == FaultKind::kLost && m.chains[f.chain].name == g.chain);
+    if (lost) continue;
+    const double d = lengths[static_cast<Eigen::Index>(i)] - g.home_length;
+    c.max_strut_displacement = std::max(c.max_strut_displacement, std::abs(d));
+    if (!g.stroke) continue;
+    has_stroke = true;
+    const auto [lo, hi] = *g.stroke;
+    double use = 0;
+    if (d > 0) use = hi > 0 ? d / hi : kInf;
+    else if (d < 0) use = lo < 0 ? d / lo : kInf;
+    c.stroke_use = std::max(c.stroke_use, use);
+  }
+}
+
+TrackCase Simulate(const Problem& p, TrackCaseKind kind, const std::vector<double>& time,
+                   const std::vector<Eigen::Vector2d>& desired) {
+  TrackCase c;
+  c.kind = kind;
+  const std::array<int, 2>& coordinates = p.options.coordinates;
+  auto task = [&](const Rates& r) -> Eigen::Vector2d {
+    return Eigen::Vector2d(r.V[coordinates[0]], r.V[coordinates[1]]).cwiseProduct(p.weight);
+  };
+  State x;
+  x.R_BP = p.mechanism.R_BP;
+  x.p_BO_B = p.mechanism.p_BO_B;
+  Eigen::Vector2d traced = Eigen::Vector2d::Zero();
+  bool has_stroke = false;
+  double fight_squares = 0, error_squares = 0;
+  const int n = p.options.spiral.samples;
+  const double h = 1.0 / n;
+  for (int step = 0; step <= n; ++step) {
+    c.path.push_back(traced);
+    c.poses.push_back(Pose{x.p_BO_B, RpyFromRotation(x.R_BP)});
+    const double error = (traced - desired[step]).norm();
+    error_squares += error * error;
+    c.max_error = std::max(c.max_error, error);
+    StrokeAt(p, kind, x, c, has_stroke);
+    if (step == n) break;
+    // RKMK4 (Munthe-Kaas) on SO(3) × R³; the traced task integral by classical RK4.
+    const double t = time[step];
+    const Rates r1 = Evaluate(p, kind, x, t);
+    const Vector6d k1 = r1.V;
+    const Vector6d u2 = 0.5 * h * k1;
+    const Rates r2 = Evaluate(p, kind, Advance(x, u2), t + 0.5 * h);
+    const Vector6d k2 = DexpInv(u2, r2.V);
+    const Vector6d u3 = 0.5 * h * k2;
+    const Rates r3 = Evaluate(p, kind, Advance(x, u3), t + 0.5 * h);
+    const Vector6d k3 = DexpInv(u3, r3.V);
+    const Vector6d u4 = h * k3;
+    const Rates r4 = Evaluate(p, kind, Advance(x, u4), t + h);
+    const Vector6d k4 = DexpInv(u4, r4.V);
+    x = Advance(x, h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
+    traced += h / 6 * (task(r1) + 2 * task(r2) + 2 * task(r3) + task(r4));
+
+    fight_squares += r1.fight * r1.fight;
+    c.internal_fight_max = std::max(c.internal_fight_max, r1.fight);
+    if (r1.command > 0) c.internal_fight_relative = std::max(c.internal_fight_relative, r1.fight / r1.command);
+  }
+  c.rms_error = std::sqrt(error_squares / (n + 1));
+  c.internal_fight = std::sqrt(fight_squares / n);
+  if (!has_stroke) c.stroke_use = std::numeric_limits<double>::quiet_NaN();
+  c.within_stroke = !has_stroke || c.stroke_use <= 1 + 1e-9;
+  return c;
+}
+
+void CheckOptions(const TrackOptions& o) {
+  const auto& c = o.coordinates;
+  if (c[0] < 0 || c[0] > 5 || c[1] < 0 || c[1] > 5 || c[0] == c[1])
+    throw InputError("the spiral needs two different task coordinates of rx, ry, rz, x, y, z");
+  const Spiral& s = o.spiral;
+  if (!std::isfinite(s.turns) || s.turns <= 0 || s.turns > 1000)
+    throw InputError("spiral turns = " + Format(s.turns) + " must be a number in (0, 1000]");
+  if (!std::isfinite(s.amplitude) || s.amplitude < 0)
+    throw InputError("spiral amplitude = " + Format(s.amplitude) +
+                     " must be a positive number (task units), or 0 for the default");
+  if (s.samples < 4 || s.samples > 100000)
+    throw InputError("spiral samples = " + std::to_string(s.samples) + " must be between 4 and 100000");
+}
+
+// Smallest σ of the scaled two-row map (0 when rank-deficient).
+double SmallestTaskSemiAxis(const Analysis& a, const std::array<int, 2>& coordinates,
+                            const Eigen::Vector2d& weight) {
+  const std::vector<int> rows(coordinates.begin(), coordinates.end());
+  if (SelectTaskRows(a, rows).rank < 2) return 0;
+  const MatrixXd SJbar = weight.asDiagonal() * Rows(a.Jbar, rows);
+  const VectorXd s = FullSvd(SJbar).s;
+  return s.size() == 2 ? s[1] : 0;
+}
+
+double DefaultAmplitude(const Mechanism& m, const Analysis& nominal, const Analysis& faulted,
+                        const std::array<int, 2>& coordinates, const Eigen::Vector2d& weight) {
+  double stroke = kInf;
+  for (const StrutGeometry& g : m.hexapod->struts)
+    if (g.stroke) stroke = std::min(stroke, std::min(-(*g.stroke)[0], (*g.stroke)[1]));
+  double sigma = SmallestTaskSemiAxis(nominal, coordinates, weight);
+  const double sigma_faulted = SmallestTaskSemiAxis(faulted, coordinates, weight);
+  if (sigma_faulted > 0) sigma = std::min(sigma, sigma_faulted);
+  if (std::isfinite(stroke) && stroke > 0 && sigma > 0) return 0.5 * stroke * sigma;
+  const bool translations_only = !IsRotation(coordinates[0]) && !IsRotation(coordinates[1]);
+  return translations_only ? 0.05 * m.characteristic_length : 0.05;
+}
+
+}  // namespace
+
+TrackResult Track(const Mechanism& mechanism, const FaultSet& faults, const TrackOptions& options) {
+  CheckOptions(options);
+  Problem p{mechanism, HexapodSpecOf(mechanism), faults, options, Eigen::Vector2d::Ones()};
+  TrackResult result;
+  result.coordinates = options.coordinates;
+  for (const Fault& f : faults) result.faults.push_back(FaultName(mechanism, f));
+
+  const bool r0 = IsRotation(options.coordinates[0]), r1 = IsRotation(options.coordinates[1]);
+  if (r0 != r1) {
+    result.length_scale = mechanism.characteristic_length;
+    result.unit = "rad, " + mechanism.length_unit + "/L";
+  } else {
+    result.unit = r0 ? "rad" : mechanism.length_unit;
+  }
+  for (int i = 0; i < 2; ++i)
+    p.weight[i] = IsRotation(options.coordinates[i]) ? 1.0 : 1.0 / result.length_scale;
+
+  const Analysis nominal = Analyze(mechanism, {}, options.analysis);
+  const Analysis faulted = Analyze(mechanism, faults, options.analysis);
+  if (!faulted.stable)
+    throw InputError("with these faults the mechanism is unstable (the payload moves with every actuator "
+                     "locked), so the actuator commands do not determine its motion; tracking needs a "
+                     "stable mechanism (see 'ocmb analyze')");
+  if (p.options.spiral.amplitude == 0)
+    p.options.spiral.amplitude = DefaultAmplitude(mechanism, nominal, faulted, options.coordinates, p.weight);
+  result.spiral = p.options.spiral;
+
+  const int n = result.spiral.samples;
+  for (int step = 0; step <= n; ++step) {
+    const double t = static_cast<double>(step) / n;
+    result.time.push_back(t);
+    result.desired.push_back(Desired(result.spiral, t));
+  }
+  const TrackCaseKind kinds[3] = {TrackCaseKind::kNominal, TrackCaseKind::kUncorrected,
+                                  TrackCaseKind::kCorrected};
+  for (int i = 0; i < 3; ++i) result.cases[i] = Simulate(p, kinds[i], result.time, result.desired);
+  return result;
+}
+
+}  // namespace ocmb

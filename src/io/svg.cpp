@@ -1,0 +1,476 @@
+#include "ocmb/io/svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ocmb::io {
+
+namespace {
+
+using Eigen::Vector2d;
+constexpr double kPi = 3.14159265358979323846;
+
+const char* const kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
+const char* const kNominalColour = "#1f5fbf";
+const char* const kFaultedColour = "#c8281e";
+const char* const kCorrectedColour = "#1e8c3a";
+const char* const kDesiredColour = "#202020";
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+std::string Px(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", std::isfinite(value) ? value : 0.0);
+  return buffer;
+}
+
+std::string Short(double value, int digits = 4) {
+  if (!std::isfinite(value)) return "unbounded";
+  if (std::abs(value) < 1e-300) return "0";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
+std::string Superscript(int exponent) {
+  static const char* const digits[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string out = exponent < 0 ? "⁻" : "";
+  const std::string number = std::to_string(std::abs(exponent));
+  for (char c : number) out += digits[c - '0'];
+  return out;
+}
+
+// Minimal SVG builder: every coordinate goes through Px, so no NaN reaches the file.
+class Svg {
+ public:
+  Svg(double width, double height) : width_(width), height_(height) {}
+
+  void Raw(const std::string& s) { body_ << s << "\n"; }
+  void Text(double x, double y, const std::string& text, double size, const std::string& anchor = "start",
+            const std::string& extra = "") {
+    body_ << "<text x=\"" << Px(x) << "\" y=\"" << Px(y) << "\" font-size=\"" << Px(size)
+          << "\" text-anchor=\"" << anchor << "\"" << (extra.empty() ? "" : " " + extra) << ">" << Escape(text)
+          << "</text>\n";
+  }
+  void Line(double x1, double y1, double x2, double y2, const std::string& style) {
+    body_ << "<line x1=\"" << Px(x1) << "\" y1=\"" << Px(y1) << "\" x2=\"" << Px(x2) << "\" y2=\"" << Px(y2)
+          << "\" " << style << "/>\n";
+  }
+  void Rect(double x, double y, double w, double h, const std::string& style) {
+    body_ << "<rect x=\"" << Px(x) << "\" y=\"" << Px(y) << "\" width=\"" << Px(w) << "\" height=\"" << Px(h)
+          << "\" " << style << "/>\n";
+  }
+  void Circle(double x, double y, double r, const std::string& style) {
+    body_ << "<circle cx=\"" << Px(x) << "\" cy=\"" << Px(y) << "\" r=\"" << Px(r) << "\" " << style << "/>\n";
+  }
+  void Poly(const std::vector<Vector2d>& points, bool closed, const std::string& style) {
+    body_ << "<" << (closed ? "polygon" : "polyline") << " points=\"";
+    for (size_t i = 0; i < points.size(); ++i)
+      body_ << (i ? " " : "") << Px(points[i].x()) << "," << Px(points[i].y());
+    body_ << "\" " << style << "/>\n";
+  }
+  void Write(std::ostream& out) const {
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << Px(width_) << "\" height=\""
+        << Px(height_) << "\" viewBox=\"0 0 " << Px(width_) << " " << Px(height_) << "\" font-family=\"" << kFont
+        << "\">\n"
+        << "<rect x=\"0\" y=\"0\" width=\"" << Px(width_) << "\" height=\"" << Px(height_)
+        << "\" fill=\"#ffffff\"/>\n"
+        << body_.str() << "</svg>\n";
+  }
+
+ private:
+  double width_, height_;
+  std::ostringstream body_;
+};
+
+std::string Stroke(const std::string& colour, double width, const std::string& dash = "",
+                   const std::string& fill = "none") {
+  std::string s = "fill=\"" + fill + "\" stroke=\"" + colour + "\" stroke-width=\"" + Px(width) + "\"";
+  if (!dash.empty()) s += " stroke-dasharray=\"" + dash + "\"";
+  return s;
+}
+
+// A tick step of 1, 2 or 5 × 10^k giving four to ten ticks per half axis.
+double NiceStep(double range) {
+  const double raw = range / 5;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * magnitude >= raw * (1 - 1e-12)) return m * magnitude;
+  return 10 * magnitude;
+}
+
+// Square plot area [−range, range]² (data units, already divided by `factor`).
+struct Panel {
+  double x0 = 0, y0 = 0, size = 300;  // top-left corner and side, px
+  double range = 1;                   // half-width in displayed units
+  double factor = 1;                  // displayed = data / factor
+  int id = 0;                         // for the clip path
+  double X(double u) const { return x0 + (u / factor + range) / (2 * range) * size; }
+  double Y(double v) const { return y0 + size - (v / factor + range) / (2 * range) * size; }
+  Vector2d P(const Vector2d& data) const { return Vector2d(X(data.x()), Y(data.y())); }
+};
+
+// The half-width shown for data reaching `extent`, the display factor (10^3k)
+// and the unit suffix it implies ("×10⁻³ ").
+struct Scale {
+  double range = 1, factor = 1, step = 0.25;
+  std::string prefix;
+};
+Scale ChooseScale(double extent) {
+  Scale s;
+  if (!(extent > 0) || !std::isfinite(extent)) extent = 1;
+  const int exponent = static_cast<int>(std::floor(std::log10(extent) / 3.0)) * 3;
+  if (exponent != 0 && (extent < 0.05 || extent >= 1e4)) {
+    s.factor = std::pow(10.0, exponent);
+    s.prefix = "×10" + Superscript(exponent) + " ";
+  }
+  const double shown = 1.12 * extent / s.factor;
+  s.step = NiceStep(shown);
+  s.range = std::ceil(shown / s.step - 1e-9) * s.step;
+  return s;
+}
+
+std::string TickLabel(double value, double step) {
+  if (std::abs(value) < 1e-9 * step) return "0";
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+void DrawAxes(Svg& svg, const Panel& p, double step, const std::string& x_label, const std::string& y_label) {
+  svg.Raw("<defs><clipPath id=\"clip" + std::to_string(p.id) + "\"><rect x=\"" + Px(p.x0) + "\" y=\"" +
+          Px(p.y0) + "\" width=\"" + Px(p.size) + "\" height=\"" + Px(p.size) + "\"/></clipPath></defs>");
+  svg.Rect(p.x0, p.y0, p.size, p.size, "fill=\"#fbfbfb\" stroke=\"none\"");
+  const int ticks = static_cast<int>(std::round(p.range / step));
+  for (int i = -ticks; i <= ticks; ++i) {
+    const double v = i * step;
+    const double x = p.x0 + (v + p.range) / (2 * p.range) * p.size;
+    const double y = p.y0 + p.size - (v + p.range) / (2 * p.range) * p.size;
+    const std::string grid = i == 0 ? Stroke("#9a9a9a", 1) : Stroke("#e2e2e2", 1);
+    svg.Line(x, p.y0, x, p.y0 + p.size, grid);
+    svg.Line(p.x0, y, p.x0 + p.size, y, grid);
+    svg.Line(x, p.y0 + p.size, x, p.y0 + p.size + 5, Stroke("#333333", 1));
+    svg.Line(p.x0 - 5, y, p.x0, y, Stroke("#333333", 1));
+    svg.Text(x, p.y0 + p.size + 18, TickLabel(v, step), 11, "middle");
+    svg.Text(p.x0 - 8, y + 4, TickLabel(v, step), 11, "end");
+  }
+  svg.Rect(p.x0, p.y0, p.size, p.size, Stroke("#333333", 1));
+  svg.Text(p.x0 + p.size / 2, p.y0 + p.size + 38, x_label, 13, "middle");
+  const double yx = p.x0 - 58, yy = p.y0 + p.size / 2;
+  svg.Text(yx, yy, y_label, 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
+}
+
+std::string ClipOpen(const Panel& p) { return "<g clip-path=\"url(#clip" + std::to_string(p.id) + ")\">"; }
+
+// --- Fig. 2: ellipses -------------------------------------------------------------
+
+std::string RateSymbol(int coordinate, EllipseKind kind) {
+  static const char* const velocity[6] = {"ω_x", "ω_y", "ω_z", "v_x", "v_y", "v_z"};
+  static const char* const force[6] = {"moment m_x", "moment m_y", "moment m_z", "force f_x", "force f_y",
+                                       "force f_z"};
+  return kind == EllipseKind::kVelocity ? velocity[coordinate] : force[coordinate];
+}
+
+std::string Direction(const Vector2d& u, const std::array<int, 2>& c) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "[%+.2f %s, %+.2f %s]", u.x(), kTaskCoordinateNames[c[0]], u.y(),
+                kTaskCoordinateNames[c[1]]);
+  return buffer;
+}
+
+struct EllipseCase {
+  std::string title, faults, summary;
+  PlaneEllipse ellipse;
+  const char* colour = kNominalColour;
+};
+
+std::vector<Vector2d> EllipsePoints(const Panel& p, const PlaneEllipse& e) {
+  std::vector<Vector2d> points;
+  for (int i = 0; i < 180; ++i) {
+    const double t = 2 * kPi * i / 180;
+    points.push_back(p.P(e.semi_axes[0] * std::cos(t) * e.axes.col(0) + e.semi_axes[1] * std::sin(t) * e.axes.col(1)));
+  }
+  return points;
+}
+
+// Draws one ellipse (or its degenerate/unbounded form); `outline_only` for the
+// dashed nominal reference. Returns the note that explains a special case.
+std::string DrawEllipse(Svg& svg, const Panel& p, const PlaneEllipse& e, const char* colour, bool outline_only,
+                        const std::array<int, 2>& coordinates) {
+  const std::string dash = outline_only ? "7,5" : "";
+  const double width = outline_only ? 1.6 : 2.2;
+  const std::string fill_style = outline_only ? "none" : std::string(colour);
+  const std::string fill_opacity = outline_only ? "" : " fill-opacity=\"0.12\"";
+  const Vector2d u1 = e.axes.col(0), u2 = e.axes.col(1);
+  const double far = 4 * p.range * p.factor;  // beyond the panel: clipped
+  std::string note;
+  if (e.kind == EllipseKind::kVelocity) {
+    if (e.rank >= 2) {
+      svg.Poly(EllipsePoints(p, e), true, Stroke(colour, width, dash, fill_style) + fill_opacity);
+    } else if (e.rank == 1) {
+      const Vector2d a = p.P(-e.semi_axes[0] * u1), b = p.P(e.semi_axes[0] * u1);
+      svg.Line(a.x(), a.y(), b.x(), b.y(), Stroke(colour, outline_only ? 1.6 : 3.5, dash));
+      note = "degenerate (rank 1): a segment, no rate along " + Direction(u2, coordinates);
+    } else {
+      const Vector2d o = p.P(Vector2d::Zero());
+      svg.Circle(o.x(), o.y(), 4, Stroke(colour, 1.5, "", outline_only ? "none" : colour));
+      note = "degenerate (rank 0): no rate at all in these coordinates";
+    }
+  } else {
+    if (e.rank >= 2) {
+      svg.Poly(EllipsePoints(p, e), true, Stroke(colour, width, dash, fill_style) + fill_opacity);
+    } else if (e.rank == 1) {
+      // A strip |u1ᵀ f| ≤ 1/σ1, unbounded along u2.
+      const double b = e.semi_axes[0];
+      const std::vector<Vector2d> strip = {p.P(b * u1 - far * u2), p.P(b * u1 + far * u2),
+                                           p.P(-b * u1 + far * u2), p.P(-b * u1 - far * u2)};
+      svg.Raw(ClipOpen(p));
+      if (!outline_only) svg.Poly(strip, true, "fill=\"" + std::string(colour) + "\" fill-opacity=\"0.10\" stroke=\"none\"");
+      svg.Line(strip[0].x(), strip[0].y(), strip[1].x(), strip[1].y(), Stroke(colour, width, dash));
+      svg.Line(strip[2].x(), strip[2].y(), strip[3].x(), strip[3].y(), Stroke(colour, width, dash));
+      svg.Raw("</g>");
+      note = "unbounded along " + Direction(u2, coordinates) + ": held by the structure, no actuator force";
+    } else if (!outline_only) {
+      svg.Rect(p.x0, p.y0, p.size, p.size, "fill=\"" + std::string(colour) + "\" fill-opacity=\"0.10\" stroke=\"none\"");
+      note = "unbounded in every direction: held by the structure, no actuator force";
+    }
+  }
+  if (!outline_only) {
+    // Principal semi-axes with their lengths.
+    for (int i = 0; i < 2; ++i) {
+      if (!e.Bounded(i) || e.semi_axes[i] <= 0) continue;
+      const Vector2d o = p.P(Vector2d::Zero()), tip = p.P(e.semi_axes[i] * e.axes.col(i));
+      svg.Line(o.x(), o.y(), tip.x(), tip.y(), Stroke(colour, 1.2));
+      const Vector2d away = (tip - o).norm() > 1 ? Vector2d((tip - o).normalized()) : Vector2d(1, 0);
+      svg.Text(tip.x() + 14 * away.x(), tip.y() + 14 * away.y() + 4, Short(e.semi_axes[i]), 11, "middle",
+               "fill=\"" + std::string(colour) + "\"");
+    }
+  }
+  return note;
+}
+
+std::string SemiAxesText(const PlaneEllipse& e, const std::string& unit) {
+  std::string s = "semi-axes " + Short(e.semi_axes[0]) + ", " + Short(e.semi_axes[1]);
+  if (unit != "1") s += " " + unit;
+  return s;
+}
+
+std::string Clip(const std::string& text, size_t limit) {
+  return text.size() <= limit ? text : text.substr(0, limit - 3) + "...";
+}
+
+std::string FaultList(const Analysis& a) {
+  std::string s;
+  for (size_t i = 0; i < a.faults.size(); ++i) s += (i ? ", " : "") + a.faults[i];
+  return s;
+}
+
+void LegendItem(Svg& svg, double& x, double y, const char* colour, const std::string& dash,
+                const std::string& text) {
+  svg.Line(x, y - 4, x + 30, y - 4, Stroke(colour, 2.2, dash));
+  svg.Text(x + 36, y, text, 12);
+  x += 36 + 7.0 * static_cast<double>(text.size()) + 30;
+}
+
+}  // namespace
+
+void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std::array<int, 2>& coordinates,
+                     EllipseKind kind, EllipseLayout layout, std::ostream& out) {
+  const std::vector<int> rows(coordinates.begin(), coordinates.end());
+  const TaskRows nominal_rows = SelectTaskRows(nominal, rows);
+  const TaskRows faulted_rows = SelectTaskRows(faulted, rows);
+  const std::string unit = kind == EllipseKind::kVelocity ? nominal_rows.unit : ForceUnit(nominal_rows.unit);
+  const bool has_faults = !faulted.faults.empty();
+
+  std::vector<EllipseCase> cases;
+  EllipseCase n;
+  n.title = "Nominal: " + std::to_string(nominal.dof) + " DOF";
+  n.faults = "no faults";
+  n.ellipse = TaskPlaneEllipse(nominal_rows, kind);
+  n.summary = SemiAxesText(n.ellipse, unit);
+  cases.push_back(n);
+  if (has_faults) {
+    EllipseCase f;
+    f.title = "With faults: " + std::to_string(faulted.dof) + " DOF, " +
+              (faulted.verdict.tolerated ? "tolerated" : "NOT tolerated");
+    f.faults = Clip(FaultList(faulted), 56);
+    f.ellipse = TaskPlaneEllipse(faulted_rows, kind);
+    f.summary = SemiAxesText(f.ellipse, unit);
+    f.colour = kFaultedColour;
+    cases.push_back(f);
+  }
+
+  // One scale for every panel: the largest bounded semi-axis.
+  double extent = 0;
+  for (const EllipseCase& c : cases)
+    for (int i = 0; i < 2; ++i)
+      if (c.ellipse.Bounded(i)) extent = std::max(extent, c.ellipse.semi_axes[i]);
+  const Scale scale = ChooseScale(extent);
+
+  const bool overlay = layout == EllipseLayout::kOverlay || !has_faults;
+  const int panels = overlay ? 1 : 2;
+  const double left = 95, right = 45, plot = 340, top = 140;
+  const double width = std::max(760.0, panels * (left + plot + right) + 20);
+  const double height = top + plot + 125;
+  Svg svg(width, height);
+
+  const std::string c0 = kTaskCoordinateNames[coordinates[0]], c1 = kTaskCoordinateNames[coordinates[1]];
+  svg.Text(width / 2, 26, Clip(nominal.mechanism, 90), 17, "middle", "font-weight=\"bold\"");
+  const std::string definition =
+      kind == EllipseKind::kVelocity
+          ? "Task velocity ellipse {S·J̄·q : |q| = 1}, S = rows " + c0 + ", " + c1 + ": task rates per unit actuator rate"
+          : "Task force ellipse {f : (S·J̄)ᵀ f = τ̄, |τ̄| = 1}, S = rows " + c0 + ", " + c1 +
+                ": task forces (other components zero) per unit actuator force";
+  svg.Text(width / 2, 48, definition, 12, "middle");
+  if (!nominal_rows.physical)
+    svg.Text(width / 2, 66, "dimensionless: angles in rad, lengths divided by L = " +
+                                Short(nominal.characteristic_length) + " " + nominal.length_unit,
+             12, "middle");
+
+  const std::string unit_label = unit == "1" ? "[" + scale.prefix + "dimensionless]"
+                                             : "[" + scale.prefix + unit + "]";
+  const std::string x_label = RateSymbol(coordinates[0], kind) + " (" + c0 + ") " + unit_label;
+  const std::string y_label = RateSymbol(coordinates[1], kind) + " (" + c1 + ") " + unit_label;
+
+  const double panels_width = panels * (left + plot + right);
+  const double origin_x = (width - panels_width) / 2;
+  std::vector<std::string> notes;
+  for (int k = 0; k < panels; ++k) {
+    Panel p;
+    p.x0 = origin_x + k * (left + plot + right) + left;
+    p.y0 = top;
+    p.size = plot;
+    p.range = scale.range;
+    p.factor = scale.factor;
+    p.id = k;
+    const double centre = p.x0 + plot / 2;
+    if (overlay) {
+      svg.Text(centre, 90, cases[0].title + "   vs   " + (has_faults ? cases[1].title : std::string("")), 13,
+               "middle", "font-weight=\"bold\"");
+      if (has_faults) svg.Text(centre, 107, "faults: " + cases[1].faults, 12, "middle");
+      std::string summary = "nominal " + cases[0].summary;
+      if (has_faults) summary += ";  faulted " + cases[1].summary;
+      svg.Text(centre, 124, Clip(summary, 100), 12, "middle");
+    } else {
+      const EllipseCase& c = cases[k];
+      svg.Text(centre, 90, c.title, 13, "middle", "font-weight=\"bold\" fill=\"" + std::string(c.colour) + "\"");
+      svg.Text(centre, 107, c.faults, 12, "middle");
+      svg.Text(centre, 124, c.summary, 12, "middle");
+    }
+    DrawAxes(svg, p, scale.step, x_label, y_label);
+    if (overlay) {
+      for (const EllipseCase& c : cases) {
+        const std::string note = DrawEllipse(svg, p, c.ellipse, c.colour, false, coordinates);
+        if (!note.empty()) notes.push_back((&c == &cases[0] ? "nominal: " : "faulted: ") + note);
+      }
+    } else {
+      const EllipseCase& c = cases[k];
+      if (k == 1) DrawEllipse(svg, p, cases[0].ellipse, kNominalColour, true, coordinates);
+      const std::string note = DrawEllipse(svg, p, c.ellipse, c.colour, false, coordinates);
+      if (!note.empty()) notes.push_back((k == 0 ? "nominal: " : "faulted: ") + note);
+    }
+  }
+
+  // Legend and notes under the panels.
+  double x = origin_x + left;
+  const double legend_y = top + plot + 72;
+  LegendItem(svg, x, legend_y, kNominalColour, "", "nominal");
+  if (has_faults) {
+    LegendItem(svg, x, legend_y, kFaultedColour, "", "with faults: " + Clip(FaultList(faulted), 40));
+    if (!overlay) LegendItem(svg, x, legend_y, kNominalColour, "7,5", "nominal outline, for comparison");
+  }
+  double note_y = legend_y + 20;
+  for (const std::string& note : notes) {
+    svg.Text(origin_x + left, note_y, Clip(note, 120), 12, "start", "fill=\"#444444\"");
+    note_y += 16;
+  }
+  svg.Write(out);
+}
+
+// --- Fig. 3: tracking --------------------------------------------------------------
+
+void WriteTrackSvg(const TrackResult& r, const std::string& mechanism_name, std::ostream& out) {
+  double extent = 0;
+  for (const Vector2d& d : r.desired) extent = std::max(extent, d.cwiseAbs().maxCoeff());
+  for (const TrackCase& c : r.cases)
+    for (const Vector2d& q : c.path)
+      if (q.allFinite()) extent = std::max(extent, q.cwiseAbs().maxCoeff());
+  const Scale scale = ChooseScale(extent);
+
+  const double left = 90, right = 30, plot = 300, top = 140;
+  const double width = 3 * (left + plot + right) + 20;
+  const double height = top + plot + 100;
+  Svg svg(width, height);
+  const std::string c0 = kTaskCoordinateNames[r.coordinates[0]], c1 = kTaskCoordinateNames[r.coordinates[1]];
+  std::string faults;
+  for (size_t i = 0; i < r.faults.size(); ++i) faults += (i ? ", " : "") + r.faults[i];
+  if (faults.empty()) faults = "no faults";
+
+  svg.Text(width / 2, 26, Clip(mechanism_name, 100), 17, "middle", "font-weight=\"bold\"");
+  svg.Text(width / 2, 48,
+           "Tracking a spiral in " + c0 + ", " + c1 + ": amplitude " + Short(r.spiral.amplitude) + " " + r.unit +
+               ", " + Short(r.spiral.turns) + " turns; kinematic simulation, " +
+               std::to_string(r.spiral.samples) + " RKMK4 steps, mechanism rebuilt and re-analysed at every stage",
+           12, "middle");
+  svg.Text(width / 2, 66, "faults: " + Clip(faults, 100), 12, "middle");
+
+  const std::string unit_label = "[" + scale.prefix + r.unit + "]";
+  const char* colours[3] = {kNominalColour, kFaultedColour, kCorrectedColour};
+  const std::string titles[3] = {"Nominal (no faults)", "Faulted, uncorrected", "Faulted, corrected"};
+  const std::string subtitles[3] = {"θ̇ = M Sᵀ ẋ_d", "θ̇_cmd = M Sᵀ ẋ_d, realised as θ̇ = T Tᵀ θ̇_cmd",
+                                    "θ̇ = T (S·J̄)⁺ ẋ_d"};
+  for (int k = 0; k < 3; ++k) {
+    Panel p;
+    p.x0 = 10 + k * (left + plot + right) + left;
+    p.y0 = top;
+    p.size = plot;
+    p.range = scale.range;
+    p.factor = scale.factor;
+    p.id = 10 + k;
+    const double centre = p.x0 + plot / 2;
+    const TrackCase& c = r.cases[k];
+    svg.Text(centre, 90, titles[k], 13, "middle", "font-weight=\"bold\" fill=\"" + std::string(colours[k]) + "\"");
+    svg.Text(centre, 107, subtitles[k], 12, "middle");
+    svg.Text(centre, 124, "RMS error " + Short(c.rms_error, 3) + ", max " + Short(c.max_error, 3) + " " + r.unit,
+             12, "middle");
+    DrawAxes(svg, p, scale.step, c0 + " " + unit_label, c1 + " " + unit_label);
+    std::vector<Vector2d> desired, traced;
+    for (const Vector2d& d : r.desired) desired.push_back(p.P(d));
+    for (const Vector2d& q : c.path)
+      if (q.allFinite()) traced.push_back(p.P(q));
+    // The desired spiral on top, dashed, so that a path that follows it shows through.
+    svg.Raw(ClipOpen(p));
+    svg.Poly(traced, false, Stroke(colours[k], 2.4));
+    svg.Poly(desired, false, Stroke(kDesiredColour, 1.1, "4,4"));
+    svg.Raw("</g>");
+    const Vector2d start = p.P(Vector2d::Zero());
+    svg.Circle(start.x(), start.y(), 3.5, "fill=\"#000000\" stroke=\"none\"");
+  }
+  double x = 10 + left;
+  const double legend_y = top + plot + 72;
+  LegendItem(svg, x, legend_y, kDesiredColour, "4,4", "desired spiral");
+  LegendItem(svg, x, legend_y, kNominalColour, "", "traced: nominal");
+  LegendItem(svg, x, legend_y, kFaultedColour, "", "traced: uncorrected");
+  LegendItem(svg, x, legend_y, kCorrectedColour, "", "traced: corrected");
+  svg.Circle(x + 4, legend_y - 4, 3.5, "fill=\"#000000\" stroke=\"none\"");
+  svg.Text(x + 14, legend_y, "start", 12);
+  svg.Write(out);
+}
+
+}  // namespace ocmb::io

@@ -1,0 +1,201 @@
+// `ocmb plot`, `ocmb track` and `ocmb analyze --export-controller` run as a user
+// would. Every SVG written here is parsed as XML and rendered to PNG by
+// rsvg-convert (tests/svg_check.py) before its content is checked.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "cli_util.hpp"
+
+using nlohmann::json;
+using ocmb::test::Run;
+using ocmb::test::Slurp;
+using ocmb::test::TempPath;
+
+namespace {
+
+// Writes the SVG of `args` (an ocmb command line ending in the output option)
+// to TempPath(name), checks that it parses and renders, and returns its text.
+std::string Svg(const std::string& args, const std::string& name) {
+  const std::string path = TempPath(name);
+  std::remove(path.c_str());
+  const auto r = Run(args + " '" + path + "'");
+  INFO(args << "\n" << r.err);
+  REQUIRE(r.code == 0);
+  const std::string check = "/usr/bin/python3 '" OCMB_SOURCE_DIR "/tests/svg_check.py' '" + path +
+                            "' --png-dir '" OCMB_TEST_TMP "' > '" + path + ".check' 2>&1";
+  const int status = std::system(check.c_str());
+  INFO(Slurp(path + ".check"));
+  REQUIRE(status == 0);
+  return Slurp(path);
+}
+
+bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("plot: the paper's Fig. 2, uw_hexapod with strut4-top, velocity and force", "[plot]") {
+  const std::string v = Svg("plot mechanisms/uw_hexapod.yaml --fail strut4-top -o", "uw_velocity.svg");
+  CHECK(Has(v, "Nominal: 6 DOF"));
+  CHECK(Has(v, "With faults: 4 DOF, tolerated"));
+  CHECK(Has(v, "strut4-top"));
+  CHECK(Has(v, "ω_x (rx) [rad/in]"));
+  CHECK(Has(v, "ω_y (ry) [rad/in]"));
+  CHECK(Has(v, "semi-axes 0.2754, 0.1642 rad/in"));  // the analysis' task semi-axes
+  CHECK(Has(v, "semi-axes 0.2828, 0.2828 rad/in"));
+  CHECK(Has(v, "nominal outline, for comparison"));
+
+  const std::string f = Svg("plot mechanisms/uw_hexapod.yaml --scenario top4-stuck --kind force -o", "uw_force.svg");
+  CHECK(Has(f, "Task force ellipse"));
+  CHECK(Has(f, "moment m_x (rx) [in]"));
+  CHECK(Has(f, "semi-axes 3.631, 6.091 in"));  // 1 / 0.2754, 1 / 0.1642
+
+  const std::string o = Svg("plot mechanisms/uw_hexapod.yaml --fail strut4-top --overlay -o", "uw_overlay.svg");
+  CHECK(Has(o, "vs"));
+  CHECK(!Has(o, "nominal outline"));
+
+  const std::string n = Svg("plot mechanisms/uw_hexapod.yaml -o", "uw_nominal.svg");
+  CHECK(Has(n, "Nominal: 6 DOF"));
+  CHECK(!Has(n, "With faults"));
+}
+
+TEST_CASE("plot: degenerate and unbounded ellipses are drawn and said, never NaN", "[plot]") {
+  // The planar five-bar has no rotation about x or y: a point, and a force ellipse unbounded everywhere.
+  const std::string point = Svg("plot mechanisms/planar_five_bar.yaml --coords rx,ry -o", "five_bar_point.svg");
+  CHECK(Has(point, "rank 0"));
+  const std::string open =
+      Svg("plot mechanisms/planar_five_bar.yaml --coords rx,ry --kind force -o", "five_bar_open.svg");
+  CHECK(Has(open, "unbounded in every direction"));
+  // x with rx: rank 1, and mixed rows: dimensionless.
+  const std::string segment = Svg("plot mechanisms/planar_five_bar.yaml --coords x,rx -o", "five_bar_segment.svg");
+  CHECK(Has(segment, "degenerate (rank 1)"));
+  CHECK(Has(segment, "dimensionless"));
+  const std::string strip =
+      Svg("plot mechanisms/planar_five_bar.yaml --coords x,rx --kind force -o", "five_bar_strip.svg");
+  CHECK(Has(strip, "unbounded along"));
+  // A fault set that loses a task coordinate of the uw hexapod.
+  const std::string lost = Svg("plot mechanisms/uw_hexapod.yaml --fail strut1-top,strut2-top,strut4-top --kind force -o",
+                               "uw_lost.svg");
+  CHECK(Has(lost, "NOT tolerated"));
+}
+
+TEST_CASE("plot: bad coordinates and options exit 2 with the reason", "[plot]") {
+  auto r = Run("plot mechanisms/uw_hexapod.yaml --coords rx,rw -o " + TempPath("bad.svg"));
+  CHECK(r.code == 2);
+  CHECK(Has(r.err, "--coords rx,rw: 'rw' is not a task coordinate"));
+  r = Run("plot mechanisms/uw_hexapod.yaml --coords rx -o " + TempPath("bad.svg"));
+  CHECK(r.code == 2);
+  CHECK(Has(r.err, "exactly two"));
+  r = Run("plot mechanisms/uw_hexapod.yaml --kind torque");
+  CHECK(r.code == 2);
+  r = Run("plot mechanisms/uw_hexapod.yaml --fail strut9-top");
+  CHECK(r.code == 2);
+  CHECK(Has(r.err, "strut9"));
+  r = Run("plot mechanisms/uw_hexapod.yaml");  // standard output
+  CHECK(r.code == 0);
+  CHECK(r.out.rfind("<?xml", 0) == 0);
+}
+
+TEST_CASE("track: uw_hexapod strut4-top, corrected matches nominal, uncorrected at least 10x worse", "[track]") {
+  const std::string svg_path = TempPath("uw_track.svg");
+  const auto r = Run("track mechanisms/uw_hexapod.yaml --fail strut4-top --spiral turns=2,samples=48 "
+                     "--format json --svg " + svg_path);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json t = json::parse(r.out);
+  CHECK(t["format"] == "ocmb-track");
+  CHECK(t["coordinates"] == json::array({"rx", "ry"}));
+  CHECK(t["task_unit"] == "rad");
+  const double a = t["spiral"]["amplitude"].get<double>();
+  const json& c = t["cases"];
+  const double nominal = c["nominal"]["rms_error"], uncorrected = c["uncorrected"]["rms_error"],
+               corrected = c["corrected"]["rms_error"];
+  CHECK(nominal < 1e-5 * a);
+  CHECK(corrected < 1e-5 * a);
+  CHECK(std::abs(corrected - nominal) < 1e-5 * a);
+  CHECK(uncorrected >= 10 * std::max(corrected, nominal));
+  CHECK(c["uncorrected"]["max_error"].get<double>() >= 10 * c["corrected"]["max_error"].get<double>());
+  CHECK(c["nominal"]["internal_fight"] == 0.0);
+  CHECK(c["corrected"]["internal_fight"] == 0.0);
+  CHECK(c["uncorrected"]["internal_fight"].get<double>() > 0);
+  CHECK(c["corrected"]["within_stroke"] == true);
+  CHECK(c["corrected"]["path"].size() == 49);
+  CHECK(t["desired"].size() == 49);
+
+  // The SVG written beside the report.
+  const std::string check = "/usr/bin/python3 '" OCMB_SOURCE_DIR "/tests/svg_check.py' '" + svg_path +
+                            "' --png-dir '" OCMB_TEST_TMP "' > '" + svg_path + ".check' 2>&1";
+  INFO(Slurp(svg_path + ".check"));
+  REQUIRE(std::system(check.c_str()) == 0);
+  const std::string svg = Slurp(svg_path);
+  CHECK(Has(svg, "Faulted, uncorrected"));
+  CHECK(Has(svg, "Faulted, corrected"));
+  CHECK(Has(svg, "desired spiral"));
+  CHECK(Has(svg, "rx [×10⁻³ rad]"));
+}
+
+TEST_CASE("track: CSV and text reports, and the errors", "[track]") {
+  auto r = Run("track mechanisms/uw_hexapod.yaml --scenario top4-stuck --spiral samples=8,turns=1 --format csv");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.rfind("case,rms_error,max_error,", 0) == 0);
+  CHECK(Has(r.out, "\nnominal,"));
+  CHECK(Has(r.out, "\nuncorrected,"));
+  CHECK(Has(r.out, "\ncorrected,"));
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 4);
+
+  r = Run("track mechanisms/uw_hexapod.yaml --fail strut4-top --spiral samples=8,turns=1");
+  REQUIRE(r.code == 0);
+  CHECK(Has(r.out, "uncorrected / corrected RMS error"));
+
+  r = Run("track mechanisms/planar_five_bar.yaml");
+  CHECK(r.code == 2);
+  CHECK(Has(r.err, "Gough-Stewart platforms only"));
+  r = Run("track mechanisms/uw_hexapod.yaml --spiral turns=3,sample=10");
+  CHECK(r.code == 2);
+  CHECK(Has(r.err, "--spiral turns=3,sample=10"));
+  CHECK(Has(r.err, "samples"));
+  r = Run("track mechanisms/uw_hexapod.yaml --fail strut4-actuator:torque --spiral samples=8");
+  CHECK(r.code == 2);
+  CHECK(Has(r.err, "unstable"));
+  r = Run("track mechanisms/uw_hexapod.yaml --coords rx,rx");
+  CHECK(r.code == 2);
+}
+
+TEST_CASE("analyze --export-controller: T, J̄, S, T (S J̄)⁺ and T·N(S J̄)", "[controller]") {
+  const std::string path = TempPath("uw_controller.json");
+  std::remove(path.c_str());
+  const auto r = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-top --format json --export-controller " + path);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(json::parse(r.out)["dof"] == 4);  // the report itself is unchanged
+  const json c = json::parse(Slurp(path));
+  CHECK(c["format"] == "ocmb-controller");
+  CHECK(c["task_coordinates"] == json::array({"rx", "ry"}));
+  CHECK(c["task_rank"] == 2);
+  CHECK(c["T"].size() == 6);
+  CHECK(c["T"][0].size() == 4);
+  CHECK(c["Jbar"].size() == 6);
+  CHECK(c["S"] == json::array({json::array({1.0, 0.0, 0.0, 0.0, 0.0, 0.0}), json::array({0.0, 1.0, 0.0, 0.0, 0.0, 0.0})}));
+  CHECK(c["command_map"].size() == 6);
+  CHECK(c["command_map"][0].size() == 2);
+  REQUIRE(c["task_null_motions"].size() == 2);
+  CHECK(c["task_null_motions"][0].size() == 6);
+  CHECK(c["inverse_jacobian"].size() == 6);
+  // S J̄ Tᵀ · command_map = I, from the exported numbers alone.
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      double s = 0;
+      for (int a = 0; a < 6; ++a)
+        for (int k = 0; k < 4; ++k)
+          s += c["SJbar"][i][k].get<double>() * c["T"][a][k].get<double>() * c["command_map"][a][j].get<double>();
+      CHECK(s == Approx(i == j ? 1.0 : 0.0).margin(1e-9));
+    }
+
+  const auto bad = Run("analyze mechanisms/uw_hexapod.yaml --export-controller /nonexistent/dir/c.json");
+  CHECK(bad.code == 2);
+  CHECK(Has(bad.err, "cannot write"));
+}
