@@ -60,6 +60,7 @@ class Svg {
   Svg(double width, double height) : width_(width), height_(height) {}
 
   void Raw(const std::string& s) { body_ << s << "\n"; }
+  void GrowTo(double height) { height_ = std::max(height_, height); }
   void Text(double x, double y, const std::string& text, double size, const std::string& anchor = "start",
             const std::string& extra = "") {
     body_ << "<text x=\"" << Px(x) << "\" y=\"" << Px(y) << "\" font-size=\"" << Px(size)
@@ -178,6 +179,31 @@ void DrawAxes(Svg& svg, const Panel& p, double step, const std::string& x_label,
 
 std::string ClipOpen(const Panel& p) { return "<g clip-path=\"url(#clip" + std::to_string(p.id) + ")\">"; }
 
+// A line from `a` to `b` (px) with a filled head at `b`.
+void Arrow(Svg& svg, const Vector2d& a, const Vector2d& b, const std::string& colour) {
+  svg.Line(a.x(), a.y(), b.x(), b.y(), Stroke(colour, 1.6));
+  const Vector2d d = (b - a).norm() > 0 ? Vector2d((b - a).normalized()) : Vector2d(1, 0);
+  const Vector2d n(-d.y(), d.x());
+  svg.Poly({b, b - 9 * d + 4 * n, b - 9 * d - 4 * n}, true, "fill=\"" + colour + "\" stroke=\"none\"");
+}
+
+// Words of `text` in lines of at most `width` characters.
+std::vector<std::string> Wrap(const std::string& text, size_t width) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      lines.push_back(line);
+      line = "  " + word;
+    } else {
+      line += (line.empty() ? "" : " ") + word;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 // --- Fig. 2: ellipses -------------------------------------------------------------
 
 std::string RateSymbol(int coordinate, EllipseKind kind) {
@@ -245,9 +271,22 @@ std::string DrawEllipse(Svg& svg, const Panel& p, const PlaneEllipse& e, const c
       svg.Line(strip[0].x(), strip[0].y(), strip[1].x(), strip[1].y(), Stroke(colour, width, dash));
       svg.Line(strip[2].x(), strip[2].y(), strip[3].x(), strip[3].y(), Stroke(colour, width, dash));
       svg.Raw("</g>");
+      if (!outline_only) {
+        const Vector2d o = p.P(Vector2d::Zero());
+        const Vector2d d = (p.P(u2 * p.factor) - o).normalized();  // u2 on the page
+        for (double sign : {1.0, -1.0}) Arrow(svg, o + sign * 0.12 * p.size * d, o + sign * 0.42 * p.size * d, colour);
+        const Vector2d label = o + 0.3 * p.size * d + Vector2d(8, 0);
+        svg.Text(label.x(), label.y(), "unbounded", 12, "start", "fill=\"" + std::string(colour) + "\"");
+      }
       note = "unbounded along " + Direction(u2, coordinates) + ": held by the structure, no actuator force";
     } else if (!outline_only) {
       svg.Rect(p.x0, p.y0, p.size, p.size, "fill=\"" + std::string(colour) + "\" fill-opacity=\"0.10\" stroke=\"none\"");
+      const Vector2d o = p.P(Vector2d::Zero());
+      for (int k = 0; k < 4; ++k) {
+        const Vector2d d(std::cos(k * kPi / 2 + kPi / 4), std::sin(k * kPi / 2 + kPi / 4));
+        Arrow(svg, o + 0.1 * p.size * d, o + 0.4 * p.size * d, colour);
+      }
+      svg.Text(o.x(), o.y() - 10, "unbounded", 12, "middle", "fill=\"" + std::string(colour) + "\"");
       note = "unbounded in every direction: held by the structure, no actuator force";
     }
   }
@@ -258,7 +297,7 @@ std::string DrawEllipse(Svg& svg, const Panel& p, const PlaneEllipse& e, const c
       const Vector2d o = p.P(Vector2d::Zero()), tip = p.P(e.semi_axes[i] * e.axes.col(i));
       svg.Line(o.x(), o.y(), tip.x(), tip.y(), Stroke(colour, 1.2));
       const Vector2d away = (tip - o).norm() > 1 ? Vector2d((tip - o).normalized()) : Vector2d(1, 0);
-      svg.Text(tip.x() + 14 * away.x(), tip.y() + 14 * away.y() + 4, Short(e.semi_axes[i]), 11, "middle",
+      svg.Text(tip.x() + 22 * away.x(), tip.y() + 16 * away.y() + 4, Short(e.semi_axes[i]), 11, "middle",
                "fill=\"" + std::string(colour) + "\"");
     }
   }
@@ -266,9 +305,10 @@ std::string DrawEllipse(Svg& svg, const Panel& p, const PlaneEllipse& e, const c
 }
 
 std::string SemiAxesText(const PlaneEllipse& e, const std::string& unit) {
-  std::string s = "semi-axes " + Short(e.semi_axes[0]) + ", " + Short(e.semi_axes[1]);
-  if (unit != "1") s += " " + unit;
-  return s;
+  const std::string suffix = unit == "1" ? "" : " " + unit;
+  if (!e.Bounded(0)) return "semi-axes unbounded, unbounded";
+  if (!e.Bounded(1)) return "semi-axes " + Short(e.semi_axes[0]) + suffix + ", unbounded";
+  return "semi-axes " + Short(e.semi_axes[0]) + ", " + Short(e.semi_axes[1]) + suffix;
 }
 
 std::string Clip(const std::string& text, size_t limit) {
@@ -323,11 +363,11 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
       if (c.ellipse.Bounded(i)) extent = std::max(extent, c.ellipse.semi_axes[i]);
   const Scale scale = ChooseScale(extent);
 
-  const bool overlay = layout == EllipseLayout::kOverlay || !has_faults;
-  const int panels = overlay ? 1 : 2;
+  const bool overlay = layout == EllipseLayout::kOverlay && has_faults;
+  const int panels = overlay ? 1 : static_cast<int>(cases.size());
   const double left = 95, right = 45, plot = 340, top = 140;
   const double width = std::max(760.0, panels * (left + plot + right) + 20);
-  const double height = top + plot + 125;
+  const double height = top + plot + 100;
   Svg svg(width, height);
 
   const std::string c0 = kTaskCoordinateNames[coordinates[0]], c1 = kTaskCoordinateNames[coordinates[1]];
@@ -361,12 +401,10 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
     p.id = k;
     const double centre = p.x0 + plot / 2;
     if (overlay) {
-      svg.Text(centre, 90, cases[0].title + "   vs   " + (has_faults ? cases[1].title : std::string("")), 13,
-               "middle", "font-weight=\"bold\"");
-      if (has_faults) svg.Text(centre, 107, "faults: " + cases[1].faults, 12, "middle");
-      std::string summary = "nominal " + cases[0].summary;
-      if (has_faults) summary += ";  faulted " + cases[1].summary;
-      svg.Text(centre, 124, Clip(summary, 100), 12, "middle");
+      svg.Text(centre, 90, cases[0].title + "   vs   " + cases[1].title, 13, "middle", "font-weight=\"bold\"");
+      svg.Text(centre, 107, "faults: " + cases[1].faults, 12, "middle");
+      svg.Text(centre, 124, Clip("nominal " + cases[0].summary + ";  faulted " + cases[1].summary, 100), 12,
+               "middle");
     } else {
       const EllipseCase& c = cases[k];
       svg.Text(centre, 90, c.title, 13, "middle", "font-weight=\"bold\" fill=\"" + std::string(c.colour) + "\"");
@@ -395,11 +433,15 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
     LegendItem(svg, x, legend_y, kFaultedColour, "", "with faults: " + Clip(FaultList(faulted), 40));
     if (!overlay) LegendItem(svg, x, legend_y, kNominalColour, "7,5", "nominal outline, for comparison");
   }
-  double note_y = legend_y + 20;
-  for (const std::string& note : notes) {
-    svg.Text(origin_x + left, note_y, Clip(note, 120), 12, "start", "fill=\"#444444\"");
-    note_y += 16;
-  }
+  double note_y = legend_y + 22;
+  const double note_x = std::min(origin_x + left, 30.0);
+  const size_t note_width = static_cast<size_t>((width - note_x - 20) / 6.6);
+  for (const std::string& note : notes)
+    for (const std::string& line : Wrap(note, note_width)) {
+      svg.Text(note_x, note_y, line, 12, "start", "fill=\"#444444\"");
+      note_y += 16;
+    }
+  svg.GrowTo(note_y + 4);
   svg.Write(out);
 }
 
