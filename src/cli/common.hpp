@@ -38,5 +38,6 @@ void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterValidate(CLI::App& app, int& exit_code);
 void RegisterPlot(CLI::App& app, int& exit_code);
 void RegisterTrack(CLI::App& app, int& exit_code);
+void RegisterDiff(CLI::App& app, int& exit_code);
 
 }  // namespace ocmb::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::RegisterValidate(app, exit_code);
   cli::RegisterPlot(app, exit_code);
   cli::RegisterTrack(app, exit_code);
+  cli::RegisterDiff(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

@@ -1,0 +1,55 @@
+// ocmb diff A.json B.json [--rtol R] [--atol A]: compares two analysis reports by
+// what the mathematics fixes (include/ocmb/io/diff.hpp). Exit 0 same, 1 different.
+#include "ocmb/io/diff.hpp"
+
+#include <iostream>
+#include <sstream>
+
+#include "common.hpp"
+#include "ocmb/error.hpp"
+
+namespace ocmb::cli {
+
+namespace {
+struct DiffArgs {
+  std::string a, b;
+  io::DiffOptions options;
+};
+
+std::string Tolerances(const io::DiffOptions& o) {
+  std::ostringstream s;
+  s << "rtol " << o.rtol << ", atol " << o.atol;
+  return s.str();
+}
+}  // namespace
+
+void RegisterDiff(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<DiffArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "diff",
+      "Compare two JSON reports of 'ocmb analyze' by what the mathematics fixes: counts, verdicts, "
+      "DOF, semi-axes, projectors onto T's, Jbar's and the ellipsoid axes' spans (any orthonormal "
+      "basis of T and Jbar, any sign of a direction is the same); exit 0 same, 1 different");
+  cmd->add_option("A", args->a, "the approved (golden) report; '-' reads standard input")->required();
+  cmd->add_option("B", args->b, "the report to check; '-' reads standard input")->required();
+  cmd->add_option("--rtol", args->options.rtol, "relative tolerance of numbers (default 1e-8)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--atol", args->options.atol, "absolute tolerance of numbers, report units (default 1e-10)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->callback([args, &exit_code] {
+    if (args->a == "-" && args->b == "-")
+      throw InputError("only one of A and B can be '-' (standard input)", "command line");
+    const nlohmann::ordered_json a = io::ReadReportFile(args->a), b = io::ReadReportFile(args->b);
+    const std::vector<io::Difference> differences = io::DiffReports(a, b, args->options);
+    for (const io::Difference& d : differences) std::cout << d.ToString() << "\n";
+    if (differences.empty())
+      std::cout << "same (" << Tolerances(args->options) << ")\n";
+    else
+      std::cout << "different: " << differences.size() << " difference(s) (" << Tolerances(args->options)
+                << ")\n";
+    std::cout.flush();
+    exit_code = differences.empty() ? kOk : kCheckFailed;
+  });
+}
+
+}  // namespace ocmb::cli
