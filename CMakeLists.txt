@@ -14,6 +14,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -26,6 +27,7 @@ add_library(ocmb_core
   src/core/fault.cpp
   src/core/kinematics.cpp
   src/core/fast.cpp
+  src/core/scan.cpp
   src/core/analysis.cpp
   src/core/track.cpp)
 add_library(ocmb::core ALIAS ocmb_core)
@@ -33,7 +35,7 @@ set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_cor
 target_include_directories(ocmb_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen)
+target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
 target_compile_definitions(ocmb_core PUBLIC OCMB_VERSION="${PROJECT_VERSION}")
 
@@ -45,6 +47,7 @@ add_library(ocmb_io
   src/io/report_json.cpp
   src/io/report_text.cpp
   src/io/report_yaml.cpp
+  src/io/scan_report.cpp
   src/io/svg.cpp
   src/io/track_report.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
@@ -59,6 +62,8 @@ add_executable(ocmb
   src/cli/diff.cpp
   src/cli/analyze.cpp
   src/cli/validate.cpp
+  src/cli/scan.cpp
+  src/cli/merge.cpp
   src/cli/plot.cpp
   src/cli/track.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)

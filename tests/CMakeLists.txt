@@ -4,7 +4,7 @@ add_library(ocmb_test_main OBJECT test_main.cpp)
 target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
-    fast_test)
+    fast_test scan_test)
 foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)
@@ -16,7 +16,7 @@ endforeach()
 find_package(nlohmann_json 3 REQUIRED)
 set(OCMB_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${OCMB_TEST_TMP})
-foreach(t cli_test invalid_input_test)
+foreach(t cli_test invalid_input_test scan_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
@@ -56,3 +56,5 @@ file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/*.svg)
 if(ocmb_doc_svgs)
   add_test(NAME svg_docs_render COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
 endif()
+
+add_subdirectory(bench)

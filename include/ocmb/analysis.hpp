@@ -84,6 +84,35 @@ struct Analysis {
   Kinematics kinematics;                  ///< the dimensionless internals
 };
 
+/// What a fault set is measured against: the nominal mechanism's task figures.
+struct TaskReference {
+  std::vector<int> rows;        ///< required task coordinates (all six when none is given)
+  bool given = false;
+  int nominal_dof = 0;
+  int nominal_rank = 0;         ///< rank of S J̄ without faults
+  double nominal_manipulability = 0;
+  double min_ratio = 0;         ///< the file's min_manipulability_ratio (0: none)
+};
+TaskReference MakeTaskReference(const Mechanism& mechanism, const Kinematics& nominal, double rank_tol);
+
+/// Rank and singular values of S J̄ for the reference's rows, and availability.
+struct TaskFigures {
+  RankDecision rank;
+  VectorXd semi_axes;           ///< |rows| values, padded with zeros
+  MatrixXd axes;
+  bool available = false;       ///< rank = |rows| (task given) or DOF kept (no task)
+  double manipulability = 0;    ///< product of the first nominal_rank semi-axes
+  double manipulability_ratio = 0;
+};
+TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& reference, double rank_tol);
+
+/// The verdict's rule (SPEC §4) without the pose's stroke check: stable, task
+/// available, and the manipulability threshold when there is one. Shared by
+/// Analyze and the scan so that they cannot disagree.
+bool Tolerated(const Kinematics& k, const TaskFigures& task, const TaskReference& reference);
+/// Any rank decision behind the verdict within 1e3 × rank_tol of its threshold.
+bool VerdictIllConditioned(const Kinematics& k, const TaskFigures& task);
+
 /// The kinematics by the method in `options` (fast per-chain path or dense paper form).
 Kinematics Solve(const Mechanism& mechanism, const FaultedState& state, const Options& options);
 

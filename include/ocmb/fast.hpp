@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "ocmb/analysis.hpp"
 #include "ocmb/kinematics.hpp"
 
 namespace ocmb {
@@ -25,6 +26,17 @@ class FastAnalyzer {
 
   /// The invariants of SolveDense (J_T and J_C are left empty; J = W⁺ B).
   Kinematics Solve(const FaultedState& state);
+
+  /// What a scan needs of one fault set, without names, bases or the
+  /// resolvability test: the same decisions as Solve + EvaluateTask + Tolerated.
+  struct Figures {
+    bool stable = false;
+    int dof = 0, redundant_constraints = 0, task_rank = 0;
+    double manipulability_ratio = 0;
+    bool tolerated = false;
+    bool ill_conditioned = false;
+  };
+  Figures Evaluate(const FaultedState& state, const TaskReference& reference);
 
   const Mechanism& mechanism() const { return mechanism_; }
 
@@ -44,8 +56,17 @@ class FastAnalyzer {
   const Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
   Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
 
+  /// Gathers the present chains' variants into W_ and B_ (and the stuck actuators).
+  void Assemble(const FaultedState& state);
+
   const Mechanism& mechanism_;
   Options options_;
+  // Scratch reused across calls (a scan calls Evaluate millions of times).
+  std::vector<const Variant*> variants_;
+  std::vector<int> first_active_, stuck_actives_;
+  double active_norm_ = 0;
+  bool passive_ill_ = false;
+  MatrixXd W_, B_;
   std::vector<MatrixXd> J_;  ///< per chain, dimensionless
   std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
 };

@@ -49,6 +49,16 @@ Eigen::MatrixXd InverseJacobian(const HexapodGeometry& geometry, const Vector3d&
                                 const std::vector<std::string>& chains = {});
 Eigen::VectorXd StrutLengths(const HexapodGeometry& geometry);
 
+/// `base` rebuilt at `pose` from `spec`, keeping its name, unit, task,
+/// threshold and characteristic length (so that rank decisions compare).
+Mechanism RebuildHexapod(const Mechanism& base, const HexapodSpec& spec, const Pose& pose);
+
+/// `count` poses near home, each within every strut's stroke: translations
+/// within ± the largest stroke, rotations within ± that over the payload
+/// radius, drawn from a generator seeded with `seed` and kept when in stroke.
+/// Throws InputError when no strut has a stroke or too few poses are found.
+std::vector<Pose> SampleWorkspace(const HexapodSpec& spec, int count, unsigned seed = 1);
+
 /// A cubic (mutually orthogonal) hexapod: the struts lie on the six cube edges
 /// that join the three vertices next to the bottom vertex to the three next to
 /// the top one, the body diagonal vertical, each strut inset by `inset`×edge at

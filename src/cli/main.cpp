@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   int exit_code = cli::kOk;
   cli::RegisterAnalyze(app, exit_code);
   cli::RegisterValidate(app, exit_code);
+  cli::RegisterScan(app, exit_code);
+  cli::RegisterMerge(app, exit_code);
   cli::RegisterPlot(app, exit_code);
   cli::RegisterTrack(app, exit_code);
   cli::RegisterDiff(app, exit_code);

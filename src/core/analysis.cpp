@@ -62,29 +62,18 @@ void Ellipsoids(const Kinematics& k, Analysis& a) {
   FixSigns(a.force.unbounded_axes);
 }
 
-// Rows of S J̄ for the task coordinates; semi-axes padded with zeros.
-void TaskEllipse(const Mechanism& m, const Kinematics& k, const std::vector<int>& rows, double tol,
-                 TaskResult& t) {
-  MatrixXd SJbar(rows.size(), k.Jbar.cols());
-  for (size_t r = 0; r < rows.size(); ++r) SJbar.row(r) = k.Jbar.row(rows[r]);
-  const Svd svd = FullSvd(SJbar);
-  t.rank = DecideRank("task", "S*Jbar", svd.s, k.scale_J, tol);
-  t.semi_axes = VectorXd::Zero(rows.size());
-  t.semi_axes.head(svd.s.size()) = svd.s;
-  t.axes = svd.U;
-  FixSigns(t.axes);
-
+// Task semi-axes in file units when the rows and the actuators are each of one kind.
+void PhysicalTaskUnits(const Mechanism& m, const Kinematics& k, const std::vector<int>& rows,
+                       const VectorXd& semi_axes, VectorXd& physical, std::string& unit) {
   bool rotational = true, translational = true;
   for (int r : rows) (r < 3 ? translational : rotational) = false;
   bool prismatic = true, revolute = true;
   for (bool p : k.active_is_prismatic) (p ? revolute : prismatic) = false;
-  if ((rotational || translational) && (prismatic || revolute) && !k.active_is_prismatic.empty()) {
-    const double L = m.characteristic_length;
-    const double row_scale = rotational ? 1.0 : L, column_scale = prismatic ? L : 1.0;
-    t.semi_axes_physical = t.semi_axes * (row_scale / column_scale);
-    t.physical_unit = std::string(rotational ? "rad" : m.length_unit) + "/" +
-                      (prismatic ? m.length_unit : std::string("rad"));
-  }
+  if (!(rotational || translational) || !(prismatic || revolute) || k.active_is_prismatic.empty()) return;
+  const double L = m.characteristic_length;
+  const double row_scale = rotational ? 1.0 : L, column_scale = prismatic ? L : 1.0;
+  physical = semi_axes * (row_scale / column_scale);
+  unit = std::string(rotational ? "rad" : m.length_unit) + "/" + (prismatic ? m.length_unit : std::string("rad"));
 }
 
 double Manipulability(const VectorXd& semi_axes, int count) {
@@ -196,6 +185,46 @@ void Decide(const Mechanism& m, Analysis& a) {
 
 }  // namespace
 
+TaskReference MakeTaskReference(const Mechanism& m, const Kinematics& nominal, double rank_tol) {
+  TaskReference ref;
+  ref.given = !m.task_required.empty();
+  ref.rows = ref.given ? m.task_required : std::vector<int>{0, 1, 2, 3, 4, 5};
+  ref.nominal_dof = nominal.dof;
+  ref.min_ratio = m.min_manipulability_ratio;
+  // The nominal figures are their own reference: rank first, then manipulability.
+  ref.nominal_rank = static_cast<int>(ref.rows.size());
+  const TaskFigures t = EvaluateTask(nominal, ref, rank_tol);
+  ref.nominal_rank = t.rank.rank;
+  ref.nominal_manipulability = Manipulability(t.semi_axes, ref.nominal_rank);
+  return ref;
+}
+
+TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& ref, double rank_tol) {
+  TaskFigures t;
+  MatrixXd SJbar(ref.rows.size(), k.Jbar.cols());
+  for (size_t r = 0; r < ref.rows.size(); ++r) SJbar.row(r) = k.Jbar.row(ref.rows[r]);
+  const Svd svd = FullSvd(SJbar);
+  t.rank = DecideRank("task", "S*Jbar", svd.s, k.scale_J, rank_tol);
+  // Semi-axes past the decided rank are zero: rounding noise is not manipulability.
+  t.semi_axes = VectorXd::Zero(ref.rows.size());
+  t.semi_axes.head(t.rank.rank) = svd.s.head(t.rank.rank);
+  t.axes = svd.U;
+  FixSigns(t.axes);
+  t.available = ref.given ? t.rank.rank == static_cast<int>(ref.rows.size()) : k.dof == ref.nominal_dof;
+  t.manipulability = Manipulability(t.semi_axes, ref.nominal_rank);
+  t.manipulability_ratio = ref.nominal_manipulability > 0 ? t.manipulability / ref.nominal_manipulability : 0;
+  return t;
+}
+
+bool Tolerated(const Kinematics& k, const TaskFigures& task, const TaskReference& ref) {
+  return k.stable && task.available && (ref.min_ratio <= 0 || task.manipulability_ratio >= ref.min_ratio);
+}
+
+bool VerdictIllConditioned(const Kinematics& k, const TaskFigures& task) {
+  return k.rank_J_Cp.ill_conditioned || k.rank_unactuated.ill_conditioned ||
+         k.rank_constrained.ill_conditioned || k.rank_Jbar.ill_conditioned || task.rank.ill_conditioned;
+}
+
 Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Options& options) {
   const Mechanism& m = mechanism;
   Analysis a;
@@ -225,29 +254,33 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   a.internal_dependent_dimension = k.dependent_constraints;
   a.internal_force_resolvable = k.dependent_constraints == 0;
 
+  const TaskReference ref = MakeTaskReference(m, nominal, options.rank_tol);
+  const TaskFigures figures = EvaluateTask(k, ref, options.rank_tol);
+  const TaskFigures nominal_figures = EvaluateTask(nominal, ref, options.rank_tol);
   TaskResult& t = a.task;
-  t.given = !m.task_required.empty();
-  t.required = t.given ? m.task_required : std::vector<int>{0, 1, 2, 3, 4, 5};
-  TaskEllipse(m, k, t.required, options.rank_tol, t);
-  TaskResult nominal_task;
-  TaskEllipse(m, nominal, t.required, options.rank_tol, nominal_task);
-  t.nominal_semi_axes = nominal_task.semi_axes;
-  t.nominal_semi_axes_physical = nominal_task.semi_axes_physical;
-  const int wanted = t.given ? static_cast<int>(t.required.size()) : nominal_task.rank.rank;
-  t.available = t.given ? t.rank.rank == wanted : k.dof == nominal.dof;
-  t.manipulability = Manipulability(t.semi_axes, nominal_task.rank.rank);
-  const double nominal_manipulability = Manipulability(nominal_task.semi_axes, nominal_task.rank.rank);
-  t.manipulability_ratio = nominal_manipulability > 0 ? t.manipulability / nominal_manipulability : 0;
+  t.given = ref.given;
+  t.required = ref.rows;
+  t.rank = figures.rank;
+  t.semi_axes = figures.semi_axes;
+  t.axes = figures.axes;
+  t.available = figures.available;
+  t.manipulability = figures.manipulability;
+  t.manipulability_ratio = figures.manipulability_ratio;
+  t.nominal_semi_axes = nominal_figures.semi_axes;
+  PhysicalTaskUnits(m, k, t.required, t.semi_axes, t.semi_axes_physical, t.physical_unit);
+  PhysicalTaskUnits(m, nominal, t.required, t.nominal_semi_axes, t.nominal_semi_axes_physical, t.physical_unit);
 
   if (m.hexapod) Hexapod(m, a);
 
   a.rank_margins = {k.rank_J_Cp, k.rank_unactuated, k.rank_constrained, k.rank_Jbar, t.rank,
                     k.rank_J_C};
   // Resolvability (the last decision) is reported but does not decide the verdict.
-  for (size_t i = 0; i + 1 < a.rank_margins.size(); ++i)
-    a.ill_conditioned = a.ill_conditioned || a.rank_margins[i].ill_conditioned;
+  a.ill_conditioned = VerdictIllConditioned(k, figures);
   a.counting = Counting(m, faults, options);
   Decide(m, a);
+  // The reasons above explain the one rule that the scan applies too.
+  const bool stroke_ok = !a.hexapod || a.hexapod->within_stroke;
+  OCMB_DEMAND(a.verdict.tolerated == (Tolerated(k, figures, ref) && stroke_ok));
   return a;
 }
 

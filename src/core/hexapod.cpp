@@ -1,6 +1,7 @@
 #include "ocmb/hexapod.hpp"
 
 #include <cmath>
+#include <random>
 
 #include "ocmb/error.hpp"
 
@@ -93,6 +94,49 @@ Eigen::VectorXd StrutLengths(const HexapodGeometry& geometry) {
   for (size_t i = 0; i < geometry.struts.size(); ++i)
     l[i] = (geometry.struts[i].p_BT_B - geometry.struts[i].p_BB_B).norm();
   return l;
+}
+
+Mechanism RebuildHexapod(const Mechanism& base, const HexapodSpec& spec, const Pose& pose) {
+  Mechanism m = BuildHexapod(spec, pose, base.name);
+  m.length_unit = base.length_unit;
+  m.task_required = base.task_required;
+  m.min_manipulability_ratio = base.min_manipulability_ratio;
+  m.characteristic_length = base.characteristic_length;
+  return m;
+}
+
+std::vector<Pose> SampleWorkspace(const HexapodSpec& spec, int count, unsigned seed) {
+  double stroke = 0, radius = 0;
+  for (const StrutSpec& s : spec.struts) {
+    if (s.stroke) stroke = std::max({stroke, -(*s.stroke)[0], (*s.stroke)[1]});
+    radius = std::max(radius, s.p_PT_P.norm());
+  }
+  if (!(stroke > 0)) throw InputError("--workspace needs a strut stroke: add 'stroke' to the hexapod");
+  const Eigen::Matrix3d R_home = RotationFromRpy(spec.home.rpy);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<Pose> poses;
+  for (long tries = 0; static_cast<int>(poses.size()) < count && tries < 1000L * count + 1000; ++tries) {
+    Pose p = spec.home;
+    for (int i = 0; i < 3; ++i) p.p_BP_B[i] += stroke * unit(rng);
+    const Vector3d w = (stroke / std::max(radius, 1e-12)) * Vector3d(unit(rng), unit(rng), unit(rng));
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? w.normalized() : Vector3d::UnitZ())
+                                  .toRotationMatrix() * R_home;
+    const Vector3d ypr = R.eulerAngles(2, 1, 0);  // R = Rz(yaw) Ry(pitch) Rx(roll)
+    p.rpy = Vector3d(ypr[2], ypr[1], ypr[0]);
+    bool inside = true;
+    for (const StrutSpec& s : spec.struts) {
+      if (!s.stroke) continue;
+      const double home = (spec.home.p_BP_B + R_home * s.p_PT_P - s.p_BB_B).norm();
+      const double d = (p.p_BP_B + RotationFromRpy(p.rpy) * s.p_PT_P - s.p_BB_B).norm() - home;
+      inside = inside && d >= (*s.stroke)[0] && d <= (*s.stroke)[1];
+    }
+    if (inside) poses.push_back(p);
+  }
+  if (static_cast<int>(poses.size()) < count)
+    throw InputError("found only " + std::to_string(poses.size()) + " of " + std::to_string(count) +
+                     " poses within the stroke; the stroke may be too small or inconsistent");
+  return poses;
 }
 
 HexapodSpec MakeCubicHexapod(double edge, double inset, JointType base_joint, JointType top_joint) {

@@ -162,6 +162,8 @@ void ReadHexapod(const Node& root, const Units& units, LoadedMechanism& out) {
     throw hex.Error(e.message());
   }
   out.is_hexapod = true;
+  out.hexapod_spec = spec;
+  out.pose = pose;
 }
 
 Joint ReadJoint(const Node& n, std::vector<std::string>& warnings) {
@@ -345,10 +347,38 @@ std::pair<int, int> LineColumn(const std::string& text, size_t byte) {
 
 }  // namespace
 
-LoadedMechanism LoadMechanismText(const std::string& text, const std::string& display_name, bool json) {
+namespace {
+
+struct Source {
+  std::string text, name;
+  bool json = false;
+};
+
+Source ReadSource(const std::string& path) {
+  Source s;
+  s.name = path == "-" ? "<stdin>" : path;
+  std::ostringstream buffer;
+  if (path == "-") {
+    buffer << std::cin.rdbuf();
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open '" + path + "': no such file or not readable", path);
+    buffer << in.rdbuf();
+  }
+  s.text = buffer.str();
+  s.json = path.size() > 5 && path.substr(path.size() - 5) == ".json";
+  if (path == "-") {
+    const size_t first = s.text.find_first_not_of(" \t\r\n");
+    s.json = first != std::string::npos && (s.text[first] == '{' || s.text[first] == '[');
+  }
+  return s;
+}
+
+// Syntax-checks (JSON strictly) and parses into a located yaml-cpp tree.
+YAML::Node ParseTree(const std::string& text, const std::string& display_name, bool json) {
   constexpr size_t kMaxBytes = 64 << 20;
   if (text.size() > kMaxBytes)
-    throw InputError("the file is " + std::to_string(text.size() >> 20) + " MiB; mechanism files are limited to 64 MiB", display_name);
+    throw InputError("the file is " + std::to_string(text.size() >> 20) + " MiB; input files are limited to 64 MiB", display_name);
   std::string yaml_text = text;
   if (json) {
     // Strict JSON syntax first (nlohmann), then the same text through yaml-cpp for
@@ -365,36 +395,39 @@ LoadedMechanism LoadMechanismText(const std::string& text, const std::string& di
     }
     std::replace(yaml_text.begin(), yaml_text.end(), '\t', ' ');
   }
-  YAML::Node yaml;
   try {
-    yaml = YAML::Load(yaml_text);
+    return YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw InputError("invalid YAML: " + e.msg + " (check the brackets, quotes and indentation here)",
                      display_name, e.mark.line + 1, e.mark.column + 1);
   }
-  return Read(yaml, display_name);
+}
+
+}  // namespace
+
+LoadedMechanism LoadMechanismText(const std::string& text, const std::string& display_name, bool json) {
+  return Read(ParseTree(text, display_name, json), display_name);
 }
 
 LoadedMechanism LoadMechanismFile(const std::string& path) {
-  std::string text;
-  const std::string name = path == "-" ? "<stdin>" : path;
-  if (path == "-") {
-    std::ostringstream s;
-    s << std::cin.rdbuf();
-    text = s.str();
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("cannot open '" + path + "': no such file or not readable", path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
+  const Source s = ReadSource(path);
+  return LoadMechanismText(s.text, s.name, s.json);
+}
+
+std::vector<Pose> LoadPoses(const std::string& path, const std::string& angle_unit) {
+  const Source s = ReadSource(path);
+  Node root(ParseTree(s.text, s.name, s.json), s.name, "the file");
+  if (root.IsMap()) {
+    root.ExpectMap({"poses"});
+    root = root.Child("poses");
   }
-  bool json = path.size() > 5 && path.substr(path.size() - 5) == ".json";
-  if (path == "-") {
-    const size_t first = text.find_first_not_of(" \t\r\n");
-    json = first != std::string::npos && text[first] == '{';
-  }
-  return LoadMechanismText(text, name, json);
+  Units units;
+  units.angle = angle_unit;
+  units.to_rad = angle_unit == "deg" ? 3.14159265358979323846 / 180 : 1.0;
+  std::vector<Pose> poses;
+  for (const Node& p : root.Items()) poses.push_back(ReadPose(p, units));
+  if (poses.empty()) throw root.Error("the pose list is empty; give at least one {position: [x, y, z], rpy: [r, p, y]}");
+  return poses;
 }
 
 const FaultSet& FindScenario(const LoadedMechanism& loaded, const std::string& name) {

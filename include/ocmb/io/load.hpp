@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ocmb/fault.hpp"
+#include "ocmb/hexapod.hpp"
 #include "ocmb/mechanism.hpp"
 
 namespace ocmb::io {
@@ -16,6 +17,8 @@ struct LoadedMechanism {
   std::vector<std::string> warnings;  ///< `file:line:column: warning: …`
   std::string angle_unit;             ///< as written in the file
   bool is_hexapod = false;
+  std::optional<HexapodSpec> hexapod_spec;  ///< to rebuild the platform at other poses
+  Pose pose;                                ///< the analysed pose (hexapods)
 };
 
 /// Loads `path` ("-" reads standard input). JSON when the name ends in .json
@@ -24,6 +27,10 @@ LoadedMechanism LoadMechanismFile(const std::string& path);
 
 /// Loads from text; `display_name` is what error messages call the file.
 LoadedMechanism LoadMechanismText(const std::string& text, const std::string& display_name, bool json);
+
+/// Poses for a workspace scan: a YAML/JSON list of {position, rpy} (or a
+/// mapping with key `poses`), lengths in the mechanism's unit, angles in `angle_unit`.
+std::vector<Pose> LoadPoses(const std::string& path, const std::string& angle_unit);
 
 /// The scenario's fault set; throws InputError listing the valid scenarios.
 const FaultSet& FindScenario(const LoadedMechanism& loaded, const std::string& name);

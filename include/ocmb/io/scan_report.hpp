@@ -1,0 +1,32 @@
+#pragma once
+/// Scan reports (schema `ocmb-scan`, version 1): JSON, text, CSV rows, and the
+/// merge of shard outputs into exactly the unsharded summary.
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <vector>
+
+#include "ocmb/hexapod.hpp"
+#include "ocmb/scan.hpp"
+
+namespace ocmb::io {
+
+/// One pose's summary as a key tree (fault names, not indices).
+nlohmann::ordered_json ScanSummaryTree(const ScanSummary& summary);
+
+/// The whole report: options, the summary at the file's pose and, when given,
+/// the workspace poses with the failure-tolerant fraction per k.
+nlohmann::ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& options,
+                                      const std::vector<Pose>& poses, const std::vector<ScanSummary>& per_pose);
+
+void WriteScanText(const nlohmann::ordered_json& report, std::ostream& out);
+/// The per-size table as CSV.
+void WriteScanCsv(const nlohmann::ordered_json& report, std::ostream& out);
+void WriteRowHeader(std::ostream& out);
+void WriteRow(const SetResult& row, const std::vector<std::string>& universe, std::ostream& out);
+
+/// Combines the JSON reports of shards 0..N−1 of one scan into the report the
+/// unsharded scan writes. Throws InputError when they do not belong together.
+nlohmann::ordered_json MergeScanReports(const std::vector<nlohmann::ordered_json>& shards,
+                                        const std::vector<std::string>& names);
+
+}  // namespace ocmb::io

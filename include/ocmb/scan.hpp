@@ -1,0 +1,83 @@
+#pragma once
+/// Fault-tolerance scans: every combination of up to K single faults, at one
+/// pose or over a workspace, with the fault-tolerance order, the minimal
+/// failing sets and the worst-case manipulability (Roberts & Maciejewski).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ocmb/analysis.hpp"
+#include "ocmb/fault.hpp"
+
+namespace ocmb {
+
+enum class Granularity { kJoint, kAxis };
+
+struct ScanOptions {
+  int max_faults = 2;
+  bool stuck = true, torque = true, lost = true;  ///< kinds in the universe
+  Granularity granularity = Granularity::kJoint;
+  std::vector<std::string> only;  ///< glob patterns on fault names; empty: all
+  int threads = 1;
+  int shard_index = 0, shard_count = 1;  ///< this shard owns set i iff i mod count = index
+  Options analysis;
+};
+
+/// The single faults a scan combines, in a fixed order (chain by chain: each
+/// joint's stuck fault(s) and torque failure, then the chain's loss).
+std::vector<Fault> FaultUniverse(const Mechanism& mechanism, const ScanOptions& options);
+
+/// One fault set's figures (a CSV row).
+struct SetResult {
+  std::uint64_t index = 0;            ///< position in the enumeration (size, then lexicographic)
+  std::vector<int> faults;            ///< indices into the universe
+  bool skipped = false;               ///< contradictory or subsumed: not analysed
+  bool stable = false;
+  int dof = 0, redundant_constraints = 0, task_rank = 0;
+  double manipulability_ratio = 0;
+  bool tolerated = false;
+  bool ill_conditioned = false;
+};
+
+struct SizeSummary {
+  int k = 0;
+  std::uint64_t sets = 0, tolerated = 0, failing = 0, skipped = 0, ill_conditioned = 0;
+  double worst_manipulability_ratio = 1;   ///< over analysed sets; 1 when there is none
+  std::vector<int> worst_set;              ///< the first set (in enumeration order) attaining it
+  std::uint64_t worst_index = 0;
+};
+
+struct ScanSummary {
+  std::string mechanism;
+  std::vector<std::string> universe;       ///< fault names
+  std::vector<SizeSummary> by_size;        ///< k = 1..K
+  int fault_tolerance_order = 0;           ///< largest k with every set of size ≤ k tolerated
+  std::vector<std::vector<int>> minimal_failing_sets;  ///< owned by this shard, enumeration order
+  int shard_index = 0, shard_count = 1;
+  bool nominal_tolerated = true;           ///< the empty set (stroke at the pose, threshold)
+};
+
+/// Called with every owned set, in enumeration order, from the calling thread.
+using RowSink = std::function<void(const SetResult&)>;
+/// Called now and then with (sets done, sets in all) for a progress bar.
+using ProgressSink = std::function<void(std::uint64_t, std::uint64_t)>;
+
+/// Scans `mechanism` at its pose. Results do not depend on `threads`. Memory is
+/// flat in the number of sets: rows are streamed, only the minimal failing sets
+/// are kept. Throws InputError when the universe is empty.
+ScanSummary Scan(const Mechanism& mechanism, const ScanOptions& options, const RowSink& rows = nullptr,
+                 const ProgressSink& progress = nullptr);
+
+/// The order and the per-size fields recomputed from `by_size` (used by merge).
+int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated);
+
+/// `x` rounded to the 12 significant digits that reports carry. The scan ranks
+/// worst cases on this value (ties: first in enumeration order), so that merged
+/// shards and an unsharded run pick the same set.
+double RoundToReported(double x);
+
+/// Shell-style glob: `*` any run, `?` one character.
+bool GlobMatch(const std::string& pattern, const std::string& text);
+
+}  // namespace ocmb

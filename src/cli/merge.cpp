@@ -1,0 +1,43 @@
+// ocmb merge SHARD.json… [--format json|text|csv] [-o OUT]: shard outputs of one
+// scan combined into exactly the report of the unsharded scan.
+#include <fstream>
+#include <sstream>
+
+#include "common.hpp"
+#include "ocmb/error.hpp"
+#include "ocmb/io/scan_report.hpp"
+
+namespace ocmb::cli {
+
+void RegisterMerge(CLI::App& app, int& exit_code) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto format = std::make_shared<std::string>("json");
+  auto output = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("merge", "Combine the JSON outputs of 'ocmb scan --shard I/N' into one report");
+  cmd->add_option("SHARD", *files, "the shards' JSON reports, all N of them, any order")->required();
+  cmd->add_option("--format", *format, "report format")->check(CLI::IsMember({"text", "csv", "json"}));
+  cmd->add_option("-o,--output", *output, "write to this file instead of standard output");
+  cmd->callback([files, format, output, &exit_code] {
+    std::vector<nlohmann::ordered_json> shards;
+    for (const std::string& f : *files) {
+      std::ifstream in(f, std::ios::binary);
+      if (!in) throw InputError("cannot open '" + f + "': no such file or not readable", f);
+      std::stringstream text;
+      text << in.rdbuf();
+      try {
+        shards.push_back(nlohmann::ordered_json::parse(text.str()));
+      } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(std::string("invalid JSON: ") + e.what(), f);
+      }
+    }
+    const nlohmann::ordered_json merged = io::MergeScanReports(shards, *files);
+    Output out(*output);
+    if (*format == "json") out.stream() << merged.dump(2) << "\n";
+    else if (*format == "csv") io::WriteScanCsv(merged, out.stream());
+    else io::WriteScanText(merged, out.stream());
+    out.Close();
+    exit_code = kOk;
+  });
+}
+
+}  // namespace ocmb::cli

@@ -1,0 +1,283 @@
+#include "ocmb/scan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <unordered_set>
+
+#include "ocmb/error.hpp"
+#include "ocmb/fast.hpp"
+
+namespace ocmb {
+
+double RoundToReported(double x) {
+  if (!std::isfinite(x)) return x;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", x);
+  return std::strtod(buffer, nullptr);
+}
+
+bool GlobMatch(const std::string& pattern, const std::string& text) {
+  size_t p = 0, t = 0, star = std::string::npos, mark = 0;
+  while (t < text.size()) {
+    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == text[t])) {
+      ++p;
+      ++t;
+    } else if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      mark = t;
+    } else if (star != std::string::npos) {
+      p = star + 1;
+      t = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+std::vector<Fault> FaultUniverse(const Mechanism& m, const ScanOptions& o) {
+  std::vector<Fault> universe;
+  auto add = [&](const Fault& f) {
+    if (!o.only.empty()) {
+      const std::string name = FaultName(m, f);
+      if (std::none_of(o.only.begin(), o.only.end(), [&](const std::string& g) { return GlobMatch(g, name); }))
+        return;
+    }
+    universe.push_back(f);
+  };
+  for (size_t c = 0; c < m.chains.size(); ++c) {
+    const Chain& chain = m.chains[c];
+    for (size_t j = 0; j < chain.joints.size(); ++j) {
+      const Joint& joint = chain.joints[j];
+      const int chain_index = static_cast<int>(c), joint_index = static_cast<int>(j);
+      if (o.stuck) {
+        if (o.granularity == Granularity::kJoint || joint.axes.size() == 1) {
+          add(Fault{FaultKind::kStuck, chain_index, joint_index, -1});
+        } else {
+          for (size_t a = 0; a < joint.axes.size(); ++a)
+            add(Fault{FaultKind::kStuck, chain_index, joint_index, static_cast<int>(a)});
+        }
+      }
+      if (o.torque && joint.IsActive()) add(Fault{FaultKind::kTorque, chain_index, joint_index, -1});
+    }
+    if (o.lost) add(Fault{FaultKind::kLost, static_cast<int>(c), -1, -1});
+  }
+  return universe;
+}
+
+namespace {
+
+std::uint64_t Binomial(int n, int k) {
+  if (k < 0 || k > n) return 0;
+  std::uint64_t r = 1;
+  for (int i = 1; i <= k; ++i) r = r * static_cast<std::uint64_t>(n - k + i) / static_cast<std::uint64_t>(i);
+  return r;
+}
+
+// The `rank`-th k-combination of {0..n−1} in lexicographic order.
+std::vector<int> Unrank(std::uint64_t rank, int n, int k) {
+  std::vector<int> c;
+  int next = 0;
+  for (int slot = 0; slot < k; ++slot) {
+    for (int v = next;; ++v) {
+      const std::uint64_t with_v = Binomial(n - v - 1, k - slot - 1);
+      if (rank < with_v) {
+        c.push_back(v);
+        next = v + 1;
+        break;
+      }
+      rank -= with_v;
+    }
+  }
+  return c;
+}
+
+bool NextCombination(std::vector<int>& c, int n) {
+  const int k = static_cast<int>(c.size());
+  for (int i = k - 1; i >= 0; --i) {
+    if (c[i] < n - k + i) {
+      ++c[i];
+      for (int j = i + 1; j < k; ++j) c[j] = c[j - 1] + 1;
+      return true;
+    }
+  }
+  return false;
+}
+
+struct SetKey {
+  std::size_t operator()(const std::vector<int>& v) const {
+    std::size_t h = 1469598103934665603ull;
+    for (int x : v) h = (h ^ static_cast<std::size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+using SetOfSets = std::unordered_set<std::vector<int>, SetKey>;
+
+// True when some proper non-empty subset of `set` is a known minimal failing set.
+bool ContainsKnownFailure(const std::vector<int>& set, const SetOfSets& minimal) {
+  const int k = static_cast<int>(set.size());
+  std::vector<int> subset;
+  for (unsigned mask = 1; mask + 1 < (1u << k); ++mask) {
+    subset.clear();
+    for (int i = 0; i < k; ++i)
+      if (mask & (1u << i)) subset.push_back(set[i]);
+    if (minimal.count(subset)) return true;
+  }
+  return false;
+}
+
+// Evaluates one set with a thread's own analyzer.
+struct Worker {
+  const Mechanism& m;
+  const std::vector<Fault>& universe;
+  const TaskReference& reference;
+  const ScanOptions& options;
+  bool pose_ok;
+  FastAnalyzer analyzer;
+
+  void Evaluate(SetResult& r) {
+    FaultSet faults;
+    for (int i : r.faults) faults.push_back(universe[i]);
+    if (!Contradiction(m, faults).empty()) {
+      r.skipped = true;
+      return;
+    }
+    const FaultedState state = ApplyFaults(m, faults);
+    if (options.analysis.method == Method::kDense) {
+      const Kinematics k = SolveDense(m, state, options.analysis);
+      const TaskFigures t = EvaluateTask(k, reference, options.analysis.rank_tol);
+      r.stable = k.stable;
+      r.dof = k.dof;
+      r.redundant_constraints = k.redundant_constraints;
+      r.task_rank = t.rank.rank;
+      r.manipulability_ratio = t.manipulability_ratio;
+      r.tolerated = pose_ok && Tolerated(k, t, reference);
+      r.ill_conditioned = VerdictIllConditioned(k, t);
+      return;
+    }
+    const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference);
+    r.stable = f.stable;
+    r.dof = f.dof;
+    r.redundant_constraints = f.redundant_constraints;
+    r.task_rank = f.task_rank;
+    r.manipulability_ratio = f.manipulability_ratio;
+    r.tolerated = pose_ok && f.tolerated;
+    r.ill_conditioned = f.ill_conditioned;
+  }
+};
+
+}  // namespace
+
+int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated) {
+  if (!nominal_tolerated) return -1;
+  int order = 0;
+  for (const SizeSummary& s : by_size) {
+    if (s.failing > 0) break;
+    order = s.k;
+  }
+  return order;
+}
+
+ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, const ProgressSink& progress) {
+  OCMB_DEMAND(o.shard_count >= 1 && o.shard_index >= 0 && o.shard_index < o.shard_count);
+  const std::vector<Fault> universe = FaultUniverse(m, o);
+  if (universe.empty()) throw InputError("the fault universe is empty: no fault matches --kinds and --only");
+  const int n = static_cast<int>(universe.size());
+  const int K = std::min(o.max_faults, n);
+
+  ScanSummary summary;
+  summary.mechanism = m.name;
+  summary.shard_index = o.shard_index;
+  summary.shard_count = o.shard_count;
+  for (const Fault& f : universe) summary.universe.push_back(FaultName(m, f));
+
+  const Kinematics nominal = Solve(m, ApplyFaults(m, {}), o.analysis);
+  const TaskReference reference = MakeTaskReference(m, nominal, o.analysis.rank_tol);
+  const Analysis nominal_analysis = Analyze(m, {}, o.analysis);
+  summary.nominal_tolerated = nominal_analysis.verdict.tolerated;
+  const bool pose_ok = !nominal_analysis.hexapod || nominal_analysis.hexapod->within_stroke;
+
+  const int threads = std::max(1, o.threads);
+  std::vector<Worker> workers;
+  for (int t = 0; t < threads; ++t)
+    workers.push_back(Worker{m, universe, reference, o, pose_ok, FastAnalyzer(m, o.analysis)});
+
+  std::uint64_t total = 0, done = 0, index_base = 0;
+  for (int k = 1; k <= K; ++k) total += Binomial(n, k);
+
+  SetOfSets minimal;  // minimal failing sets of sizes < k (all shards compute them)
+  constexpr std::uint64_t kChunk = 2048;
+  for (int k = 1; k <= K; ++k) {
+    SizeSummary size;
+    size.k = k;
+    const std::uint64_t count = Binomial(n, k);
+    // Smaller sizes are evaluated in full by every shard: minimality needs them.
+    const bool evaluate_all = k < K && o.shard_count > 1;
+    std::vector<std::vector<int>> found;  // this size's minimal failing sets, in order
+    for (std::uint64_t start = 0; start < count; start += kChunk * threads) {
+      std::vector<std::vector<SetResult>> results(threads);
+      auto run = [&](int t) {
+        const std::uint64_t begin = start + kChunk * static_cast<std::uint64_t>(t);
+        if (begin >= count) return;
+        const std::uint64_t end = std::min(count, begin + kChunk);
+        std::vector<int> c = Unrank(begin, n, k);
+        for (std::uint64_t i = begin; i < end; ++i) {
+          const std::uint64_t index = index_base + i;
+          const bool owned = index % static_cast<std::uint64_t>(o.shard_count) ==
+                             static_cast<std::uint64_t>(o.shard_index);
+          if (owned || evaluate_all) {
+            SetResult r;
+            r.index = index;
+            r.faults = c;
+            workers[t].Evaluate(r);
+            if (owned || (!r.skipped && !r.tolerated)) results[t].push_back(std::move(r));
+          }
+          NextCombination(c, n);
+        }
+      };
+      std::vector<std::thread> pool;
+      for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
+      run(0);
+      for (std::thread& th : pool) th.join();
+      for (const auto& chunk : results) {
+        for (const SetResult& r : chunk) {
+          const bool owned = r.index % static_cast<std::uint64_t>(o.shard_count) ==
+                             static_cast<std::uint64_t>(o.shard_index);
+          const bool failing = !r.skipped && !r.tolerated;
+          if (failing && !ContainsKnownFailure(r.faults, minimal)) {
+            found.push_back(r.faults);
+            if (owned) summary.minimal_failing_sets.push_back(r.faults);
+          }
+          if (!owned) continue;
+          ++size.sets;
+          if (r.skipped) {
+            ++size.skipped;
+          } else {
+            (r.tolerated ? size.tolerated : size.failing)++;
+            size.ill_conditioned += r.ill_conditioned ? 1 : 0;
+            const double ratio = RoundToReported(r.manipulability_ratio);
+            if (size.worst_set.empty() || ratio < size.worst_manipulability_ratio) {
+              size.worst_manipulability_ratio = ratio;
+              size.worst_set = r.faults;
+              size.worst_index = r.index;
+            }
+          }
+          if (rows) rows(r);
+        }
+      }
+      done += std::min(count - start, kChunk * threads);
+      if (progress) progress(done, total);
+    }
+    for (auto& f : found) minimal.insert(std::move(f));
+    summary.by_size.push_back(size);
+    index_base += count;
+  }
+  summary.fault_tolerance_order = FaultToleranceOrder(summary.by_size, summary.nominal_tolerated);
+  return summary;
+}
+
+}  // namespace ocmb

@@ -1,0 +1,261 @@
+#include "ocmb/io/scan_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "ocmb/error.hpp"
+
+namespace ocmb::io {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json Ratio(double x) { return std::isfinite(x) ? ordered_json(RoundToReported(x)) : ordered_json(nullptr); }
+
+ordered_json Names(const std::vector<int>& set, const std::vector<std::string>& universe) {
+  ordered_json out = ordered_json::array();
+  for (int i : set) out.push_back(universe[i]);
+  return out;
+}
+
+ordered_json Order(int order) { return order < 0 ? ordered_json(nullptr) : ordered_json(order); }
+
+}  // namespace
+
+ordered_json ScanSummaryTree(const ScanSummary& s) {
+  ordered_json t;
+  t["nominal_tolerated"] = s.nominal_tolerated;
+  t["fault_tolerance_order"] = Order(s.fault_tolerance_order);
+  ordered_json sizes = ordered_json::array();
+  for (const SizeSummary& z : s.by_size) {
+    sizes.push_back({{"k", z.k}, {"sets", z.sets}, {"tolerated", z.tolerated}, {"failing", z.failing},
+                     {"skipped", z.skipped}, {"ill_conditioned", z.ill_conditioned},
+                     {"worst_manipulability_ratio", z.worst_set.empty() ? ordered_json(nullptr)
+                                                                        : Ratio(z.worst_manipulability_ratio)},
+                     {"worst_set", Names(z.worst_set, s.universe)},
+                     {"worst_index", z.worst_index}});
+  }
+  t["by_size"] = sizes;
+  ordered_json minimal = ordered_json::array();
+  for (const auto& set : s.minimal_failing_sets) minimal.push_back(Names(set, s.universe));
+  t["minimal_failing_sets"] = minimal;
+  return t;
+}
+
+namespace {
+
+// Failure-tolerant workspace: the fraction of poses whose order reaches k.
+void AddWorkspaceFractions(ordered_json& r) {
+  if (!r.contains("workspace")) return;
+  ordered_json& w = r["workspace"];
+  const int K = r["options"]["max_faults"].get<int>();
+  ordered_json fractions = ordered_json::array();
+  const double n = static_cast<double>(w["poses"].size());
+  for (int k = 0; k <= K; ++k) {
+    int count = 0;
+    for (const auto& p : w["poses"])
+      if (!p["fault_tolerance_order"].is_null() && p["fault_tolerance_order"].get<int>() >= k) ++count;
+    fractions.push_back({{"k", k}, {"fraction", Ratio(n > 0 ? count / n : 0)}});
+  }
+  w["failure_tolerant_fraction"] = fractions;
+}
+
+}  // namespace
+
+ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, const std::vector<Pose>& poses,
+                            const std::vector<ScanSummary>& per_pose) {
+  ordered_json r;
+  r["format"] = "ocmb-scan";
+  r["version"] = 1;
+  r["mechanism"] = at_pose.mechanism;
+  ordered_json kinds = ordered_json::array();
+  if (o.stuck) kinds.push_back("stuck");
+  if (o.torque) kinds.push_back("torque");
+  if (o.lost) kinds.push_back("lost");
+  r["options"] = {{"max_faults", o.max_faults}, {"kinds", kinds},
+                  {"granularity", o.granularity == Granularity::kJoint ? "joint" : "axis"},
+                  {"only", o.only}, {"method", ToString(o.analysis.method)}, {"rank_tol", o.analysis.rank_tol}};
+  if (o.shard_count > 1) r["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}};
+  r["universe"] = at_pose.universe;
+  const ordered_json summary = ScanSummaryTree(at_pose);
+  for (const auto& [key, value] : summary.items()) r[key] = value;
+  if (!poses.empty()) {
+    ordered_json list = ordered_json::array();
+    for (size_t i = 0; i < poses.size(); ++i) {
+      ordered_json p = {{"position", {poses[i].p_BP_B.x(), poses[i].p_BP_B.y(), poses[i].p_BP_B.z()}},
+                        {"rpy", {poses[i].rpy.x(), poses[i].rpy.y(), poses[i].rpy.z()}}};
+      const ordered_json pose_summary = ScanSummaryTree(per_pose[i]);
+      for (const auto& [key, value] : pose_summary.items()) p[key] = value;
+      list.push_back(p);
+    }
+    r["workspace"] = {{"poses", list}};
+    AddWorkspaceFractions(r);
+  }
+  return r;
+}
+
+void WriteScanText(const ordered_json& r, std::ostream& out) {
+  out << "ocmb scan: " << r["mechanism"].get<std::string>() << "\n";
+  const auto& o = r["options"];
+  out << "  " << r["universe"].size() << " single faults (kinds " << o["kinds"].dump() << ", granularity "
+      << o["granularity"].get<std::string>() << (o["only"].empty() ? "" : ", only " + o["only"].dump())
+      << "), sets of up to " << o["max_faults"] << " faults\n";
+  if (r.contains("shard")) out << "  shard " << r["shard"]["index"] << " of " << r["shard"]["count"] << "\n";
+  out << "\n  k        sets   tolerated     failing     skipped  worst manipulability (set)\n";
+  for (const auto& z : r["by_size"]) {
+    char line[160];
+    const std::string worst = z["worst_manipulability_ratio"].is_null()
+                                  ? "-"
+                                  : [&] { char b[32]; std::snprintf(b, sizeof b, "%.4g", z["worst_manipulability_ratio"].get<double>()); return std::string(b); }();
+    std::snprintf(line, sizeof line, "  %d %11llu %11llu %11llu %11llu  %s ", z["k"].get<int>(),
+                  z["sets"].get<unsigned long long>(), z["tolerated"].get<unsigned long long>(),
+                  z["failing"].get<unsigned long long>(), z["skipped"].get<unsigned long long>(), worst.c_str());
+    out << line;
+    std::string set;
+    for (const auto& f : z["worst_set"]) set += (set.empty() ? "" : ", ") + f.get<std::string>();
+    out << "(" << set << ")\n";
+  }
+  out << "\nFault-tolerance order: ";
+  if (r["fault_tolerance_order"].is_null()) out << "none (the nominal mechanism is not tolerated)\n";
+  else if (r["fault_tolerance_order"] == 0) out << "0 (some single fault is not tolerated)\n";
+  else out << r["fault_tolerance_order"] << " (every set of up to that many faults is tolerated)\n";
+  const auto& minimal = r["minimal_failing_sets"];
+  out << "Minimal failing sets: " << minimal.size() << "\n";
+  for (size_t i = 0; i < minimal.size() && i < 40; ++i) {
+    std::string set;
+    for (const auto& f : minimal[i]) set += (set.empty() ? "" : ", ") + f.get<std::string>();
+    out << "  {" << set << "}\n";
+  }
+  if (minimal.size() > 40) out << "  … " << minimal.size() - 40 << " more (see --format json)\n";
+  if (r.contains("workspace")) {
+    out << "\nWorkspace: " << r["workspace"]["poses"].size() << " poses; failure-tolerant fraction:";
+    for (const auto& f : r["workspace"]["failure_tolerant_fraction"])
+      out << "  k=" << f["k"] << ": " << f["fraction"];
+    out << "\n";
+  }
+}
+
+void WriteScanCsv(const ordered_json& r, std::ostream& out) {
+  out << "k,sets,tolerated,failing,skipped,ill_conditioned,worst_manipulability_ratio,worst_set\n";
+  for (const auto& z : r["by_size"]) {
+    std::string set;
+    for (const auto& f : z["worst_set"]) set += (set.empty() ? "" : " ") + f.get<std::string>();
+    out << z["k"] << "," << z["sets"] << "," << z["tolerated"] << "," << z["failing"] << "," << z["skipped"]
+        << "," << z["ill_conditioned"] << ","
+        << (z["worst_manipulability_ratio"].is_null() ? "" : z["worst_manipulability_ratio"].dump()) << ","
+        << set << "\n";
+  }
+}
+
+void WriteRowHeader(std::ostream& out) {
+  out << "index,k,faults,skipped,stable,dof,redundant_constraints,task_rank,manipulability_ratio,tolerated,ill_conditioned\n";
+}
+
+void WriteRow(const SetResult& row, const std::vector<std::string>& universe, std::ostream& out) {
+  std::string set;
+  for (int i : row.faults) set += (set.empty() ? "" : " ") + universe[i];
+  out << row.index << "," << row.faults.size() << "," << set << "," << (row.skipped ? 1 : 0) << ",";
+  if (row.skipped) {
+    out << ",,,,,,\n";
+    return;
+  }
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.12g", row.manipulability_ratio);
+  out << (row.stable ? 1 : 0) << "," << row.dof << "," << row.redundant_constraints << "," << row.task_rank << ","
+      << ratio << "," << (row.tolerated ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0) << "\n";
+}
+
+namespace {
+
+// Merges one pose's summaries (the same keys in every shard).
+ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const std::vector<std::string>& universe) {
+  ordered_json merged = *parts[0];
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < universe.size(); ++i) index[universe[i]] = static_cast<int>(i);
+  auto key = [&](const ordered_json& set) {
+    std::vector<int> v;
+    for (const auto& f : set) v.push_back(index.at(f.get<std::string>()));
+    return std::pair<size_t, std::vector<int>>(v.size(), v);
+  };
+  std::vector<SizeSummary> sizes;
+  std::vector<std::pair<std::pair<size_t, std::vector<int>>, ordered_json>> minimal;
+  for (size_t z = 0; z < merged["by_size"].size(); ++z) {
+    ordered_json& out = merged["by_size"][z];
+    SizeSummary s;
+    s.k = out["k"].get<int>();
+    bool have_worst = false;
+    for (const ordered_json* p : parts) {
+      const ordered_json& in = (*p)["by_size"][z];
+      for (const char* field : {"sets", "tolerated", "failing", "skipped", "ill_conditioned"})
+        if (p != parts[0]) out[field] = out[field].get<std::uint64_t>() + in[field].get<std::uint64_t>();
+      if (in["worst_manipulability_ratio"].is_null()) continue;
+      const double w = in["worst_manipulability_ratio"].get<double>();
+      const std::uint64_t wi = in["worst_index"].get<std::uint64_t>();
+      const double best = have_worst ? out["worst_manipulability_ratio"].get<double>() : 0;
+      if (!have_worst || w < best || (w == best && wi < out["worst_index"].get<std::uint64_t>())) {
+        out["worst_manipulability_ratio"] = in["worst_manipulability_ratio"];
+        out["worst_set"] = in["worst_set"];
+        out["worst_index"] = in["worst_index"];
+        have_worst = true;
+      }
+    }
+    s.failing = out["failing"].get<std::uint64_t>();
+    sizes.push_back(s);
+  }
+  for (const ordered_json* p : parts)
+    for (const auto& set : (*p)["minimal_failing_sets"]) minimal.emplace_back(key(set), set);
+  std::sort(minimal.begin(), minimal.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  merged["minimal_failing_sets"] = ordered_json::array();
+  for (const auto& m : minimal) merged["minimal_failing_sets"].push_back(m.second);
+  merged["fault_tolerance_order"] = Order(FaultToleranceOrder(sizes, merged["nominal_tolerated"].get<bool>()));
+  return merged;
+}
+
+}  // namespace
+
+ordered_json MergeScanReports(const std::vector<ordered_json>& shards, const std::vector<std::string>& names) {
+  if (shards.empty()) throw InputError("merge needs the reports of every shard");
+  for (size_t i = 0; i < shards.size(); ++i) {
+    const ordered_json& s = shards[i];
+    if (!s.is_object() || s.value("format", "") != "ocmb-scan" || !s.contains("shard"))
+      throw InputError("'" + names[i] + "' is not a shard of an ocmb scan (run ocmb scan … --shard I/N --format json)");
+  }
+  const int count = shards[0]["shard"]["count"].get<int>();
+  std::vector<const ordered_json*> by_index(count, nullptr);
+  for (size_t i = 0; i < shards.size(); ++i) {
+    const ordered_json& s = shards[i];
+    if (s["shard"]["count"] != count || s["options"] != shards[0]["options"] || s["universe"] != shards[0]["universe"] ||
+        s["mechanism"] != shards[0]["mechanism"])
+      throw InputError("'" + names[i] + "' belongs to another scan than '" + names[0] +
+                       "' (mechanism, options, universe or shard count differ)");
+    const int index = s["shard"]["index"].get<int>();
+    if (index < 0 || index >= count || by_index[index])
+      throw InputError("'" + names[i] + "': shard " + std::to_string(index) + " of " + std::to_string(count) +
+                       " is given twice or is out of range");
+    by_index[index] = &s;
+  }
+  for (int i = 0; i < count; ++i)
+    if (!by_index[i]) throw InputError("shard " + std::to_string(i) + " of " + std::to_string(count) + " is missing");
+
+  const std::vector<std::string> universe = shards[0]["universe"].get<std::vector<std::string>>();
+  ordered_json merged = *by_index[0];
+  merged.erase("shard");
+  const ordered_json top = MergeSummaries(by_index, universe);
+  for (const char* key : {"fault_tolerance_order", "by_size", "minimal_failing_sets"}) merged[key] = top[key];
+  if (merged.contains("workspace")) {
+    ordered_json& poses = merged["workspace"]["poses"];
+    for (size_t p = 0; p < poses.size(); ++p) {
+      std::vector<const ordered_json*> parts;
+      for (const ordered_json* s : by_index) parts.push_back(&(*s)["workspace"]["poses"][p]);
+      const ordered_json one = MergeSummaries(parts, universe);
+      for (const char* key : {"fault_tolerance_order", "by_size", "minimal_failing_sets"}) poses[p][key] = one[key];
+    }
+    AddWorkspaceFractions(merged);
+  }
+  return merged;
+}
+
+}  // namespace ocmb::io

@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(ocmb_bench bench.cpp)
+target_link_libraries(ocmb_bench PRIVATE ocmb_core benchmark::benchmark)

@@ -1,0 +1,133 @@
+// ocmb benchmarks (SPEC §7, issue 5): prints one `name: value` line per figure.
+// Run through scripts/bench; never a timed test.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <thread>
+
+#include "ocmb/fast.hpp"
+#include "ocmb/hexapod.hpp"
+#include "ocmb/scan.hpp"
+
+using namespace ocmb;
+
+namespace {
+
+Mechanism Platform(int struts) {
+  if (struts == 6) {
+    const HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kSpherical, JointType::kSpherical);
+    Mechanism m = BuildHexapod(spec, spec.home);
+    m.task_required = {0, 1};
+    return m;
+  }
+  HexapodSpec spec;
+  spec.home.p_BP_B = Vector3d(0, 0, 0.8);
+  for (int i = 0; i < struts; ++i) {
+    const double a = 2 * 3.14159265358979 * i / struts, b = a + (i % 2 ? 0.5 : -0.5);
+    StrutSpec s;
+    s.name = "s" + std::to_string(i + 1);
+    s.p_BB_B = Vector3d(std::cos(a), std::sin(a), 0);
+    s.p_PT_P = Vector3d(0.6 * std::cos(b), 0.6 * std::sin(b), 0);
+    spec.struts.push_back(s);
+  }
+  Mechanism m = BuildHexapod(spec, spec.home);
+  m.task_required = {0, 1};
+  return m;
+}
+
+// One fault-set analysis with the per-chain work cached, as in a scan.
+void BM_AnalysisFast(benchmark::State& state) {
+  const Mechanism m = Platform(static_cast<int>(state.range(0)));
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = MakeTaskReference(m, analyzer.Solve(ApplyFaults(m, {})), 1e-9);
+  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
+  analyzer.Evaluate(faulted, ref);  // warm the cache
+  for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
+}
+
+// A whole analysis of one fault set from the mechanism, nothing cached.
+void BM_AnalysisCold(benchmark::State& state) {
+  const Mechanism m = Platform(static_cast<int>(state.range(0)));
+  const FaultSet faults = ParseFaultList(m, m.chains[3].name + "-top");
+  for (auto _ : state) {
+    FastAnalyzer analyzer(m, {});
+    const TaskReference ref = MakeTaskReference(m, analyzer.Solve(ApplyFaults(m, {})), 1e-9);
+    benchmark::DoNotOptimize(analyzer.Evaluate(ApplyFaults(m, faults), ref));
+  }
+}
+
+// The paper's dense form for the same fault set.
+void BM_AnalysisDense(benchmark::State& state) {
+  const Mechanism m = Platform(static_cast<int>(state.range(0)));
+  const TaskReference ref = MakeTaskReference(m, SolveDense(m, ApplyFaults(m, {}), {}), 1e-9);
+  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
+  for (auto _ : state) {
+    const Kinematics k = SolveDense(m, faulted, {});
+    benchmark::DoNotOptimize(EvaluateTask(k, ref, 1e-9));
+  }
+}
+
+BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
+BENCHMARK(BM_AnalysisCold)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
+BENCHMARK(BM_AnalysisDense)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
+
+class Collector : public benchmark::BenchmarkReporter {
+ public:
+  bool ReportContext(const Context&) override { return true; }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) us[r.benchmark_name()] = r.GetAdjustedRealTime() / 1e3;  // ns → µs
+  }
+  std::map<std::string, double> us;
+};
+
+double ScanSeconds(const Mechanism& m, int k, int threads, std::uint64_t& sets) {
+  ScanOptions o;
+  o.max_faults = k;
+  o.granularity = Granularity::kAxis;
+  o.threads = threads;
+  const auto start = std::chrono::steady_clock::now();
+  const ScanSummary s = Scan(m, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sets = 0;
+  for (const SizeSummary& z : s.by_size) sets += z.sets;
+  return seconds;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  auto us = [&](const std::string& name) { return collector.us[name]; };
+  std::printf("analysis_fast_us: %.3f\n", us("BM_AnalysisFast/6"));
+  std::printf("analysis_cold_us: %.3f\n", us("BM_AnalysisCold/6"));
+  std::printf("analysis_dense_us: %.3f\n", us("BM_AnalysisDense/6"));
+  std::printf("dense_over_fast: %.1f\n", us("BM_AnalysisDense/6") / us("BM_AnalysisFast/6"));
+  for (int n : {8, 12, 24})
+    std::printf("analysis_fast_us_%d_struts: %.3f\nanalysis_dense_us_%d_struts: %.3f\n", n,
+                us("BM_AnalysisFast/" + std::to_string(n)), n, us("BM_AnalysisDense/" + std::to_string(n)));
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const Mechanism hexapod = Platform(6);
+  std::uint64_t sets = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const double s = ScanSeconds(hexapod, k, threads, sets);
+    std::printf("scan_axis_k%d_sets: %llu\nscan_axis_k%d_s: %.3f\n", k, static_cast<unsigned long long>(sets), k, s);
+  }
+  const double s4 = ScanSeconds(hexapod, 4, threads, sets);
+  std::printf("scan_axis_k4_sets: %llu\n", static_cast<unsigned long long>(sets));
+  std::printf("scan_axis_k4_s: %.3f\n", s4);
+  std::printf("scan_sets_per_s: %.0f\n", static_cast<double>(sets) / s4);
+  std::printf("threads: %d\n", threads);
+  std::uint64_t sets1 = 0;
+  const double s4_one = ScanSeconds(hexapod, 4, 1, sets1);
+  std::printf("scan_axis_k4_s_1_thread: %.3f\n", s4_one);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("peak_rss_mb: %.1f\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
+  return 0;
+}

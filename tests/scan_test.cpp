@@ -1,0 +1,169 @@
+// ocmb scan: per-set figures equal Analyze() on the same sets, thread counts and
+// shards do not change the result, and the cubic hexapod's actuator scan is
+// explained by its geometry.
+#include "ocmb/scan.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "test_util.hpp"
+
+using namespace ocmb;
+
+namespace {
+
+Mechanism PointingCube() {
+  Mechanism m = test::CubicHexapod();
+  m.task_required = {0, 1};
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("scan rows agree with Analyze on the same fault sets", "[scan]") {
+  for (Granularity g : {Granularity::kJoint, Granularity::kAxis}) {
+    const Mechanism m = PointingCube();
+    ScanOptions o;
+    o.max_faults = 2;
+    o.granularity = g;
+    const std::vector<Fault> universe = FaultUniverse(m, o);
+    CHECK(universe.size() == (g == Granularity::kJoint ? 6u * 5 : 6u * 9));
+    int compared = 0;
+    Scan(m, o, [&](const SetResult& r) {
+      if (r.index % 7 != 0) return;  // a sample keeps the test quick
+      FaultSet faults;
+      for (int i : r.faults) faults.push_back(universe[i]);
+      if (r.skipped) {
+        CHECK_FALSE(Contradiction(m, faults).empty());
+        return;
+      }
+      const Analysis a = Analyze(m, faults);
+      INFO(r.index);
+      CHECK(r.stable == a.stable);
+      CHECK(r.dof == a.dof);
+      CHECK(r.redundant_constraints == a.redundant_constraints);
+      CHECK(r.task_rank == a.task.rank.rank);
+      CHECK(r.manipulability_ratio == Approx(a.task.manipulability_ratio).margin(1e-12));
+      CHECK(r.tolerated == a.verdict.tolerated);
+      ++compared;
+    });
+    CHECK(compared > 50);
+  }
+}
+
+TEST_CASE("one and two threads, dense and fast, give identical summaries", "[scan]") {
+  const Mechanism m = PointingCube();
+  ScanOptions o;
+  o.max_faults = 3;
+  o.granularity = Granularity::kAxis;
+  o.only = {"strut1-*", "strut4-*", "strut5-*"};
+  std::vector<SetResult> rows1, rows2;
+  o.threads = 1;
+  const ScanSummary a = Scan(m, o, [&](const SetResult& r) { rows1.push_back(r); });
+  o.threads = 2;
+  const ScanSummary b = Scan(m, o, [&](const SetResult& r) { rows2.push_back(r); });
+  REQUIRE(rows1.size() == rows2.size());
+  for (size_t i = 0; i < rows1.size(); ++i) {
+    CHECK(rows1[i].index == rows2[i].index);
+    CHECK(rows1[i].tolerated == rows2[i].tolerated);
+    CHECK(rows1[i].manipulability_ratio == rows2[i].manipulability_ratio);
+  }
+  CHECK(a.minimal_failing_sets == b.minimal_failing_sets);
+  CHECK(a.fault_tolerance_order == b.fault_tolerance_order);
+  o.analysis.method = Method::kDense;
+  o.max_faults = 2;
+  const ScanSummary dense = Scan(m, o);
+  o.analysis.method = Method::kFast;
+  const ScanSummary fast = Scan(m, o);
+  CHECK(dense.minimal_failing_sets == fast.minimal_failing_sets);
+  for (size_t k = 0; k < dense.by_size.size(); ++k) {
+    CHECK(dense.by_size[k].tolerated == fast.by_size[k].tolerated);
+    CHECK(dense.by_size[k].worst_manipulability_ratio == Approx(fast.by_size[k].worst_manipulability_ratio));
+  }
+}
+
+TEST_CASE("shards together count every set once and find the same minimal failing sets", "[scan]") {
+  const Mechanism m = PointingCube();
+  ScanOptions o;
+  o.max_faults = 3;
+  const ScanSummary whole = Scan(m, o);
+  std::vector<std::vector<int>> minimal;
+  std::vector<std::uint64_t> sets(3, 0), failing(3, 0);
+  for (int s = 0; s < 3; ++s) {
+    o.shard_index = s;
+    o.shard_count = 3;
+    const ScanSummary part = Scan(m, o);
+    for (size_t k = 0; k < 3; ++k) {
+      sets[k] += part.by_size[k].sets;
+      failing[k] += part.by_size[k].failing;
+    }
+    minimal.insert(minimal.end(), part.minimal_failing_sets.begin(), part.minimal_failing_sets.end());
+  }
+  std::sort(minimal.begin(), minimal.end(), [](const auto& a, const auto& b) {
+    return a.size() != b.size() ? a.size() < b.size() : a < b;
+  });
+  CHECK(minimal == whole.minimal_failing_sets);
+  for (size_t k = 0; k < 3; ++k) {
+    CHECK(sets[k] == whole.by_size[k].sets);
+    CHECK(failing[k] == whole.by_size[k].failing);
+  }
+}
+
+TEST_CASE("cubic hexapod, stuck actuators, task rx ry: order 3, failing sets leave two parallel struts",
+          "[scan]") {
+  // Counting says 6 − 4 = 2 DOF remain for 2 task coordinates, the paper's
+  // "potential to tolerate up to 4 position failures". But the cube's struts come
+  // in 3 parallel pairs; when two pairs are stuck, the two free struts are parallel
+  // and the platform can no longer turn about both x and y.
+  const Mechanism m = PointingCube();
+  ScanOptions o;
+  o.max_faults = 5;
+  o.stuck = true;
+  o.torque = o.lost = false;
+  o.only = {"*-actuator"};
+  const ScanSummary s = Scan(m, o);
+  REQUIRE(s.universe.size() == 6);
+  CHECK(s.fault_tolerance_order == 3);
+  CHECK(s.by_size[3].failing == 3);
+  CHECK(s.by_size[4].failing == 6);  // one strut left: never two task coordinates
+  std::vector<Vector3d> u;
+  for (const StrutGeometry& g : m.hexapod->struts) u.push_back((g.p_BT_B - g.p_BB_B).normalized());
+  int expected = 0;
+  for (const auto& set : s.minimal_failing_sets) {
+    REQUIRE(set.size() == 4);
+    std::vector<int> free;
+    for (int i = 0; i < 6; ++i)
+      if (std::find(set.begin(), set.end(), i) == set.end()) free.push_back(i);
+    CHECK(u[free[0]].cross(u[free[1]]).norm() < 1e-9);  // the two free struts are parallel
+    ++expected;
+  }
+  CHECK(expected == 3);
+}
+
+TEST_CASE("torque failures and lost struts: order 0 on 6 struts, 2 on a generic 8-strut platform",
+          "[scan]") {
+  // Counting (paper §3.3): n = struts − 6 redundant constraints cover n failures,
+  // and a generic geometry reaches that bound; three failures leave five struts.
+  std::mt19937 rng(42);
+  const HexapodSpec six = test::RandomPlatform(6, rng), eight = test::RandomPlatform(8, rng);
+  for (const auto& [spec, order] : {std::pair{six, 0}, std::pair{eight, 2}}) {
+    const Mechanism m = BuildHexapod(spec, spec.home);
+    for (int kind = 0; kind < 2; ++kind) {
+      ScanOptions o;
+      o.max_faults = 3;
+      o.stuck = false;
+      o.torque = kind == 0;
+      o.lost = kind == 1;
+      const ScanSummary s = Scan(m, o);
+      INFO(spec.struts.size() << " struts, kind " << kind);
+      CHECK(s.fault_tolerance_order == order);
+    }
+  }
+}
+
+TEST_CASE("globs match fault names", "[scan]") {
+  CHECK(GlobMatch("*-actuator", "strut4-actuator"));
+  CHECK_FALSE(GlobMatch("*-actuator", "strut4-actuator:torque"));
+  CHECK(GlobMatch("strut?-top*", "strut4-top.2"));
+  CHECK(GlobMatch("*", ""));
+  CHECK_FALSE(GlobMatch("a*b", "acd"));
+}
