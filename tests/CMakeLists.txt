@@ -36,6 +36,29 @@ add_test(NAME install_find_package
           ${CMAKE_CURRENT_BINARY_DIR}/install_check)
 set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2")
 
+# ocmb diff (the library and the command) and the golden reports' independent figures.
+foreach(t diff_test golden_test)
+  add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+  target_link_libraries(${t} PRIVATE ocmb_io Catch2::Catch2)
+  target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})
+  target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
+    OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
+  add_dependencies(${t} ocmb)
+  catch_discover_tests(${t})
+endforeach()
+
+# Golden reports: one test per line of tests/golden/goldens.txt, each running the
+# line's command and `ocmb diff` against tests/golden/NAME.json (tests/golden/check).
+set(OCMB_GOLDENS ${PROJECT_SOURCE_DIR}/tests/golden/goldens.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OCMB_GOLDENS})
+file(STRINGS ${OCMB_GOLDENS} ocmb_golden_lines REGEX "^[A-Za-z0-9_]")
+foreach(line ${ocmb_golden_lines})
+  string(REGEX MATCH "^[^ \t]+" name "${line}")
+  add_test(NAME golden.${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/golden/check ${name}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(golden.${name} PROPERTIES ENVIRONMENT "OCMB_EXE=$<TARGET_FILE:ocmb>")
+endforeach()
+
 # ocmb plot / track / --export-controller: the core math (track_test) and the
 # commands (plot_test); every SVG they write is parsed and rendered by
 # tests/svg_check.py (rsvg-convert), and so are the pictures committed in docs/.
