@@ -70,7 +70,7 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
   Kinematics k;
   std::vector<const Variant*> variants;
   std::vector<int> first_active;  // per present chain: its first column in θ̇_a
-  int rows = 0, n_a = 0, theta = 0, stuck_rows = 0, free_dims = 0, all_rows = 0;
+  int rows = 0, n_a = 0, free_dims = 0, all_rows = 0;
   double worst_kept = std::numeric_limits<double>::infinity(), worst_dropped = 0;
   bool passive_ill = false;
   double active_norm = 0;  // max ‖J_ia‖: the scale of B = W J_a
@@ -79,20 +79,6 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
     const Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
     variants.push_back(&v);
     first_active.push_back(n_a);
-    const Chain& chain = m.chains[c];
-    int axis = 0;
-    for (const Joint& joint : chain.joints) {
-      for (size_t a = 0; a < joint.axes.size(); ++a, ++axis, ++theta) {
-        k.joint_names.push_back(chain.name + "-" + joint.AxisName(static_cast<int>(a)));
-        if (state.active[c][axis]) {
-          k.active_ids.push_back(theta);
-          k.active_is_prismatic.push_back(joint.axes[a].kind == AxisKind::kPrismatic);
-        } else {
-          k.passive_ids.push_back(theta);
-        }
-        stuck_rows += state.stuck[c][axis] ? 1 : 0;
-      }
-    }
     rows += static_cast<int>(v.W.rows());
     all_rows += static_cast<int>(v.W_all.rows());
     n_a += static_cast<int>(v.active_axes.size());
@@ -102,6 +88,8 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
     passive_ill = passive_ill || v.rank_passive.ill_conditioned;
     active_norm = std::max(active_norm, v.active_norm);
   }
+  const int stuck_rows = static_cast<int>(ListAxes(m, state, k).size());
+  const int theta = static_cast<int>(k.joint_names.size());
   k.rank_J_Cp.what = "passive_mobility";
   k.rank_J_Cp.matrix = "J_ip (worst chain)";
   k.rank_J_Cp.rank = static_cast<int>(k.passive_ids.size());

@@ -40,27 +40,12 @@ void CanonicalBasis(MatrixXd& T, MatrixXd& Jbar) {
   }
 }
 
-namespace {
-
-MatrixXd Columns(const MatrixXd& A, const std::vector<int>& ids) {
-  MatrixXd out(A.rows(), ids.size());
-  for (size_t j = 0; j < ids.size(); ++j) out.col(j) = A.col(ids[j]);
-  return out;
-}
-
-// Wen & Wilfinger: J_T = [J_1 0 … 0]; J_C block rows [J_1 … −J_i …], i = 2..k,
-// then one row e_jᵀ per stuck one-axis joint.
-void Assemble(const Mechanism& m, const FaultedState& state, Kinematics& k) {
-  const double L = m.characteristic_length;
-  std::vector<MatrixXd> blocks;
-  std::vector<int> offsets;
+std::vector<int> ListAxes(const Mechanism& m, const FaultedState& state, Kinematics& k) {
   std::vector<int> stuck_ids;
   int n = 0;
   for (size_t c = 0; c < m.chains.size(); ++c) {
     if (state.chain_lost[c]) continue;
     const Chain& chain = m.chains[c];
-    blocks.push_back(ChainJacobian(chain, m.p_BO_B, L));
-    offsets.push_back(n);
     int axis = 0;
     for (const Joint& joint : chain.joints) {
       for (size_t a = 0; a < joint.axes.size(); ++a, ++axis, ++n) {
@@ -74,6 +59,31 @@ void Assemble(const Mechanism& m, const FaultedState& state, Kinematics& k) {
         if (state.stuck[c][axis]) stuck_ids.push_back(n);
       }
     }
+  }
+  return stuck_ids;
+}
+
+namespace {
+
+MatrixXd Columns(const MatrixXd& A, const std::vector<int>& ids) {
+  MatrixXd out(A.rows(), ids.size());
+  for (size_t j = 0; j < ids.size(); ++j) out.col(j) = A.col(ids[j]);
+  return out;
+}
+
+// Wen & Wilfinger: J_T = [J_1 0 … 0]; J_C block rows [J_1 … −J_i …], i = 2..k,
+// then one row e_jᵀ per stuck one-axis joint.
+void Assemble(const Mechanism& m, const FaultedState& state, Kinematics& k) {
+  const double L = m.characteristic_length;
+  const std::vector<int> stuck_ids = ListAxes(m, state, k);
+  std::vector<MatrixXd> blocks;
+  std::vector<int> offsets;
+  int n = 0;
+  for (size_t c = 0; c < m.chains.size(); ++c) {
+    if (state.chain_lost[c]) continue;
+    blocks.push_back(ChainJacobian(m.chains[c], m.p_BO_B, L));
+    offsets.push_back(n);
+    n += static_cast<int>(blocks.back().cols());
   }
   const int chains = static_cast<int>(blocks.size());
   const int m_rows = 6 * std::max(chains - 1, 0) + static_cast<int>(stuck_ids.size());
