@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(OCMB_BUILD_TESTS "Build the tests" ON)
+option(OCMB_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(OCMB_FUZZ "Build the libFuzzer targets in tests/fuzz (needs CMAKE_CXX_COMPILER=clang++)" OFF)
+if(OCMB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -38,6 +44,10 @@ target_include_directories(ocmb_core PUBLIC
 target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
 target_compile_definitions(ocmb_core PUBLIC OCMB_VERSION="${PROJECT_VERSION}")
+if(OCMB_SANITIZE)
+  # A sanitized static library needs the sanitizer runtimes wherever it is linked (tests/install).
+  target_link_options(ocmb_core INTERFACE -fsanitize=address,undefined)
+endif()
 
 # --- io: mechanism files and reports -------------------------------------------
 add_library(ocmb_io
@@ -48,6 +58,7 @@ add_library(ocmb_io
   src/io/report_text.cpp
   src/io/report_yaml.cpp
   src/io/scan_report.cpp
+  src/io/scan_svg.cpp
   src/io/svg.cpp
   src/io/track_report.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
@@ -91,4 +102,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake
 if(OCMB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(OCMB_SANITIZE AND TARGET ocmb_bench)
+    # Google Benchmark is not part of the sanitized test run.
+    set_target_properties(ocmb_bench PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()
+if(OCMB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
