@@ -80,4 +80,8 @@ if(ocmb_doc_svgs)
   add_test(NAME svg_docs_render COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
 endif()
 
+# ocmb scan --plot writes an SVG that parses and renders.
+add_test(NAME scan_plot_renders
+  COMMAND sh -c "'$<TARGET_FILE:ocmb>' scan '${PROJECT_SOURCE_DIR}/mechanisms/uw_hexapod.yaml' --kinds stuck --only '*-actuator' --max-faults 5 --plot '${OCMB_TEST_TMP}/scan.svg' > /dev/null && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/svg_check.py' '${OCMB_TEST_TMP}/scan.svg'")
+
 add_subdirectory(bench)

@@ -1,6 +1,6 @@
 // ocmb scan FILE [--max-faults K] [--kinds stuck,torque,lost] [--granularity joint|axis]
 //           [--only GLOBS] [--poses FILE | --workspace N] [--threads N] [--shard I/N]
-//           [--format text|csv|json] [--rows] [-o OUT] [--method fast|dense]
+//           [--format text|csv|json] [--rows] [-o OUT] [--plot OUT.svg] [--method fast|dense]
 #include <unistd.h>
 
 #include <iostream>
@@ -17,7 +17,7 @@ namespace {
 
 struct ScanArgs {
   std::string file, kinds = "stuck,torque,lost", granularity = "joint", only, poses, shard = "0/1";
-  std::string format = "text", output, method = "fast";
+  std::string format = "text", output, method = "fast", plot;
   int max_faults = 2, threads = 0, workspace = 0;
   bool rows = false;
   double rank_tol = 1e-9;
@@ -97,6 +97,7 @@ void RegisterScan(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", a->format, "report format")->check(CLI::IsMember({"text", "csv", "json"}));
   cmd->add_flag("--rows", a->rows, "stream one CSV row per fault set instead of the summary");
   cmd->add_option("-o,--output", a->output, "write to this file instead of standard output");
+  cmd->add_option("--plot", a->plot, "also draw the tolerated fraction and worst manipulability per k (SVG)");
   cmd->add_option("--method", a->method, "fast (default) or dense")->check(CLI::IsMember({"fast", "dense"}));
   cmd->add_option("--rank-tol", a->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
       ->check(CLI::Range(1e-15, 1e-2));
@@ -125,13 +126,18 @@ void RegisterScan(CLI::App& app, int& exit_code) {
     for (const Pose& p : poses)
       per_pose.push_back(Scan(RebuildHexapod(loaded.mechanism, *loaded.hexapod_spec, p), options, nullptr,
                               std::ref(progress)));
+    const nlohmann::ordered_json report = io::ScanReportTree(at_pose, options, poses, per_pose);
     if (!a->rows) {
-      const nlohmann::ordered_json report = io::ScanReportTree(at_pose, options, poses, per_pose);
       if (a->format == "json") out.stream() << report.dump(2) << "\n";
       else if (a->format == "csv") io::WriteScanCsv(report, out.stream());
       else io::WriteScanText(report, out.stream());
     }
     out.Close();
+    if (!a->plot.empty()) {
+      Output svg(a->plot);
+      io::WriteScanSvg(report, svg.stream());
+      svg.Close();
+    }
     exit_code = kOk;
   });
 }

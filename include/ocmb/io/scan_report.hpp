@@ -24,6 +24,9 @@ void WriteScanCsv(const nlohmann::ordered_json& report, std::ostream& out);
 void WriteRowHeader(std::ostream& out);
 void WriteRow(const SetResult& row, const std::vector<std::string>& universe, std::ostream& out);
 
+/// `scan --plot`: tolerated fraction and worst-case manipulability per k (SVG).
+void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out);
+
 /// Combines the JSON reports of shards 0..N−1 of one scan into the report the
 /// unsharded scan writes. Throws InputError when they do not belong together.
 nlohmann::ordered_json MergeScanReports(const std::vector<nlohmann::ordered_json>& shards,

@@ -1,0 +1,88 @@
+// `ocmb scan --plot`: per fault count k, the tolerated fraction of the analysed
+// sets and the worst-case relative task manipulability, as two bar charts.
+#include <cstdio>
+#include <string>
+
+#include "ocmb/io/scan_report.hpp"
+
+namespace ocmb::io {
+
+namespace {
+
+std::string F(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else out += c;
+  }
+  return out;
+}
+
+// One panel: bars of values[k] in [0, top], labelled, at (x0, y0) of size w×h.
+void Panel(std::ostream& out, double x0, double y0, double w, double h, const std::string& title,
+           const std::vector<double>& values, const std::vector<bool>& defined, double top) {
+  out << "<text x=\"" << F(x0 + w / 2) << "\" y=\"" << F(y0 - 24) << "\" text-anchor=\"middle\" font-size=\"14\">"
+      << Escape(title) << "</text>\n";
+  out << "<rect x=\"" << F(x0) << "\" y=\"" << F(y0) << "\" width=\"" << F(w) << "\" height=\"" << F(h)
+      << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  for (int t = 0; t <= 4; ++t) {
+    const double y = y0 + h - h * t / 4.0;
+    out << "<line x1=\"" << F(x0 - 4) << "\" y1=\"" << F(y) << "\" x2=\"" << F(x0 + w) << "\" y2=\"" << F(y)
+        << "\" stroke=\"#ddd\"/>\n<text x=\"" << F(x0 - 8) << "\" y=\"" << F(y + 4)
+        << "\" text-anchor=\"end\" font-size=\"11\">" << F(top * t / 4.0) << "</text>\n";
+  }
+  const double slot = w / static_cast<double>(values.size());
+  for (size_t i = 0; i < values.size(); ++i) {
+    const double cx = x0 + slot * (static_cast<double>(i) + 0.5);
+    out << "<text x=\"" << F(cx) << "\" y=\"" << F(y0 + h + 16) << "\" text-anchor=\"middle\" font-size=\"12\">"
+        << i + 1 << "</text>\n";
+    if (!defined[i]) {
+      out << "<text x=\"" << F(cx) << "\" y=\"" << F(y0 + h - 6) << "\" text-anchor=\"middle\" font-size=\"11\">n/a</text>\n";
+      continue;
+    }
+    const double v = std::min(std::max(values[i], 0.0), top), bh = h * v / top;
+    out << "<rect x=\"" << F(cx - slot * 0.3) << "\" y=\"" << F(y0 + h - bh) << "\" width=\"" << F(slot * 0.6)
+        << "\" height=\"" << F(bh) << "\" fill=\"#4a7ab5\"/>\n<text x=\"" << F(cx) << "\" y=\""
+        << F(y0 + h - bh - 4) << "\" text-anchor=\"middle\" font-size=\"11\">" << F(values[i]) << "</text>\n";
+  }
+  out << "<text x=\"" << F(x0 + w / 2) << "\" y=\"" << F(y0 + h + 34)
+      << "\" text-anchor=\"middle\" font-size=\"12\">faults per set (k)</text>\n";
+}
+
+}  // namespace
+
+void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
+  std::vector<double> fraction, worst;
+  std::vector<bool> analysed, has_worst;
+  double top_worst = 1;
+  for (const auto& z : report["by_size"]) {
+    const double n = static_cast<double>(z["sets"].get<std::uint64_t>() - z["skipped"].get<std::uint64_t>());
+    analysed.push_back(n > 0);
+    fraction.push_back(n > 0 ? static_cast<double>(z["tolerated"].get<std::uint64_t>()) / n : 0);
+    has_worst.push_back(!z["worst_manipulability_ratio"].is_null());
+    worst.push_back(has_worst.back() ? z["worst_manipulability_ratio"].get<double>() : 0);
+    top_worst = std::max(top_worst, worst.back());
+  }
+  const double width = 880, height = 420;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
+      << F(width) << "\" height=\"" << F(height) << "\" viewBox=\"0 0 " << F(width) << " " << F(height)
+      << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  const std::string order = report["fault_tolerance_order"].is_null()
+                                ? "none (nominal not tolerated)"
+                                : std::to_string(report["fault_tolerance_order"].get<int>());
+  out << "<text x=\"" << F(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">"
+      << Escape(report["mechanism"].get<std::string>()) << ": fault-tolerance order " << order << "</text>\n";
+  Panel(out, 70, 80, 330, 270, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
+  Panel(out, 520, 80, 330, 270, "worst-case manipulability ratio (vs nominal)", worst, has_worst, top_worst);
+  out << "</svg>\n";
+}
+
+}  // namespace ocmb::io
