@@ -100,9 +100,10 @@ Vector3d RpyFromRotation(const Eigen::Matrix3d& R);
 
 /// The desired path x_d(t) = a t [cos 2πnt, sin 2πnt], t ∈ [0, 1] (time is
 /// normalised: the spiral takes one time unit), in the two task coordinates,
-/// relative to the start pose. `amplitude` a ≤ 0 picks a default: half of the
-/// smallest strut stroke times the smallest task semi-axis (nominal or
-/// faulted), so the spiral stays well within stroke; without strokes 0.05.
+/// relative to the start pose. `amplitude` a = 0 picks a default: the largest
+/// a for which, to first order at the start pose, no strut of any case's
+/// command (M Sᵀ, T (S J̄)⁺) moves more than half its stroke; without strokes
+/// 0.05 (rad, or 0.05 L for two translations).
 struct Spiral {
   double turns = 3;
   double amplitude = 0;

@@ -1,5 +1,5 @@
 // ocmb plot FILE [--fail F]… [--scenario NAME]… [--coords rx,ry] [--kind velocity|force]
-//           [--overlay] [--rank-tol TOL] -o OUT.svg
+//           [--overlay] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
 // The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism.
 #include "common.hpp"
 #include "ocmb/analysis.hpp"
@@ -15,6 +15,7 @@ struct PlotArgs {
   std::vector<std::string> fails, scenarios;
   bool overlay = false;
   double rank_tol = 1e-9;
+  std::string method = "fast";
 };
 }  // namespace
 
@@ -37,6 +38,8 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", args->output, "write the SVG to this file (default: standard output)");
   cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
       ->check(CLI::Range(1e-15, 1e-2));
+  cmd->add_option("--method", args->method, "fast (default) or dense (the paper's form), as for analyze")
+      ->check(CLI::IsMember({"fast", "dense"}));
   cmd->callback([args, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
@@ -53,6 +56,7 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
     StringToEllipseKind(args->kind, &kind);
     Options options;
     options.rank_tol = args->rank_tol;
+    StringToMethod(args->method, &options.method);
     const Analysis nominal = Analyze(loaded.mechanism, {}, options);
     const Analysis faulted = Analyze(loaded.mechanism, faults, options);
     Output out(args->output);

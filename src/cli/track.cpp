@@ -1,5 +1,6 @@
 // ocmb track FILE [--fail F]… [--scenario NAME]… [--coords rx,ry]
 //            [--spiral turns=…,amplitude=…,samples=…] [--format text|csv|json] [-o OUT] [--svg OUT.svg]
+//            [--rank-tol TOL] [--method fast|dense]
 // The paper's Fig. 3: a spiral tracked nominal, faulted uncorrected and faulted corrected.
 #include "common.hpp"
 #include "ocmb/error.hpp"
@@ -14,6 +15,7 @@ struct TrackArgs {
   std::string file, output, svg, coords, spiral, format = "text";
   std::vector<std::string> fails, scenarios;
   double rank_tol = 1e-9;
+  std::string method = "fast";
 };
 }  // namespace
 
@@ -33,13 +35,16 @@ void RegisterTrack(CLI::App& app, int& exit_code) {
                   "the two task coordinates of the spiral, e.g. rx,ry (default: the file's task when it "
                   "requires exactly two, else rx,ry)");
   cmd->add_option("--spiral", args->spiral,
-                  "turns=N,amplitude=A,samples=S (defaults 3 turns, 200 steps, amplitude 0 = half the "
-                  "smallest stroke times the smallest task semi-axis); amplitude in rad or the file's length unit");
+                  "turns=N,amplitude=A,samples=S (defaults: 3 turns, 200 steps, amplitude 0 = the largest that "
+                  "keeps every strut within half its stroke, to first order); amplitude in rad or the file's "
+                  "length unit");
   cmd->add_option("--format", args->format, "report format")->check(CLI::IsMember({"text", "csv", "json"}));
   cmd->add_option("-o,--output", args->output, "write the report to this file instead of standard output");
   cmd->add_option("--svg", args->svg, "also write the three traced paths vs the desired spiral as SVG");
   cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
       ->check(CLI::Range(1e-15, 1e-2));
+  cmd->add_option("--method", args->method, "fast (default) or dense (the paper's form), as for analyze")
+      ->check(CLI::IsMember({"fast", "dense"}));
   cmd->callback([args, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
@@ -47,6 +52,7 @@ void RegisterTrack(CLI::App& app, int& exit_code) {
     TrackOptions options;
     options.coordinates = DefaultCoordinatePair(loaded.mechanism);
     options.analysis.rank_tol = args->rank_tol;
+    StringToMethod(args->method, &options.analysis.method);
     try {
       if (!args->coords.empty()) options.coordinates = ParseCoordinatePair(args->coords);
     } catch (const InputError& e) {

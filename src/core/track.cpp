@@ -417,29 +417,46 @@ void CheckOptions(const TrackOptions& o) {
   if (!std::isfinite(s.amplitude) || s.amplitude < 0)
     throw InputError("spiral amplitude = " + Format(s.amplitude) +
                      " must be a positive number (task units), or 0 for the default");
-  if (s.samples < 4 || s.samples > 100000)
-    throw InputError("spiral samples = " + std::to_string(s.samples) + " must be between 4 and 100000");
+  if (s.samples < 4 || s.samples > 20000)
+    throw InputError("spiral samples = " + std::to_string(s.samples) + " must be between 4 and 20000");
 }
 
-// Smallest σ of the scaled two-row map (0 when rank-deficient).
-double SmallestTaskSemiAxis(const Analysis& a, const std::array<int, 2>& coordinates,
-                            const Eigen::Vector2d& weight) {
+// The commands per unit (scaled) task velocity at the start pose: M Sᵀ (nominal
+// and uncorrected) and T (S J̄)⁺ (corrected), rows = the analyses' active joints.
+MatrixXd NominalCommand(const Analysis& a, const std::array<int, 2>& coordinates, const Eigen::Vector2d& weight) {
+  MatrixXd S = MatrixXd::Zero(6, 2);
+  for (int i = 0; i < 2; ++i) S(coordinates[i], i) = 1.0 / weight[i];
+  return a.hexapod->M * S;
+}
+MatrixXd CorrectedCommand(const Analysis& a, const std::array<int, 2>& coordinates, const Eigen::Vector2d& weight) {
   const std::vector<int> rows(coordinates.begin(), coordinates.end());
-  if (SelectTaskRows(a, rows).rank < 2) return 0;
-  const MatrixXd SJbar = weight.asDiagonal() * Rows(a.Jbar, rows);
-  const VectorXd s = FullSvd(SJbar).s;
-  return s.size() == 2 ? s[1] : 0;
+  const int rank = SelectTaskRows(a, rows).rank;
+  return a.T * PseudoInverse(FullSvd(Rows(a.Jbar, rows)), rank) * weight.cwiseInverse().asDiagonal();
+}
+
+// The largest a for which no commanded strut rate, integrated, exceeds half its
+// stroke to first order: strut i moves at most ‖row i‖·a for a path of radius a.
+double StrokeLimitedAmplitude(const Mechanism& m, const Analysis& a, const MatrixXd& command) {
+  double amplitude = kInf;
+  for (size_t i = 0; i < a.active_names.size(); ++i) {
+    const std::string strut = a.active_names[i].substr(0, a.active_names[i].find('-'));
+    for (const StrutGeometry& g : m.hexapod->struts) {
+      if (g.chain != strut || !g.stroke) continue;
+      const double gain = command.row(static_cast<Eigen::Index>(i)).norm();
+      const double stroke = std::min(-(*g.stroke)[0], (*g.stroke)[1]);
+      if (gain > 0 && stroke > 0) amplitude = std::min(amplitude, 0.5 * stroke / gain);
+    }
+  }
+  return amplitude;
 }
 
 double DefaultAmplitude(const Mechanism& m, const Analysis& nominal, const Analysis& faulted,
                         const std::array<int, 2>& coordinates, const Eigen::Vector2d& weight) {
-  double stroke = kInf;
-  for (const StrutGeometry& g : m.hexapod->struts)
-    if (g.stroke) stroke = std::min(stroke, std::min(-(*g.stroke)[0], (*g.stroke)[1]));
-  double sigma = SmallestTaskSemiAxis(nominal, coordinates, weight);
-  const double sigma_faulted = SmallestTaskSemiAxis(faulted, coordinates, weight);
-  if (sigma_faulted > 0) sigma = std::min(sigma, sigma_faulted);
-  if (std::isfinite(stroke) && stroke > 0 && sigma > 0) return 0.5 * stroke * sigma;
+  const double amplitude =
+      std::min({StrokeLimitedAmplitude(m, nominal, NominalCommand(nominal, coordinates, weight)),
+                StrokeLimitedAmplitude(m, faulted, NominalCommand(faulted, coordinates, weight)),
+                StrokeLimitedAmplitude(m, faulted, CorrectedCommand(faulted, coordinates, weight))});
+  if (std::isfinite(amplitude)) return amplitude;
   const bool translations_only = !IsRotation(coordinates[0]) && !IsRotation(coordinates[1]);
   return translations_only ? 0.05 * m.characteristic_length : 0.05;
 }
