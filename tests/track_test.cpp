@@ -247,3 +247,15 @@ TEST_CASE("track: an unstable fault set is refused", "[track]") {
   const FaultSet faults = ParseFaultList(uw.mechanism, "strut4-actuator:torque");
   CHECK_THROWS_WITH(Track(uw.mechanism, faults, Quick()), Catch::Contains("unstable"));
 }
+
+TEST_CASE("track: the default amplitude keeps every case of the 8-strut octopod within stroke", "[track]") {
+  const io::LoadedMechanism octopod = io::LoadMechanismFile(OCMB_SOURCE_DIR "/mechanisms/redundant_octopod.yaml");
+  const FaultSet faults = io::FindScenario(octopod, "s2-stuck-s5-torque");
+  const TrackResult r = Track(octopod.mechanism, faults, Quick(16, 1));
+  for (const TrackCase& c : r.cases) {
+    INFO(ToString(c.kind) << " stroke use " << c.stroke_use);
+    CHECK(c.within_stroke);
+    CHECK(c.stroke_use > 0.05);
+  }
+  CHECK(r.cases[1].rms_error >= 10 * r.cases[2].rms_error);
+}
