@@ -332,6 +332,12 @@ TEST_CASE("diff: unreadable input exits 2 with file:line:column", "[diff]") {
   CHECK_THAT(run.err,
              Catch::StartsWith(version + ":3:14: error: ocmb-report version 2; this ocmb reads version 1"));
 
+  const std::string overflow =
+      WriteText("overflow.json", "{\n  \"format\": \"ocmb-report\",\n  \"version\": 1,\n  \"dof\": 1e999\n}\n");
+  run = Run("diff " + good + " " + overflow);
+  CHECK(run.code == 2);
+  CHECK_THAT(run.err, Catch::StartsWith(overflow + ":4:10: error: invalid JSON: number 1e999 is out of range"));
+
   const std::string array = WriteText("array.json", "\n  [1, 2]\n");
   CHECK_THAT(Run("diff " + array + " " + good).err,
              Catch::StartsWith(array + ":2:3: error: not an ocmb report: the top level is an array"));

@@ -485,6 +485,15 @@ ordered_json ReadReportText(const std::string& text, const std::string& display_
     std::string what = e.what();
     if (const size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     throw InputError("invalid JSON: " + what + kWriteOne, display_name, line, column);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double: nlohmann names it but gives no position.
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+    const size_t at = number.empty() ? kNowhere : text.find(number);
+    const auto [line, column] = LineColumn(text, at == kNowhere ? 0 : at);
+    throw InputError("invalid JSON: number " + number + " is out of range; write a finite number" + kWriteOne,
+                     display_name, at == kNowhere ? 0 : line, at == kNowhere ? 0 : column);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("invalid JSON: ") + e.what() + kWriteOne, display_name);
   }
