@@ -39,7 +39,7 @@ TaskRows SelectTaskRows(const Analysis& analysis, const std::vector<int>& coordi
   t.coordinates = coordinates;
   const MatrixXd SJbar_dimensionless = Rows(k.Jbar, coordinates);
   const VectorXd s = FullSvd(SJbar_dimensionless).s;
-  const double threshold = analysis.rank_tol * SpectralNorm(k.J);
+  const double threshold = analysis.rank_tol * k.scale_J;  // the product rule, as EvaluateTask
   while (t.rank < s.size() && s[t.rank] > threshold) ++t.rank;
 
   bool rotational = true, translational = true;
