@@ -392,6 +392,16 @@ YAML::Node ParseTree(const std::string& text, const std::string& display_name, b
       std::string what = e.what();
       if (const size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
       throw InputError("invalid JSON: " + what, display_name, line, column);
+    } catch (const nlohmann::json::out_of_range& e) {
+      // A number too large for a double (e.g. 1E400): nlohmann gives no position,
+      // so locate the quoted number it names (found by the fuzzer: it escaped as exit 3).
+      const std::string what = e.what();
+      const size_t open = what.find('\''), close = what.rfind('\'');
+      const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+      const size_t at = number.empty() ? std::string::npos : text.find(number);
+      const auto [line, column] = at == std::string::npos ? std::pair<int, int>{0, 0} : LineColumn(text, at);
+      throw InputError("invalid JSON: number " + number + " is out of range; write a finite number", display_name,
+                       line, column);
     }
     std::replace(yaml_text.begin(), yaml_text.end(), '\t', ' ');
   }

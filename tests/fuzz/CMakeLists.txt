@@ -1,0 +1,29 @@
+# libFuzzer targets (SPEC §8): the YAML loader, the JSON loader and the fault
+# grammar. Built only with -DOCMB_FUZZ=ON and CMAKE_CXX_COMPILER=clang++;
+# scripts/fuzz configures, builds and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "OCMB_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+set(OCMB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+# The ocmb sources the loaders need, compiled once with the fuzzer's coverage
+# instrumentation and sanitizers, then linked into each fuzzer.
+set(src ${PROJECT_SOURCE_DIR}/src)
+add_library(ocmb_fuzz_lib OBJECT
+  ${src}/core/error.cpp ${src}/core/linalg.cpp ${src}/core/mechanism.cpp
+  ${src}/core/hexapod.cpp ${src}/core/fault.cpp ${src}/core/kinematics.cpp
+  ${src}/io/yaml_node.cpp ${src}/io/load.cpp)
+target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp)
+target_compile_options(ocmb_fuzz_lib PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+target_compile_definitions(ocmb_fuzz_lib PUBLIC OCMB_VERSION="${PROJECT_VERSION}"
+    OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+foreach(f fuzz_load_yaml fuzz_load_json fuzz_fault_list)
+  add_executable(${f} ${f}.cpp $<TARGET_OBJECTS:ocmb_fuzz_lib>)
+  target_link_libraries(${f} PRIVATE ocmb_fuzz_lib)
+  target_compile_options(${f} PRIVATE ${OCMB_FUZZ_FLAGS} ${OCMB_WARNINGS})
+  target_link_options(${f} PRIVATE ${OCMB_FUZZ_FLAGS})
+endforeach()
