@@ -318,12 +318,12 @@ TEST_CASE("diff: unreadable input exits 2 with file:line:column", "[diff]") {
   CHECK_THAT(run.err, Catch::StartsWith(syntax + ":4:12: error: invalid JSON: syntax error"));
 
   const std::string format =
-      WriteText("format.json", "{\n  \"format\": \"ocmb-scan\",\n  \"version\": 1\n}\n");
+      WriteText("format.json", "{\n  \"format\": \"ocmb-plot\",\n  \"version\": 1\n}\n");
   run = Run("diff " + format + " " + good);
   CHECK(run.code == 2);
   CHECK_THAT(run.err,
-             Catch::StartsWith(format + ":2:13: error: not an ocmb report: \"format\" is \"ocmb-scan\"; "
-                                        "expected \"ocmb-report\""));
+             Catch::StartsWith(format + ":2:13: error: not an ocmb report: \"format\" is \"ocmb-plot\"; "
+                                        "expected \"ocmb-report\" or \"ocmb-scan\""));
 
   const std::string version =
       WriteText("version.json", "{\n  \"format\": \"ocmb-report\",\n  \"version\": 2\n}\n");

@@ -301,6 +301,7 @@ TEST_CASE("every mechanism and scenario has a golden report with its command", "
     for (const auto& [scenario, faults] : loaded.scenarios)
       wanted.push_back({stem + "." + scenario, "ocmb analyze mechanisms/" + stem + ".yaml --scenario " +
                                                    scenario + " --format json"});
+    wanted.push_back({stem + ".scan", "ocmb scan mechanisms/" + stem + ".yaml --max-faults 1 --format json"});
     for (const auto& [name, command] : wanted) {
       INFO("add to tests/golden/goldens.txt: " << name << "  " << command
                                                << "\n  then run scripts/update-goldens " << name);
@@ -310,6 +311,7 @@ TEST_CASE("every mechanism and scenario has a golden report with its command", "
       CHECK(fs::exists(kGoldenDir + "/" + name + ".json"));
     }
   }
+  expected.insert("uw_hexapod.actuator-scan");  // the paper's actuator-only question, beside the rest
   for (const auto& [name, command] : manifest) {
     INFO(name << ": a golden for a mechanism or scenario that no longer exists");
     CHECK(expected.count(name) == 1);
@@ -320,6 +322,11 @@ TEST_CASE("every mechanism and scenario has a golden report with its command", "
     INFO(file << " is not in tests/golden/goldens.txt");
     CHECK(manifest.count(file.substr(0, file.size() - 5)) == 1);
   }
+}
+
+bool IsScanGolden(const std::string& name) {
+  return (name.size() > 5 && name.compare(name.size() - 5, 5, ".scan") == 0) ||
+         name.find("-scan") != std::string::npos;
 }
 
 TEST_CASE("every golden is a valid report and a copy of itself", "[golden]") {
@@ -350,9 +357,50 @@ TEST_CASE("golden figures: DOF, redundant constraints, stability, task rank, ver
     CHECK(g["T"][0].size() == static_cast<size_t>(g["counts"]["active"].get<int>() - f.redundant));
   }
   for (const auto& [name, command] : Manifest()) {
+    if (IsScanGolden(name)) continue;  // see "scan goldens" below
     INFO(name << ": add its figures to kFigures");
     CHECK(covered.count(name) == 1);
   }
+}
+
+// Single faults, reasoned per mechanism (joint granularity, K = 1):
+// - uw_hexapod (task rx, ry): per strut a stuck base, actuator or top joint
+//   keeps rx, ry (the payload still turns about a point); a torque failure or
+//   a lost strut leaves 5 struts: unstable. 18 tolerated, 12 failing.
+// - redundant_octopod (no task: all 6 DOF required): torque or loss of one of
+//   8 struts is covered by the 2 redundant constraints (16); any stuck joint
+//   costs DOF (24 failing).
+// - three_finger_grasp (task: all six): one torque failure is covered by the 3
+//   redundant constraints (9); a stuck joint limits the object to that finger's
+//   5 (or, contact stuck, 3) DOF; a lost finger leaves two point contacts,
+//   which cannot resist a turn about the line through them (unstable).
+// - planar_five_bar (task x, y, 2 DOF): every stuck joint costs the DOF, every
+//   torque failure or lost chain frees the linkage: 0 of 9.
+// - general_6_6_hexapod (task: all six): any stuck joint costs DOF, any torque
+//   failure or lost leg leaves 5: 0 of 30.
+TEST_CASE("scan goldens: single-fault counts and the actuator-only scan", "[golden]") {
+  const std::vector<std::tuple<std::string, int, int, int>> counts = {
+      {"uw_hexapod.scan", 30, 18, 0},      {"redundant_octopod.scan", 40, 16, 0},
+      {"three_finger_grasp.scan", 24, 9, 0}, {"planar_five_bar.scan", 9, 0, 0},
+      {"general_6_6_hexapod.scan", 30, 0, 0}};
+  for (const auto& [name, sets, tolerated, order] : counts) {
+    INFO(name);
+    const json g = Golden(name);
+    CHECK(g["format"] == "ocmb-scan");
+    CHECK(g["by_size"][0]["sets"] == sets);
+    CHECK(g["by_size"][0]["tolerated"] == tolerated);
+    CHECK(g["fault_tolerance_order"] == order);
+  }
+  for (const auto& f : Golden("three_finger_grasp.scan")["minimal_failing_sets"]) {
+    const std::string fault = f[0].get<std::string>();
+    CHECK(fault.find(":torque") == std::string::npos);  // torque failures are all tolerated
+  }
+  // Order 3, failing sets = two parallel strut pairs (tests/scan_test.cpp derives it from the strut lines).
+  const json a = Golden("uw_hexapod.actuator-scan");
+  CHECK(a["fault_tolerance_order"] == 3);
+  CHECK(a["minimal_failing_sets"].size() == 3);
+  CHECK(a["by_size"][3]["failing"] == 3);
+  CHECK(a["by_size"][4]["failing"] == 6);
 }
 
 TEST_CASE("uw_hexapod goldens: mobility and unactuated motion from the strut lines", "[golden]") {
@@ -403,7 +451,7 @@ TEST_CASE("redundant_octopod goldens: which struts hold the payload", "[golden]"
     CheckMobility(Golden(name), MatrixXd::Identity(6, 6));
   }
   for (const auto& [name, command] : Manifest()) {
-    if (name.rfind("redundant_octopod.", 0) != 0) continue;
+    if (name.rfind("redundant_octopod.", 0) != 0 || IsScanGolden(name)) continue;
     INFO(name);
     CheckStewart(Golden(name), s);
     CHECK(Golden(name)["hexapod"]["within_stroke"] == true);  // analysed at its home pose
@@ -441,7 +489,7 @@ TEST_CASE("general_6_6_hexapod goldens: stroke at the pose, stuck leg, lost leg"
   CheckMobility(Golden("general_6_6_hexapod.leg5-actuator-stuck"), NullSpace(s.Rows({"leg5"})));
   CheckUnactuated(Golden("general_6_6_hexapod.leg3-lost"), NullSpace(s.Rows(Except(all, {"leg3"}))));
   for (const auto& [name, command] : Manifest()) {
-    if (name.rfind("general_6_6_hexapod.", 0) != 0) continue;
+    if (name.rfind("general_6_6_hexapod.", 0) != 0 || IsScanGolden(name)) continue;
     INFO(name);
     CheckStewart(Golden(name), s);
   }

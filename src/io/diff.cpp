@@ -508,8 +508,10 @@ ordered_json ReadReportText(const std::string& text, const std::string& display_
   if (!report.is_object()) throw fail("", "the top level is " + TypeName(report) + ", not an object");
   const auto format = report.find("format");
   if (format == report.end()) throw fail("", "no \"format\" key; expected \"format\": \"ocmb-report\"");
-  if (*format != "ocmb-report")
-    throw fail("format", "\"format\" is " + Show(*format) + "; expected \"ocmb-report\"");
+  // Scan reports (ocmb-scan) hold counts and fault names only: their keys are
+  // compared as plain JSON values, with the numeric tolerance.
+  if (*format != "ocmb-report" && *format != "ocmb-scan")
+    throw fail("format", "\"format\" is " + Show(*format) + "; expected \"ocmb-report\" or \"ocmb-scan\"");
   const auto version = report.find("version");
   if (version == report.end()) throw fail("", "no \"version\" key; expected \"version\": 1");
   if (!version->is_number_integer() || *version != 1)
