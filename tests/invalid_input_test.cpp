@@ -4,7 +4,9 @@
 // against the offending text named in the file's .at sibling, when there is one.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "cli_util.hpp"
 
@@ -38,4 +40,19 @@ TEST_CASE("bad input on standard input is located in <stdin>", "[invalid]") {
   const auto r = Run("analyze - < mechanisms/invalid/unknown_key.yaml");
   CHECK(r.code == 2);
   CHECK(r.err.rfind("<stdin>:3:3: error: unknown key 'strust'", 0) == 0);
+}
+
+TEST_CASE("a huge file is refused at once with its size, not parsed", "[invalid]") {
+  // Generated here rather than committed: 65 MiB of comment lines after a header.
+  const std::string path = ocmb::test::TempPath("huge.yaml");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "ocmb: 1\n";
+    const std::string line(1023, '#');
+    for (int i = 0; i < 65 * 1024; ++i) out << line << '\n';
+  }
+  const auto r = Run("analyze " + path);
+  CHECK(r.code == 2);
+  CHECK(r.err == path + ": error: the file is 65 MiB; input files are limited to 64 MiB\n");
+  std::remove(path.c_str());
 }

@@ -375,10 +375,39 @@ Source ReadSource(const std::string& path) {
 }
 
 // Syntax-checks (JSON strictly) and parses into a located yaml-cpp tree.
+// Flow nesting ([ and {) deeper than any mechanism needs: yaml-cpp gives up
+// near 500 levels with an unhelpful message, so stop earlier and say where.
+void CheckNesting(const std::string& text, const std::string& display_name) {
+  constexpr int kMaxDepth = 64;
+  int depth = 0;
+  char quote = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quote) {
+      if (c == '\\' && quote == '"') ++i;
+      else if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\n')) {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth) {
+        const auto [line, column] = LineColumn(text, i);
+        throw InputError("brackets are nested more than " + std::to_string(kMaxDepth) +
+                             " deep here; a mechanism file needs a few levels (check for a runaway '[' or '{')",
+                         display_name, line, column);
+      }
+    } else if (c == ']' || c == '}') {
+      depth = std::max(0, depth - 1);
+    }
+  }
+}
+
 YAML::Node ParseTree(const std::string& text, const std::string& display_name, bool json) {
   constexpr size_t kMaxBytes = 64 << 20;
   if (text.size() > kMaxBytes)
     throw InputError("the file is " + std::to_string(text.size() >> 20) + " MiB; input files are limited to 64 MiB", display_name);
+  CheckNesting(text, display_name);
   std::string yaml_text = text;
   if (json) {
     // Strict JSON syntax first (nlohmann), then the same text through yaml-cpp for
