@@ -391,7 +391,8 @@ TEST_CASE("scan goldens: single-fault counts and the actuator-only scan", "[gold
     CHECK(g["by_size"][0]["tolerated"] == tolerated);
     CHECK(g["fault_tolerance_order"] == order);
   }
-  for (const auto& f : Golden("three_finger_grasp.scan")["minimal_failing_sets"]) {
+  const json grasp = Golden("three_finger_grasp.scan");  // kept: the loop must not outlive it
+  for (const auto& f : grasp["minimal_failing_sets"]) {
     const std::string fault = f[0].get<std::string>();
     CHECK(fault.find(":torque") == std::string::npos);  // torque failures are all tolerated
   }
