@@ -33,10 +33,14 @@ add_test(NAME schema_validates_mechanisms
           ${PROJECT_SOURCE_DIR}/schema/ocmb-mechanism.schema.json ${PROJECT_SOURCE_DIR})
 
 # SPEC §0: an outside project can find_package(ocmb) and link ocmb::core.
-add_test(NAME install_find_package
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/install_check)
-set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2")
+# Not in the sanitized build: the outside project is not instrumented, and
+# mixing instrumented and plain Eigen code is not what this test is about.
+if(NOT OCMB_SANITIZE)
+  add_test(NAME install_find_package
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+  set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2")
+endif()
 
 # ocmb diff (the library and the command) and the golden reports' independent figures.
 foreach(t diff_test golden_test)
