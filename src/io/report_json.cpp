@@ -3,47 +3,11 @@
 
 #include "ocmb/io/report.hpp"
 
+#include "json_values.hpp"
+
 namespace ocmb::io {
 
 using nlohmann::ordered_json;
-
-namespace {
-
-ordered_json Number(double x) {
-  if (!std::isfinite(x)) return nullptr;
-  if (std::abs(x) < 1e-13) return 0.0;
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", x);
-  return std::strtod(buffer, nullptr);
-}
-
-ordered_json Vector(const Eigen::VectorXd& v) {
-  ordered_json out = ordered_json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(Number(v[i]));
-  return out;
-}
-
-// A matrix as a list of its rows.
-ordered_json Rows(const Eigen::MatrixXd& M) {
-  ordered_json out = ordered_json::array();
-  for (Eigen::Index r = 0; r < M.rows(); ++r) out.push_back(Vector(M.row(r).transpose()));
-  return out;
-}
-
-// A set of directions (matrix columns) as a list of vectors.
-ordered_json Directions(const Eigen::MatrixXd& M) {
-  ordered_json out = ordered_json::array();
-  for (Eigen::Index c = 0; c < M.cols(); ++c) out.push_back(Vector(M.col(c)));
-  return out;
-}
-
-ordered_json Names(const std::vector<int>& coordinates) {
-  ordered_json out = ordered_json::array();
-  for (int c : coordinates) out.push_back(kTaskCoordinateNames[c]);
-  return out;
-}
-
-}  // namespace
 
 ordered_json ReportTree(const Analysis& a) {
   ordered_json r;
