@@ -33,6 +33,7 @@ add_library(ocmb_core
   src/core/fault.cpp
   src/core/kinematics.cpp
   src/core/fast.cpp
+  src/core/fast_evaluate.cpp
   src/core/scan.cpp
   src/core/analysis.cpp
   src/core/track.cpp)

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "ocmb/scan.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;
@@ -133,4 +134,113 @@ TEST_CASE("the fast path's per-chain cache gives the same answer as a fresh anal
     CHECK((a.T - b.T).norm() == 0);
     CHECK((a.Jbar - b.Jbar).norm() == 0);
   }
+}
+
+namespace {
+
+struct RouteCounts {
+  int compared = 0, clear = 0, unstable_clear = 0, redundant_clear = 0;
+};
+
+// Evaluate by the certified QR route (when it holds) and by the SVD route, and
+// the dense form's Solve + EvaluateTask + Tolerated: the same figures.
+void CompareRoutes(const Mechanism& m, const FaultSet& faults, RouteCounts& counts) {
+  const TaskReference ref = MakeTaskReference(m, SolveDense(m, ApplyFaults(m, {}), {}), 1e-9);
+  const FaultedState state = ApplyFaults(m, faults);
+  FastAnalyzer analyzer(m, {});
+  const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
+  const bool clear = analyzer.clear_evaluations() == 1;
+  const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+  REQUIRE(analyzer.clear_evaluations() + analyzer.svd_evaluations() == 2u);
+  const Kinematics k = SolveDense(m, state, {});
+  const TaskFigures t = EvaluateTask(k, ref, 1e-9);
+  const bool dense_ill = VerdictIllConditioned(k, t);
+  // A certified case is never one the SVD route finds fragile (beyond the
+  // per-chain passive decisions, which both routes share). The dense form
+  // decides on other matrices, so its margins can differ near a threshold.
+  if (clear) CHECK(a.ill_conditioned == b.ill_conditioned);
+  if (dense_ill || b.ill_conditioned) return;
+  ++counts.compared;
+  counts.clear += clear ? 1 : 0;
+  counts.unstable_clear += clear && !a.stable ? 1 : 0;
+  counts.redundant_clear += clear && a.redundant_constraints > 0 ? 1 : 0;
+  for (const FastAnalyzer::Figures* f : {&a, &b}) {
+    CHECK(f->stable == k.stable);
+    CHECK(f->dof == k.dof);
+    CHECK(f->redundant_constraints == k.redundant_constraints);
+    CHECK(f->task_rank == t.rank.rank);
+    CHECK(f->tolerated == Tolerated(k, t, ref));
+    CHECK(f->ill_conditioned == false);
+    CHECK(std::abs(f->manipulability_ratio - t.manipulability_ratio) <= 1e-9 * (1 + t.manipulability_ratio));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Evaluate: the certified QR route and the SVD route give the dense form's figures", "[fast]") {
+  RouteCounts random, platforms, near;
+  std::mt19937 rng(4242);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Mechanism m = test::RandomMechanism(rng);
+    INFO("random trial " << trial);
+    CompareRoutes(m, test::RandomFaults(m, rng), random);
+  }
+  for (int trial = 0; trial < 300; ++trial) {
+    const int struts = 6 + 2 * (trial % 4);
+    const HexapodSpec spec = test::RandomPlatform(struts, rng, trial % 2 ? JointType::kUniversal : JointType::kSpherical);
+    Mechanism m = BuildHexapod(spec, spec.home);
+    if (trial % 3 == 0) m.task_required = {0, 1};
+    INFO("platform trial " << trial);
+    CompareRoutes(m, test::RandomFaults(m, rng), platforms);
+  }
+  for (double epsilon : {1e-3, 1e-5, 1e-7, 1e-9}) {
+    for (int trial = 0; trial < 100; ++trial) {
+      const Mechanism m = NearSingular(test::RandomMechanism(rng), rng, epsilon);
+      INFO("near-singular trial " << trial << " epsilon " << epsilon);
+      CompareRoutes(m, test::RandomFaults(m, rng), near);
+    }
+  }
+  INFO("random " << random.clear << "/" << random.compared << ", platforms " << platforms.clear << "/"
+                 << platforms.compared << ", near-singular " << near.clear << "/" << near.compared);
+  CHECK(random.compared > 900);
+  CHECK(platforms.compared > 290);
+  // Both routes are exercised, and the certified one on stable, unstable and redundant cases.
+  CHECK(random.clear > 300);
+  CHECK(random.clear < random.compared);
+  CHECK(random.unstable_clear > 50);
+  CHECK(random.redundant_clear > 50);
+  CHECK(platforms.clear > 200);
+  CHECK(near.compared > 200);
+}
+
+TEST_CASE("Evaluate: both routes agree on every fault set of size ≤ 2 of the cubic hexapod", "[fast]") {
+  Mechanism m = test::CubicHexapod();
+  m.task_required = {0, 1};
+  ScanOptions o;
+  o.granularity = Granularity::kAxis;
+  const std::vector<Fault> universe = FaultUniverse(m, o);
+  const TaskReference ref = MakeTaskReference(m, SolveDense(m, ApplyFaults(m, {}), {}), 1e-9);
+  FastAnalyzer analyzer(m, {});
+  int sets = 0;
+  for (size_t i = 0; i < universe.size(); ++i) {
+    for (size_t j = i; j < universe.size(); ++j) {
+      const FaultSet faults = i == j ? FaultSet{universe[i]} : FaultSet{universe[i], universe[j]};
+      if (!Contradiction(m, faults).empty()) continue;
+      const FaultedState state = ApplyFaults(m, faults);
+      const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
+      const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+      INFO(FaultName(m, faults[0]) << " " << FaultName(m, faults.back()));
+      CHECK(a.stable == b.stable);
+      CHECK(a.dof == b.dof);
+      CHECK(a.redundant_constraints == b.redundant_constraints);
+      CHECK(a.task_rank == b.task_rank);
+      CHECK(a.tolerated == b.tolerated);
+      CHECK(a.ill_conditioned == b.ill_conditioned);
+      CHECK(std::abs(a.manipulability_ratio - b.manipulability_ratio) <= 1e-12 * (1 + b.manipulability_ratio));
+      ++sets;
+    }
+  }
+  CHECK(sets > 1400);
+  // Most of a scan takes the certified route.
+  CHECK(analyzer.clear_evaluations() > 0.8 * static_cast<double>(sets));
 }

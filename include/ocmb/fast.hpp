@@ -36,7 +36,14 @@ class FastAnalyzer {
     bool tolerated = false;
     bool ill_conditioned = false;
   };
-  Figures Evaluate(const FaultedState& state, const TaskReference& reference);
+  /// kAuto takes the certified QR route when every decision is clearly away from
+  /// its threshold, else the SVD route; kSvd always takes the SVD route (for tests).
+  enum class Route { kAuto, kSvd };
+  Figures Evaluate(const FaultedState& state, const TaskReference& reference, Route route = Route::kAuto);
+
+  /// How many Evaluate calls each route decided (the benchmark reports the share).
+  std::uint64_t clear_evaluations() const { return clear_evaluations_; }
+  std::uint64_t svd_evaluations() const { return svd_evaluations_; }
 
   const Mechanism& mechanism() const { return mechanism_; }
 
@@ -56,19 +63,27 @@ class FastAnalyzer {
   const Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
   Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
 
-  /// Gathers the present chains' variants into W_ and B_ (and the stuck actuators).
-  void Assemble(const FaultedState& state);
+  /// Gathers the present chains' variants into WB_ = [W B] (and the stuck
+  /// actuators); false when the mechanism is too large for the stack matrices.
+  bool Assemble(const FaultedState& state);
+  // The routes of Evaluate (fast_evaluate.cpp), on the assembled WB_.
+  bool EvaluateClear(const TaskReference& reference, Figures& figures) const;
+  Figures EvaluateBySvd(const TaskReference& reference) const;
+  Figures EvaluateLarge(const FaultedState& state, const TaskReference& reference);
 
   const Mechanism& mechanism_;
   Options options_;
   // Scratch reused across calls (a scan calls Evaluate millions of times).
   std::vector<const Variant*> variants_;
-  std::vector<int> first_active_, stuck_actives_;
+  std::vector<int> stuck_actives_;
   double active_norm_ = 0;
   bool passive_ill_ = false;
-  MatrixXd W_, B_;
+  static constexpr int kMaxStack = 48;  ///< rows and columns of the fixed-capacity matrices
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStack, kMaxStack> WB_;
+  int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)
   std::vector<MatrixXd> J_;  ///< per chain, dimensionless
   std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
+  std::uint64_t clear_evaluations_ = 0, svd_evaluations_ = 0;
 };
 
 }  // namespace ocmb

@@ -158,123 +158,34 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
   return k;
 }
 
-void FastAnalyzer::Assemble(const FaultedState& state) {
+bool FastAnalyzer::Assemble(const FaultedState& state) {
   variants_.clear();
-  first_active_.clear();
   stuck_actives_.clear();
   active_norm_ = 0;
   passive_ill_ = false;
-  int rows = 0, n_a = 0;
+  rows_ = 0;
+  actives_ = 0;
   for (size_t c = 0; c < mechanism_.chains.size(); ++c) {
     if (state.chain_lost[c]) continue;
     const Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
     variants_.push_back(&v);
-    first_active_.push_back(n_a);
     for (size_t j = 0; j < v.active_stuck.size(); ++j)
-      if (v.active_stuck[j]) stuck_actives_.push_back(n_a + static_cast<int>(j));
-    rows += static_cast<int>(v.W.rows());
-    n_a += static_cast<int>(v.active_axes.size());
+      if (v.active_stuck[j]) stuck_actives_.push_back(actives_ + static_cast<int>(j));
+    rows_ += static_cast<int>(v.W.rows());
+    actives_ += static_cast<int>(v.active_axes.size());
     active_norm_ = std::max(active_norm_, v.active_norm);
     passive_ill_ = passive_ill_ || v.rank_passive.ill_conditioned;
   }
-  W_.resize(rows, 6);
-  B_.setZero(rows, n_a);
-  for (size_t i = 0, r = 0; i < variants_.size(); ++i) {
+  if (rows_ > kMaxStack || 6 + actives_ > kMaxStack || rows_ - 6 + actives_ > kMaxStack) return false;
+  WB_.setZero(rows_, 6 + actives_);
+  for (int i = 0, r = 0, a = 0; i < static_cast<int>(variants_.size()); ++i) {
     const Variant& v = *variants_[i];
-    W_.middleRows(r, v.W.rows()) = v.W;
-    B_.block(r, first_active_[i], v.B.rows(), v.B.cols()) = v.B;
-    r += v.W.rows();
+    WB_.block(r, 0, v.W.rows(), 6) = v.W;
+    WB_.block(r, 6 + a, v.B.rows(), v.B.cols()) = v.B;
+    r += static_cast<int>(v.W.rows());
+    a += static_cast<int>(v.B.cols());
   }
-}
-
-namespace {
-
-// Small matrices live on the stack: no heap allocation in a scan's inner loop.
-constexpr int kMaxRows = 48, kMaxCols = 32;
-using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxCols>;
-using SmallSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
-
-}  // namespace
-
-FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const TaskReference& reference) {
-  Assemble(state);
-  if (W_.rows() > kMaxRows || B_.cols() > kMaxCols || W_.rows() - 6 + B_.cols() > kMaxRows) {
-    // Large mechanisms: the general path (same decisions, heap allocated).
-    const Kinematics k = Solve(state);
-    const TaskFigures t = EvaluateTask(k, reference, options_.rank_tol);
-    Figures f;
-    f.stable = k.stable;
-    f.dof = k.dof;
-    f.redundant_constraints = k.redundant_constraints;
-    f.task_rank = t.rank.rank;
-    f.manipulability_ratio = t.manipulability_ratio;
-    f.tolerated = Tolerated(k, t, reference);
-    f.ill_conditioned = VerdictIllConditioned(k, t);
-    return f;
-  }
-  const double tol = options_.rank_tol;
-  Figures f;
-  const Eigen::Index rows = W_.rows(), n_a = B_.cols();
-  if (rows == 0) return f;  // nothing holds the payload: unstable, nothing actuated
-
-  const Small W = W_, B = B_;
-  Eigen::JacobiSVD<Small> svd_W(W, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const VectorXd sW = svd_W.singularValues();
-  const RankDecision rank_W = DecideRank("unactuated_motion", "W", sW, sW(0), tol);
-  const int r = rank_W.rank;
-  f.stable = r == 6;
-
-  // [ᴸW̃ B; E] and its null space T.
-  const Eigen::Index stuck = static_cast<Eigen::Index>(stuck_actives_.size());
-  Small A(rows - r + stuck, n_a);
-  A.topRows(rows - r).noalias() = svd_W.matrixU().rightCols(rows - r).transpose() * B;
-  A.bottomRows(stuck).setZero();
-  for (Eigen::Index s = 0; s < stuck; ++s) A(rows - r + s, stuck_actives_[s]) = 1.0;
-  RankDecision rank_A;
-  Eigen::JacobiSVD<Small> svd_A;
-  if (A.rows() > 0) {
-    svd_A.compute(A, Eigen::ComputeFullV);
-    rank_A = DecideRank("constrained_actuators", "[L(W)*B; E]", svd_A.singularValues(),
-                        std::max(active_norm_, stuck > 0 ? 1.0 : 0.0), tol);
-  }
-  f.redundant_constraints = rank_A.rank;
-  const Eigen::Index n_bar = n_a - rank_A.rank;
-
-  // J̄ = W⁺ B T.
-  Small J = svd_W.matrixU().leftCols(r).transpose() * B;
-  J = sW.head(r).cwiseInverse().asDiagonal() * J;
-  J = svd_W.matrixV().leftCols(r) * J;
-  Small Jbar = rank_A.rank == 0 ? J : Small(J * svd_A.matrixV().rightCols(n_bar));
-  const double scale_J = r > 0 ? active_norm_ / sW[r - 1] : 0.0;
-  RankDecision rank_Jbar, rank_task;
-  if (n_bar > 0) {
-    Eigen::JacobiSVD<Small> svd_Jbar(Jbar);
-    rank_Jbar = DecideRank("dof", "Jbar", svd_Jbar.singularValues(), scale_J, tol);
-  }
-  f.dof = rank_Jbar.rank;
-
-  // S J̄ for the task rows; manipulability from the kept semi-axes.
-  Small SJbar(static_cast<Eigen::Index>(reference.rows.size()), n_bar);
-  for (size_t i = 0; i < reference.rows.size(); ++i) SJbar.row(i) = Jbar.row(reference.rows[i]);
-  double manipulability = 0;
-  if (n_bar > 0) {
-    Eigen::JacobiSVD<Small> svd_task(SJbar);
-    const VectorXd s = svd_task.singularValues();
-    rank_task = DecideRank("task", "S*Jbar", s, scale_J, tol);
-    if (rank_task.rank >= reference.nominal_rank) {
-      manipulability = 1;
-      for (int i = 0; i < reference.nominal_rank; ++i) manipulability *= s[i];
-    }
-  }
-  f.task_rank = rank_task.rank;
-  f.manipulability_ratio = reference.nominal_manipulability > 0 ? manipulability / reference.nominal_manipulability : 0;
-  const bool available = reference.given ? f.task_rank == static_cast<int>(reference.rows.size())
-                                         : f.dof == reference.nominal_dof;
-  f.tolerated = f.stable && available &&
-                (reference.min_ratio <= 0 || f.manipulability_ratio >= reference.min_ratio);
-  f.ill_conditioned = passive_ill_ || rank_W.ill_conditioned || rank_A.ill_conditioned ||
-                      rank_Jbar.ill_conditioned || rank_task.ill_conditioned;
-  return f;
+  return true;
 }
 
 }  // namespace ocmb

@@ -1,0 +1,225 @@
+// FastAnalyzer::Evaluate: the figures a scan needs of one fault set.
+//
+// Two routes to the same decisions. The clear route certifies, with thin QR
+// factorisations, that every matrix of the decision chain (W, [ᴸW̃ B; E], J̄,
+// S J̄) has full rank with its smallest singular value at least twice the edge
+// of the ill-conditioned band (σ_min > 2·10³·rank_tol·scale). Such a decision
+// cannot differ from the SVD's, so the figures are the SVD route's, at a
+// fraction of the cost. When any certificate fails (a rank drop, or a value near
+// a threshold) the SVD route decides, as the dense form does.
+//
+// The certificate: for X = Q R (or Xᵀ = Q R when X is wide), σ_i(X) = σ_i(R)
+// and σ_min(R) ≥ 1/‖R⁻¹‖_F; the scales it compares against are upper bounds
+// (‖W‖_F ≥ ‖W‖₂, and ‖J_a‖ / lower bound of σ_min(W) for the product rule).
+#include <cmath>
+
+#include "ocmb/fast.hpp"
+#include "small_qr.hpp"
+
+namespace ocmb {
+
+namespace {
+
+using small::Index;
+
+// The certificate's lower bound on σ_min of X (a QR of X, or of Xᵀ when X is
+// wide); `product` gets Π σ_i when asked for.
+double SigmaMinLower(const small::Matrix& X, double* product = nullptr) {
+  small::Matrix Y = X.rows() >= X.cols() ? X : small::Matrix(X.transpose());
+  small::Vector tau;
+  small::Matrix R_inverse;
+  const Index k = Y.cols();
+  small::FactorColumns(Y, k, tau);
+  if (product) *product = small::TriangleDeterminant(Y, k);
+  return small::InvertTriangle(Y, k, R_inverse);
+}
+
+// The verdict's figures from the decided ranks and the manipulability (the
+// product of the first nominal_rank semi-axes; 1 when there are none).
+void Finish(FastAnalyzer::Figures& f, double manipulability, const TaskReference& reference) {
+  f.manipulability_ratio =
+      reference.nominal_manipulability > 0 ? manipulability / reference.nominal_manipulability : 0;
+  const bool available = reference.given ? f.task_rank == static_cast<int>(reference.rows.size())
+                                         : f.dof == reference.nominal_dof;
+  f.tolerated = f.stable && available &&
+                (reference.min_ratio <= 0 || f.manipulability_ratio >= reference.min_ratio);
+}
+
+}  // namespace
+
+FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const TaskReference& reference,
+                                             Route route) {
+  if (!Assemble(state)) {
+    ++svd_evaluations_;
+    return EvaluateLarge(state, reference);
+  }
+  Figures f;
+  if (rows_ == 0) {  // nothing holds the payload: unstable, only the stuck actuators constrain
+    ++clear_evaluations_;
+    f.redundant_constraints = static_cast<int>(stuck_actives_.size());
+    f.ill_conditioned = passive_ill_;
+    Finish(f, reference.nominal_rank == 0 ? 1.0 : 0.0, reference);
+    return f;
+  }
+  if (route == Route::kAuto && EvaluateClear(reference, f)) {
+    ++clear_evaluations_;
+    return f;
+  }
+  ++svd_evaluations_;
+  return EvaluateBySvd(reference);
+}
+
+bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) const {
+  const double clear = 2e3 * options_.rank_tol;  // twice the ill-conditioned band's upper edge
+  const Index p = rows_, n_a = actives_;
+  const Index stuck = static_cast<Index>(stuck_actives_.size());
+  const double norm_W = WB_.leftCols(6).norm();  // Frobenius ≥ spectral
+
+  // W: full column rank (stable; its left null space adds rows to A) or full
+  // row rank (p < 6: unstable, N(W) is the unactuated motion). J = W⁺ B.
+  small::Vector tau;
+  small::Matrix R_inverse, J(6, n_a), A;
+  double sigma_W = 0;
+  if (p >= 6) {
+    small::Matrix X = WB_;  // [W B] → [R Q₁ᵀB; 0 Q₂ᵀB]
+    small::FactorColumns(X, 6, tau);
+    sigma_W = small::InvertTriangle(X, 6, R_inverse);
+    if (!(sigma_W > clear * norm_W)) return false;
+    J.noalias() = R_inverse.lazyProduct(X.block(0, 6, 6, n_a));
+    A.resize(p - 6 + stuck, n_a);
+    A.topRows(p - 6) = X.bottomRightCorner(p - 6, n_a);  // ᴸW̃ B, rows in the basis Q₂
+  } else {
+    small::Matrix X = WB_.leftCols(6).transpose();  // Wᵀ = Q R, so W⁺ = Q R⁻ᵀ
+    small::FactorColumns(X, p, tau);
+    sigma_W = small::InvertTriangle(X, p, R_inverse);
+    if (!(sigma_W > clear * norm_W)) return false;
+    J.setZero();
+    J.topRows(p).noalias() = R_inverse.transpose().lazyProduct(WB_.rightCols(n_a));
+    small::MultiplyQ(X, p, tau, J);
+    A.resize(stuck, n_a);
+  }
+  f.stable = p >= 6;
+  A.bottomRows(stuck).setZero();
+  for (Index s = 0; s < stuck; ++s) A(A.rows() - stuck + s, stuck_actives_[s]) = 1.0;
+
+  // [ᴸW̃ B; E]: at full row rank T is the last columns of Q in Aᵀ = Q R; at
+  // full column rank no actuator motion is feasible.
+  const double scale_A = std::max(active_norm_, stuck > 0 ? 1.0 : 0.0);
+  small::Matrix Jbar;
+  if (A.rows() == 0) {
+    Jbar = J;
+  } else if (A.rows() <= n_a) {
+    small::Matrix Y = A.transpose();
+    small::FactorColumns(Y, A.rows(), tau);
+    if (!(small::InvertTriangle(Y, A.rows(), R_inverse) > clear * scale_A)) return false;
+    small::MultiplyByQ(Y, A.rows(), tau, J);  // J Q
+    Jbar = J.rightCols(n_a - A.rows());
+  } else {
+    if (!(SigmaMinLower(A) > clear * scale_A)) return false;
+    Jbar.resize(6, 0);
+  }
+  f.redundant_constraints = static_cast<int>(std::min(A.rows(), n_a));
+
+  // J̄ and S J̄ at full rank; the product rule's scale ‖J_a‖ ‖W⁺‖ from above.
+  const Index n_bar = Jbar.cols(), task_rows = static_cast<Index>(reference.rows.size());
+  const double scale_J = active_norm_ / sigma_W;
+  double manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
+  if (n_bar > 0) {
+    if (!(SigmaMinLower(Jbar) > clear * scale_J)) return false;
+    small::Matrix SJbar(task_rows, n_bar);
+    for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = Jbar.row(reference.rows[i]);
+    double product = 0;
+    if (!(SigmaMinLower(SJbar, &product) > clear * scale_J)) return false;
+    const int rank = static_cast<int>(std::min(task_rows, n_bar));
+    if (rank == reference.nominal_rank) {
+      manipulability = product;
+    } else if (rank > reference.nominal_rank) {  // the first nominal_rank semi-axes only
+      const Eigen::JacobiSVD<small::Matrix> svd(SJbar);
+      manipulability = svd.singularValues().head(reference.nominal_rank).prod();
+    }
+    f.dof = static_cast<int>(std::min<Index>(6, n_bar));
+    f.task_rank = rank;
+  }
+  Finish(f, manipulability, reference);
+  f.ill_conditioned = passive_ill_;
+  return true;
+}
+
+FastAnalyzer::Figures FastAnalyzer::EvaluateLarge(const FaultedState& state, const TaskReference& reference) {
+  // Large mechanisms: the general path (same decisions, heap allocated).
+  const Kinematics k = Solve(state);
+  const TaskFigures t = EvaluateTask(k, reference, options_.rank_tol);
+  Figures f;
+  f.stable = k.stable;
+  f.dof = k.dof;
+  f.redundant_constraints = k.redundant_constraints;
+  f.task_rank = t.rank.rank;
+  f.manipulability_ratio = t.manipulability_ratio;
+  f.tolerated = Tolerated(k, t, reference);
+  f.ill_conditioned = VerdictIllConditioned(k, t);
+  return f;
+}
+
+using Small = small::Matrix;
+
+FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference) const {
+  const double tol = options_.rank_tol;
+  Figures f;
+  const Index rows = rows_, n_a = actives_;
+  const Small W = WB_.leftCols(6), B = WB_.rightCols(n_a);
+  Eigen::JacobiSVD<Small> svd_W(W, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const VectorXd sW = svd_W.singularValues();
+  const RankDecision rank_W = DecideRank("unactuated_motion", "W", sW, sW(0), tol);
+  const int r = rank_W.rank;
+  f.stable = r == 6;
+
+  // [ᴸW̃ B; E] and its null space T.
+  const Index stuck = static_cast<Index>(stuck_actives_.size());
+  Small A(rows - r + stuck, n_a);
+  A.topRows(rows - r).noalias() = svd_W.matrixU().rightCols(rows - r).transpose() * B;
+  A.bottomRows(stuck).setZero();
+  for (Index s = 0; s < stuck; ++s) A(rows - r + s, stuck_actives_[s]) = 1.0;
+  RankDecision rank_A;
+  Eigen::JacobiSVD<Small> svd_A;
+  if (A.rows() > 0) {
+    svd_A.compute(A, Eigen::ComputeFullV);
+    rank_A = DecideRank("constrained_actuators", "[L(W)*B; E]", svd_A.singularValues(),
+                        std::max(active_norm_, stuck > 0 ? 1.0 : 0.0), tol);
+  }
+  f.redundant_constraints = rank_A.rank;
+  const Index n_bar = n_a - rank_A.rank;
+
+  // J̄ = W⁺ B T.
+  Small J = svd_W.matrixU().leftCols(r).transpose() * B;
+  J = sW.head(r).cwiseInverse().asDiagonal() * J;
+  J = svd_W.matrixV().leftCols(r) * J;
+  Small Jbar = rank_A.rank == 0 ? J : Small(J * svd_A.matrixV().rightCols(n_bar));
+  const double scale_J = r > 0 ? active_norm_ / sW[r - 1] : 0.0;
+  RankDecision rank_Jbar, rank_task;
+  if (n_bar > 0) {
+    Eigen::JacobiSVD<Small> svd_Jbar(Jbar);
+    rank_Jbar = DecideRank("dof", "Jbar", svd_Jbar.singularValues(), scale_J, tol);
+  }
+  f.dof = rank_Jbar.rank;
+
+  // S J̄ for the task rows; manipulability from the kept semi-axes.
+  Small SJbar(static_cast<Index>(reference.rows.size()), n_bar);
+  for (size_t i = 0; i < reference.rows.size(); ++i) SJbar.row(i) = Jbar.row(reference.rows[i]);
+  double manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
+  if (n_bar > 0) {
+    Eigen::JacobiSVD<Small> svd_task(SJbar);
+    const VectorXd s = svd_task.singularValues();
+    rank_task = DecideRank("task", "S*Jbar", s, scale_J, tol);
+    if (rank_task.rank >= reference.nominal_rank) {
+      manipulability = 1;
+      for (int i = 0; i < reference.nominal_rank; ++i) manipulability *= s[i];
+    }
+  }
+  f.task_rank = rank_task.rank;
+  Finish(f, manipulability, reference);
+  f.ill_conditioned = passive_ill_ || rank_W.ill_conditioned || rank_A.ill_conditioned ||
+                      rank_Jbar.ill_conditioned || rank_task.ill_conditioned;
+  return f;
+}
+
+}  // namespace ocmb
