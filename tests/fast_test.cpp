@@ -244,3 +244,31 @@ TEST_CASE("Evaluate: both routes agree on every fault set of size ≤ 2 of the c
   // Most of a scan takes the certified route.
   CHECK(analyzer.clear_evaluations() > 0.8 * static_cast<double>(sets));
 }
+
+TEST_CASE("Reference: the nominal task figures of Evaluate equal MakeTaskReference of the dense form", "[fast]") {
+  std::mt19937 rng(515);
+  int compared = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Mechanism m = trial % 2 ? test::RandomMechanism(rng) : [&] {
+      const HexapodSpec spec = test::RandomPlatform(6 + 2 * (trial % 3), rng);
+      return BuildHexapod(spec, spec.home);
+    }();
+    if (trial % 4 == 1) m.task_required = {0, 1};
+    if (trial % 4 == 3) m.task_required = {3, 4, 5};
+    const Kinematics nominal = SolveDense(m, ApplyFaults(m, {}), {});
+    const TaskReference expected = MakeTaskReference(m, nominal, 1e-9);
+    if (VerdictIllConditioned(nominal, EvaluateTask(nominal, expected, 1e-9))) continue;
+    FastAnalyzer analyzer(m, {});
+    const TaskReference ref = analyzer.Reference();
+    INFO("trial " << trial);
+    CHECK(ref.rows == expected.rows);
+    CHECK(ref.given == expected.given);
+    CHECK(ref.nominal_dof == expected.nominal_dof);
+    CHECK(ref.nominal_rank == expected.nominal_rank);
+    CHECK(std::abs(ref.nominal_manipulability - expected.nominal_manipulability) <=
+          1e-9 * (1 + expected.nominal_manipulability));
+    CHECK(ref.min_ratio == expected.min_ratio);
+    ++compared;
+  }
+  CHECK(compared > 250);
+}

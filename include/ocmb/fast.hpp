@@ -10,6 +10,7 @@
 ///   J̄                 = W⁺ B T
 /// so every rank decision is on a matrix with 6 columns or n_a columns, and a
 /// fault changes only its own chain's W_i, B_i (cached per chain and local state).
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -41,27 +42,45 @@ class FastAnalyzer {
   enum class Route { kAuto, kSvd };
   Figures Evaluate(const FaultedState& state, const TaskReference& reference, Route route = Route::kAuto);
 
+  /// MakeTaskReference of the nominal mechanism, from Evaluate's figures (the
+  /// nominal DOF, task rank and manipulability) instead of a full Solve.
+  TaskReference Reference();
+
   /// How many Evaluate calls each route decided (the benchmark reports the share).
   std::uint64_t clear_evaluations() const { return clear_evaluations_; }
   std::uint64_t svd_evaluations() const { return svd_evaluations_; }
 
   const Mechanism& mechanism() const { return mechanism_; }
 
+  /// At most six orthonormal rows of R⁶, without a heap allocation.
+  using Basis = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
+
  private:
   /// One chain under one local fault state.
   struct Variant {
-    MatrixXd W;                     ///< (6−r)×6, orthonormal rows spanning N(J_ipᵀ)
+    Basis W;                        ///< (6−r)×6, orthonormal rows spanning N(J_ipᵀ)
     MatrixXd B;                     ///< W J_ia, columns: the chain's actives in order
     double active_norm = 0;         ///< ‖J_ia‖: with ‖W‖ = 1, the scale of B (product rule)
     std::vector<int> active_axes;   ///< chain-local indices of the (still) active axes
-    std::vector<bool> active_stuck;
+    std::vector<int> stuck_slots;   ///< positions in active_axes of the stuck actuators
+    std::vector<int> passive_axes;  ///< non-stuck passive axes: the columns of J_ip
+    /// Rank of J_ip; when a QR certificate decided it (clear of the ill-conditioned
+    /// band), the margins are the SVD's only once Complete has run.
     RankDecision rank_passive;
+    bool exact_margins = false;
+    // Solve only (Complete): the resolvability pieces.
+    bool complete = false;
     MatrixXd W_all;                 ///< rows spanning N(J_i'ᵀ), J_i' = every non-stuck column
     int free_axes = 0;              ///< non-stuck axes
     int free_rank = 0;              ///< rank J_i'
+    bool IsStuck(int slot) const {
+      return std::find(stuck_slots.begin(), stuck_slots.end(), slot) != stuck_slots.end();
+    }
   };
-  const Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
+  Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
   Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
+  /// Fills what only Solve reports: the SVD's passive margins and J_i'.
+  void Complete(int chain, Variant& variant) const;
 
   /// Gathers the present chains' variants into WB_ = [W B] (and the stuck
   /// actuators); false when the mechanism is too large for the stack matrices.
@@ -83,6 +102,7 @@ class FastAnalyzer {
   int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)
   std::vector<MatrixXd> J_;  ///< per chain, dimensionless
   std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
+  std::vector<Variant> uncached_;  ///< per chain: the variant of a chain of more than 32 axes
   std::uint64_t clear_evaluations_ = 0, svd_evaluations_ = 0;
 };
 

@@ -1,11 +1,60 @@
 #include "ocmb/fast.hpp"
 
+#include <algorithm>
+
 #include "ocmb/error.hpp"
+#include "small_qr.hpp"
 
 namespace ocmb {
 
+namespace {
+
+using small::Index;
+
+// The columns `ids` of a chain Jacobian, on the stack when there are at most small::kMax.
+MatrixXd Columns(const MatrixXd& J, const std::vector<int>& ids) {
+  MatrixXd out(6, ids.size());
+  for (size_t j = 0; j < ids.size(); ++j) out.col(j) = J.col(ids[j]);
+  return out;
+}
+small::SixRows StackColumns(const MatrixXd& J, const std::vector<int>& ids) {
+  small::SixRows out(6, static_cast<Index>(ids.size()));
+  for (size_t j = 0; j < ids.size(); ++j) out.col(static_cast<Index>(j)) = J.col(ids[j]);
+  return out;
+}
+
+// J_ip's rank r and W (orthonormal rows spanning N(J_ipᵀ)) from a pivoted QR
+// J_ip P = Q [R11 R12; 0 X22], when the decision is clear: σ_r ≥ 1/‖R11⁻¹‖_F
+// lies above, and σ_{r+1} ≤ ‖X22‖_F below, the ill-conditioned band by a factor
+// 2, with σ_max between the largest column norm and ‖J_ip‖_F. False otherwise.
+bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, FastAnalyzer::Basis* W) {
+  if (J_p.cols() == 0) {
+    *rank = 0;
+    *W = FastAnalyzer::Basis::Identity(6, 6);
+    return true;
+  }
+  small::SixRows X = J_p;
+  const double largest = X.colwise().norm().maxCoeff(), upper = X.norm();
+  small::Vector tau;
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, small::kMax, 1> order;
+  double rest = 0;
+  const Index r = small::FactorPivoted(X, tol * largest, tau, order, &rest);
+  if (!(rest < tol / 2e3 * largest)) return false;
+  small::SixCols R_inverse;
+  if (r > 0 && !(small::InvertTriangle(X, r, R_inverse) > 2e3 * tol * upper)) return false;
+  small::SixRows Q2 = small::SixRows::Zero(6, 6 - r);  // the last 6 − r columns of Q
+  Q2.bottomRows(6 - r).setIdentity();
+  small::MultiplyQ(X, r, tau, Q2);
+  *W = Q2.transpose();
+  *rank = static_cast<int>(r);
+  return true;
+}
+
+}  // namespace
+
 FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
-    : mechanism_(mechanism), options_(options), cache_(mechanism.chains.size()) {
+    : mechanism_(mechanism), options_(options), cache_(mechanism.chains.size()),
+      uncached_(mechanism.chains.size()) {
   OCMB_DEMAND(mechanism.characteristic_length > 0);
   for (const Chain& c : mechanism.chains)
     J_.push_back(ChainJacobian(c, mechanism.p_BO_B, mechanism.characteristic_length));
@@ -16,45 +65,66 @@ FastAnalyzer::Variant FastAnalyzer::MakeVariant(int chain, const std::vector<boo
   const MatrixXd& J_i = J_[chain];
   const int n = static_cast<int>(J_i.cols());
   Variant v;
-  std::vector<int> passive, free;
+  const auto n_active = std::count(active.begin(), active.end(), true);
+  v.active_axes.reserve(n_active);
+  v.passive_axes.reserve(n - n_active);
   for (int a = 0; a < n; ++a) {
     if (active[a]) {
+      if (stuck[a]) v.stuck_slots.push_back(static_cast<int>(v.active_axes.size()));
       v.active_axes.push_back(a);
-      v.active_stuck.push_back(stuck[a]);
     } else if (!stuck[a]) {
-      passive.push_back(a);
+      v.passive_axes.push_back(a);
     }
-    if (!stuck[a]) free.push_back(a);
   }
-  auto columns = [&](const std::vector<int>& ids) {
-    MatrixXd out(6, ids.size());
-    for (size_t j = 0; j < ids.size(); ++j) out.col(j) = J_i.col(ids[j]);
-    return out;
-  };
-  const MatrixXd J_p = columns(passive);
-  const Svd svd = FullSvd(J_p);
-  v.rank_passive = DecideRank("passive_mobility", "J_ip", svd.s, SpectralNorm(J_p), options_.rank_tol);
-  v.W = LeftAnnihilator(svd, v.rank_passive.rank);
-  const MatrixXd J_a = columns(v.active_axes);
-  v.B = v.W * J_a;
-  v.active_norm = SpectralNorm(J_a);
-  const MatrixXd J_free = columns(free);
-  const Svd svd_free = FullSvd(J_free);
-  v.free_axes = static_cast<int>(free.size());
-  v.free_rank = DecideRank("resolvability", "J_i'", svd_free.s, SpectralNorm(J_free), options_.rank_tol).rank;
-  v.W_all = LeftAnnihilator(svd_free, v.free_rank);
+  const bool on_stack = v.passive_axes.size() <= small::kMax && v.active_axes.size() <= small::kMax;
+  if (!on_stack || !ClearPassiveBasis(StackColumns(J_i, v.passive_axes), options_.rank_tol,
+                                      &v.rank_passive.rank, &v.W)) {
+    const MatrixXd J_p = Columns(J_i, v.passive_axes);
+    const Svd svd = FullSvd(J_p);  // not clear: the SVD decides, margins and all
+    v.rank_passive = DecideRank("passive_mobility", "J_ip", svd.s, SpectralNorm(J_p), options_.rank_tol);
+    v.W = LeftAnnihilator(svd, v.rank_passive.rank);
+    v.exact_margins = true;
+  }
+  if (on_stack) {
+    const small::SixRows J_a = StackColumns(J_i, v.active_axes);
+    v.B = v.W * J_a;
+    v.active_norm = J_a.cols() == 1 ? J_a.norm() : SpectralNorm(J_a);
+  } else {
+    const MatrixXd J_a = Columns(J_i, v.active_axes);
+    v.B = v.W * J_a;
+    v.active_norm = SpectralNorm(J_a);
+  }
   return v;
 }
 
-const FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<bool>& stuck,
-                                                        const std::vector<bool>& active) {
+void FastAnalyzer::Complete(int chain, Variant& v) const {
+  if (v.complete) return;
+  const MatrixXd& J_i = J_[chain];
+  const double tol = options_.rank_tol;
+  if (!v.exact_margins) {  // the certificate decided the rank; the report shows the SVD's margins
+    const MatrixXd J_p = Columns(J_i, v.passive_axes);
+    const RankDecision exact = DecideRank("passive_mobility", "J_ip", FullSvd(J_p).s, SpectralNorm(J_p), tol);
+    OCMB_DEMAND(exact.rank == v.rank_passive.rank && !exact.ill_conditioned);
+    v.rank_passive = exact;
+    v.exact_margins = true;
+  }
+  std::vector<int> free = v.passive_axes;  // every non-stuck axis: the columns of J_i'
+  for (size_t j = 0; j < v.active_axes.size(); ++j)
+    if (!v.IsStuck(static_cast<int>(j))) free.push_back(v.active_axes[j]);
+  std::sort(free.begin(), free.end());
+  const MatrixXd J_free = Columns(J_i, free);
+  const Svd svd_free = FullSvd(J_free);
+  v.free_axes = static_cast<int>(free.size());
+  v.free_rank = DecideRank("resolvability", "J_i'", svd_free.s, SpectralNorm(J_free), tol).rank;
+  v.W_all = LeftAnnihilator(svd_free, v.free_rank);
+  v.complete = true;
+}
+
+FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<bool>& stuck,
+                                                  const std::vector<bool>& active) {
   // Key: stuck bits, then active bits; chains of more than 32 axes are not cached.
   const size_t n = stuck.size();
-  if (n > 32) {
-    static thread_local Variant scratch;
-    scratch = MakeVariant(chain, stuck, active);
-    return scratch;
-  }
+  if (n > 32) return uncached_[chain] = MakeVariant(chain, stuck, active);
   std::uint64_t key = 0;
   for (size_t a = 0; a < n; ++a)
     key |= (std::uint64_t{stuck[a]} << a) | (std::uint64_t{active[a]} << (32 + a));
@@ -76,7 +146,8 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
   double active_norm = 0;  // max ‖J_ia‖: the scale of B = W J_a
   for (size_t c = 0; c < m.chains.size(); ++c) {
     if (state.chain_lost[c]) continue;
-    const Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
+    Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
+    Complete(static_cast<int>(c), v);
     variants.push_back(&v);
     first_active.push_back(n_a);
     rows += static_cast<int>(v.W.rows());
@@ -105,8 +176,7 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
     W.middleRows(r, v.W.rows()) = v.W;
     B.block(r, first_active[i], v.B.rows(), v.B.cols()) = v.B;
     W_all.middleRows(ra, v.W_all.rows()) = v.W_all;
-    for (size_t j = 0; j < v.active_stuck.size(); ++j)
-      if (v.active_stuck[j]) stuck_actives.push_back(first_active[i] + static_cast<int>(j));
+    for (int j : v.stuck_slots) stuck_actives.push_back(first_active[i] + j);
     r += v.W.rows();
     ra += v.W_all.rows();
   }
@@ -169,8 +239,7 @@ bool FastAnalyzer::Assemble(const FaultedState& state) {
     if (state.chain_lost[c]) continue;
     const Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
     variants_.push_back(&v);
-    for (size_t j = 0; j < v.active_stuck.size(); ++j)
-      if (v.active_stuck[j]) stuck_actives_.push_back(actives_ + static_cast<int>(j));
+    for (int j : v.stuck_slots) stuck_actives_.push_back(actives_ + j);
     rows_ += static_cast<int>(v.W.rows());
     actives_ += static_cast<int>(v.active_axes.size());
     active_norm_ = std::max(active_norm_, v.active_norm);

@@ -23,11 +23,12 @@ namespace {
 using small::Index;
 
 // The certificate's lower bound on σ_min of X (a QR of X, or of Xᵀ when X is
-// wide); `product` gets Π σ_i when asked for.
-double SigmaMinLower(const small::Matrix& X, double* product = nullptr) {
-  small::Matrix Y = X.rows() >= X.cols() ? X : small::Matrix(X.transpose());
+// wide, in a `Work` matrix); `product` gets Π σ_i when asked for.
+template <class Work, class M>
+double SigmaMinLower(const M& X, double* product = nullptr) {
+  Work Y = X.rows() >= X.cols() ? Work(X) : Work(X.transpose());
   small::Vector tau;
-  small::Matrix R_inverse;
+  Work R_inverse;
   const Index k = Y.cols();
   small::FactorColumns(Y, k, tau);
   if (product) *product = small::TriangleDeterminant(Y, k);
@@ -69,6 +70,26 @@ FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const Ta
   return EvaluateBySvd(reference);
 }
 
+TaskReference FastAnalyzer::Reference() {
+  const Mechanism& m = mechanism_;
+  const FaultedState nominal = ApplyFaults(m, {});
+  TaskReference ref;
+  ref.given = !m.task_required.empty();
+  ref.rows = ref.given ? m.task_required : std::vector<int>{0, 1, 2, 3, 4, 5};
+  // Provisional: every row counts and the ratio is the manipulability itself.
+  ref.nominal_rank = static_cast<int>(ref.rows.size());
+  ref.nominal_manipulability = 1;
+  Figures f = Evaluate(nominal, ref);
+  if (f.task_rank != ref.nominal_rank) {  // the product of the kept semi-axes only
+    ref.nominal_rank = f.task_rank;
+    f = Evaluate(nominal, ref);
+  }
+  ref.nominal_dof = f.dof;
+  ref.nominal_manipulability = f.manipulability_ratio;
+  ref.min_ratio = m.min_manipulability_ratio;
+  return ref;
+}
+
 bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) const {
   const double clear = 2e3 * options_.rank_tol;  // twice the ill-conditioned band's upper edge
   const Index p = rows_, n_a = actives_;
@@ -78,7 +99,9 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
   // W: full column rank (stable; its left null space adds rows to A) or full
   // row rank (p < 6: unstable, N(W) is the unactuated motion). J = W⁺ B.
   small::Vector tau;
-  small::Matrix R_inverse, J(6, n_a), A;
+  small::SixCols R_inverse;
+  small::SixRows J(6, n_a);
+  small::Matrix A;
   double sigma_W = 0;
   if (p >= 6) {
     small::Matrix X = WB_;  // [W B] → [R Q₁ᵀB; 0 Q₂ᵀB]
@@ -89,7 +112,7 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
     A.resize(p - 6 + stuck, n_a);
     A.topRows(p - 6) = X.bottomRightCorner(p - 6, n_a);  // ᴸW̃ B, rows in the basis Q₂
   } else {
-    small::Matrix X = WB_.leftCols(6).transpose();  // Wᵀ = Q R, so W⁺ = Q R⁻ᵀ
+    small::SixRows X = WB_.leftCols(6).transpose();  // Wᵀ = Q R, so W⁺ = Q R⁻ᵀ
     small::FactorColumns(X, p, tau);
     sigma_W = small::InvertTriangle(X, p, R_inverse);
     if (!(sigma_W > clear * norm_W)) return false;
@@ -105,17 +128,17 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
   // [ᴸW̃ B; E]: at full row rank T is the last columns of Q in Aᵀ = Q R; at
   // full column rank no actuator motion is feasible.
   const double scale_A = std::max(active_norm_, stuck > 0 ? 1.0 : 0.0);
-  small::Matrix Jbar;
+  small::SixRows Jbar;
   if (A.rows() == 0) {
     Jbar = J;
   } else if (A.rows() <= n_a) {
-    small::Matrix Y = A.transpose();
+    small::Matrix Y = A.transpose(), A_R_inverse;
     small::FactorColumns(Y, A.rows(), tau);
-    if (!(small::InvertTriangle(Y, A.rows(), R_inverse) > clear * scale_A)) return false;
+    if (!(small::InvertTriangle(Y, A.rows(), A_R_inverse) > clear * scale_A)) return false;
     small::MultiplyByQ(Y, A.rows(), tau, J);  // J Q
     Jbar = J.rightCols(n_a - A.rows());
   } else {
-    if (!(SigmaMinLower(A) > clear * scale_A)) return false;
+    if (!(SigmaMinLower<small::Matrix>(A) > clear * scale_A)) return false;
     Jbar.resize(6, 0);
   }
   f.redundant_constraints = static_cast<int>(std::min(A.rows(), n_a));
@@ -125,16 +148,16 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
   const double scale_J = active_norm_ / sigma_W;
   double manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
   if (n_bar > 0) {
-    if (!(SigmaMinLower(Jbar) > clear * scale_J)) return false;
-    small::Matrix SJbar(task_rows, n_bar);
+    if (!(SigmaMinLower<small::SixCols>(Jbar) > clear * scale_J)) return false;
+    small::SixRows SJbar(task_rows, n_bar);
     for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = Jbar.row(reference.rows[i]);
     double product = 0;
-    if (!(SigmaMinLower(SJbar, &product) > clear * scale_J)) return false;
+    if (!(SigmaMinLower<small::SixCols>(SJbar, &product) > clear * scale_J)) return false;
     const int rank = static_cast<int>(std::min(task_rows, n_bar));
     if (rank == reference.nominal_rank) {
       manipulability = product;
     } else if (rank > reference.nominal_rank) {  // the first nominal_rank semi-axes only
-      const Eigen::JacobiSVD<small::Matrix> svd(SJbar);
+      const Eigen::JacobiSVD<small::SixRows> svd(SJbar);
       manipulability = svd.singularValues().head(reference.nominal_rank).prod();
     }
     f.dof = static_cast<int>(std::min<Index>(6, n_bar));

@@ -55,7 +55,7 @@ void BM_AnalysisCold(benchmark::State& state) {
   const FaultSet faults = ParseFaultList(m, m.chains[3].name + "-top");
   for (auto _ : state) {
     FastAnalyzer analyzer(m, {});
-    const TaskReference ref = MakeTaskReference(m, analyzer.Solve(ApplyFaults(m, {})), 1e-9);
+    const TaskReference ref = analyzer.Reference();
     benchmark::DoNotOptimize(analyzer.Evaluate(ApplyFaults(m, faults), ref));
   }
 }
