@@ -22,17 +22,33 @@ namespace {
 
 using small::Index;
 
-// The certificate's lower bound on σ_min of X (a QR of X, or of Xᵀ when X is
-// wide, in a `Work` matrix); `product` gets Π σ_i when asked for.
+using Order = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, small::kMax, 1>;
+
+// The rank of X when the decision is clear: every kept σ above `keep`, every
+// dropped σ below `drop`. Full rank is tried first with an unpivoted QR
+// (σ_min ≥ 1/‖R⁻¹‖_F), then a pivoted one, X P = Q [R11 R12; 0 X22], bounds
+// σ_r ≥ 1/‖R11⁻¹‖_F and σ_{r+1} ≤ ‖X22‖_F. −1 when neither is clear. X or Xᵀ,
+// whichever is tall, is factored in a `Work` matrix; `product` gets Π σ_i at
+// full rank.
 template <class Work, class M>
-double SigmaMinLower(const M& X, double* product = nullptr) {
-  Work Y = X.rows() >= X.cols() ? Work(X) : Work(X.transpose());
+int ClearRank(const M& X, double keep, double drop, double* product = nullptr) {
+  const Index k = std::min(X.rows(), X.cols());
+  if (k == 0) return 0;
+  const bool tall = X.rows() >= X.cols();
+  Work Y = tall ? Work(X) : Work(X.transpose()), R_inverse;
   small::Vector tau;
-  Work R_inverse;
-  const Index k = Y.cols();
   small::FactorColumns(Y, k, tau);
-  if (product) *product = small::TriangleDeterminant(Y, k);
-  return small::InvertTriangle(Y, k, R_inverse);
+  if (small::InvertTriangle(Y, k, R_inverse) > keep) {
+    if (product) *product = small::TriangleDeterminant(Y, k);
+    return static_cast<int>(k);
+  }
+  Y = tall ? Work(X) : Work(X.transpose());
+  Order order;
+  double rest = 0;
+  const Index r = small::FactorPivoted(Y, drop, tau, order, &rest);
+  if (!(rest < drop) || (r > 0 && !(small::InvertTriangle(Y, r, R_inverse) > keep))) return -1;
+  if (product) *product = small::TriangleDeterminant(Y, r);
+  return static_cast<int>(r);
 }
 
 // The verdict's figures from the decided ranks and the manipulability (the
@@ -91,23 +107,26 @@ TaskReference FastAnalyzer::Reference() {
 }
 
 bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) const {
-  const double clear = 2e3 * options_.rank_tol;  // twice the ill-conditioned band's upper edge
+  const double tol = options_.rank_tol;
+  const double keep = 2e3 * tol, drop = tol / 2e3;  // the ill-conditioned band's edges, with a factor 2
   const Index p = rows_, n_a = actives_;
   const Index stuck = static_cast<Index>(stuck_actives_.size());
   const double norm_W = WB_.leftCols(6).norm();  // Frobenius ≥ spectral
 
   // W: full column rank (stable; its left null space adds rows to A) or full
   // row rank (p < 6: unstable, N(W) is the unactuated motion). J = W⁺ B.
+  // σ_min(W) lies between 1/‖R⁻¹‖_F and the smallest |R_ii|.
   small::Vector tau;
   small::SixCols R_inverse;
   small::SixRows J(6, n_a);
   small::Matrix A;
-  double sigma_W = 0;
+  double sigma_W = 0, sigma_W_upper = 0;
   if (p >= 6) {
     small::Matrix X = WB_;  // [W B] → [R Q₁ᵀB; 0 Q₂ᵀB]
     small::FactorColumns(X, 6, tau);
     sigma_W = small::InvertTriangle(X, 6, R_inverse);
-    if (!(sigma_W > clear * norm_W)) return false;
+    if (!(sigma_W > keep * norm_W)) return false;
+    sigma_W_upper = X.diagonal().head(6).cwiseAbs().minCoeff();
     J.noalias() = R_inverse.lazyProduct(X.block(0, 6, 6, n_a));
     A.resize(p - 6 + stuck, n_a);
     A.topRows(p - 6) = X.bottomRightCorner(p - 6, n_a);  // ᴸW̃ B, rows in the basis Q₂
@@ -115,7 +134,8 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
     small::SixRows X = WB_.leftCols(6).transpose();  // Wᵀ = Q R, so W⁺ = Q R⁻ᵀ
     small::FactorColumns(X, p, tau);
     sigma_W = small::InvertTriangle(X, p, R_inverse);
-    if (!(sigma_W > clear * norm_W)) return false;
+    if (!(sigma_W > keep * norm_W)) return false;
+    sigma_W_upper = X.diagonal().head(p).cwiseAbs().minCoeff();
     J.setZero();
     J.topRows(p).noalias() = R_inverse.transpose().lazyProduct(WB_.rightCols(n_a));
     small::MultiplyQ(X, p, tau, J);
@@ -125,43 +145,43 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
   A.bottomRows(stuck).setZero();
   for (Index s = 0; s < stuck; ++s) A(A.rows() - stuck + s, stuck_actives_[s]) = 1.0;
 
-  // [ᴸW̃ B; E]: at full row rank T is the last columns of Q in Aᵀ = Q R; at
-  // full column rank no actuator motion is feasible.
+  // [ᴸW̃ B; E] of rank r: a pivoted QR of its transpose spans its row space
+  // with Q's first r columns, so T is the rest of Q.
   const double scale_A = std::max(active_norm_, stuck > 0 ? 1.0 : 0.0);
   small::SixRows Jbar;
   if (A.rows() == 0) {
     Jbar = J;
-  } else if (A.rows() <= n_a) {
-    small::Matrix Y = A.transpose(), A_R_inverse;
-    small::FactorColumns(Y, A.rows(), tau);
-    if (!(small::InvertTriangle(Y, A.rows(), A_R_inverse) > clear * scale_A)) return false;
-    small::MultiplyByQ(Y, A.rows(), tau, J);  // J Q
-    Jbar = J.rightCols(n_a - A.rows());
   } else {
-    if (!(SigmaMinLower<small::Matrix>(A) > clear * scale_A)) return false;
-    Jbar.resize(6, 0);
+    small::Matrix Y = A.transpose(), A_R_inverse;
+    Order order;
+    double rest = 0;
+    const Index r = small::FactorPivoted(Y, drop * scale_A, tau, order, &rest);
+    if (!(rest < drop * scale_A)) return false;
+    if (r > 0 && !(small::InvertTriangle(Y, r, A_R_inverse) > keep * scale_A)) return false;
+    small::MultiplyByQ(Y, r, tau, J);  // J Q
+    Jbar = J.rightCols(n_a - r);
+    f.redundant_constraints = static_cast<int>(r);
   }
-  f.redundant_constraints = static_cast<int>(std::min(A.rows(), n_a));
 
-  // J̄ and S J̄ at full rank; the product rule's scale ‖J_a‖ ‖W⁺‖ from above.
+  // J̄ and S J̄, against the product rule's scale ‖J_a‖ ‖W⁺‖, bounded both ways.
   const Index n_bar = Jbar.cols(), task_rows = static_cast<Index>(reference.rows.size());
-  const double scale_J = active_norm_ / sigma_W;
+  const double scale_J = active_norm_ / sigma_W, scale_J_lower = active_norm_ / sigma_W_upper;
   double manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
   if (n_bar > 0) {
-    if (!(SigmaMinLower<small::SixCols>(Jbar) > clear * scale_J)) return false;
+    f.dof = ClearRank<small::SixCols>(Jbar, keep * scale_J, drop * scale_J_lower);
+    if (f.dof < 0) return false;
     small::SixRows SJbar(task_rows, n_bar);
     for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = Jbar.row(reference.rows[i]);
     double product = 0;
-    if (!(SigmaMinLower<small::SixCols>(SJbar, &product) > clear * scale_J)) return false;
-    const int rank = static_cast<int>(std::min(task_rows, n_bar));
-    if (rank == reference.nominal_rank) {
+    f.task_rank = ClearRank<small::SixCols>(SJbar, keep * scale_J, drop * scale_J_lower, &product);
+    if (f.task_rank < 0) return false;
+    const bool full = f.task_rank == std::min(task_rows, n_bar);
+    if (f.task_rank == reference.nominal_rank && full) {
       manipulability = product;
-    } else if (rank > reference.nominal_rank) {  // the first nominal_rank semi-axes only
+    } else if (f.task_rank >= reference.nominal_rank) {  // the first nominal_rank semi-axes only
       const Eigen::JacobiSVD<small::SixRows> svd(SJbar);
       manipulability = svd.singularValues().head(reference.nominal_rank).prod();
     }
-    f.dof = static_cast<int>(std::min<Index>(6, n_bar));
-    f.task_rank = rank;
   }
   Finish(f, manipulability, reference);
   f.ill_conditioned = passive_ill_;
