@@ -103,6 +103,8 @@ class FastAnalyzer {
   std::vector<MatrixXd> J_;  ///< per chain, dimensionless
   std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
   std::vector<Variant> uncached_;  ///< per chain: the variant of a chain of more than 32 axes
+  std::vector<std::uint64_t> last_key_;  ///< per chain: the last cached variant looked up
+  std::vector<Variant*> last_variant_;
   std::uint64_t clear_evaluations_ = 0, svd_evaluations_ = 0;
 };
 

@@ -45,6 +45,10 @@ struct FaultedState {
 };
 /// Throws InputError when the set contradicts itself.
 FaultedState ApplyFaults(const Mechanism& mechanism, const FaultSet& faults);
+/// The same into `state`, reusing its storage.
+void ApplyFaults(const Mechanism& mechanism, const FaultSet& faults, FaultedState& state);
+/// Applies one fault to `state`, without the contradiction check (a scan's inner loop).
+void ApplyFault(const Mechanism& mechanism, const Fault& fault, FaultedState& state);
 
 /// Valid names sorted by edit distance to `wanted` (nearest first).
 std::vector<std::string> NearestNames(const std::string& wanted, std::vector<std::string> names);

@@ -54,7 +54,8 @@ bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, FastAna
 
 FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
     : mechanism_(mechanism), options_(options), cache_(mechanism.chains.size()),
-      uncached_(mechanism.chains.size()) {
+      uncached_(mechanism.chains.size()), last_key_(mechanism.chains.size()),
+      last_variant_(mechanism.chains.size(), nullptr) {
   OCMB_DEMAND(mechanism.characteristic_length > 0);
   for (const Chain& c : mechanism.chains)
     J_.push_back(ChainJacobian(c, mechanism.p_BO_B, mechanism.characteristic_length));
@@ -128,9 +129,12 @@ FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<b
   std::uint64_t key = 0;
   for (size_t a = 0; a < n; ++a)
     key |= (std::uint64_t{stuck[a]} << a) | (std::uint64_t{active[a]} << (32 + a));
+  if (last_variant_[chain] && last_key_[chain] == key) return *last_variant_[chain];  // most chains repeat
   auto& cache = cache_[chain];
   auto it = cache.find(key);
   if (it == cache.end()) it = cache.emplace(key, MakeVariant(chain, stuck, active)).first;
+  last_key_[chain] = key;
+  last_variant_[chain] = &it->second;
   return it->second;
 }
 

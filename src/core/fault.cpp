@@ -183,13 +183,20 @@ std::string Contradiction(const Mechanism& mechanism, const FaultSet& faults) {
 }
 
 FaultedState ApplyFaults(const Mechanism& mechanism, const FaultSet& faults) {
-  if (const std::string why = Contradiction(mechanism, faults); !why.empty()) throw InputError(why);
   FaultedState state;
+  ApplyFaults(mechanism, faults, state);
+  return state;
+}
+
+void ApplyFaults(const Mechanism& mechanism, const FaultSet& faults, FaultedState& state) {
+  if (const std::string why = Contradiction(mechanism, faults); !why.empty()) throw InputError(why);
   const size_t k = mechanism.chains.size();
   state.chain_lost.assign(k, false);
   state.stuck.resize(k);
   state.active.resize(k);
   for (size_t c = 0; c < k; ++c) {
+    state.stuck[c].clear();
+    state.active[c].clear();
     for (const Joint& j : mechanism.chains[c].joints) {
       for (const Axis& a : j.axes) {
         state.stuck[c].push_back(false);
@@ -197,22 +204,23 @@ FaultedState ApplyFaults(const Mechanism& mechanism, const FaultSet& faults) {
       }
     }
   }
-  for (const Fault& f : faults) {
-    if (f.kind == FaultKind::kLost) {
-      state.chain_lost[f.chain] = true;
-      continue;
-    }
-    const Chain& chain = mechanism.chains[f.chain];
-    int first = 0;
-    for (int j = 0; j < f.joint; ++j) first += static_cast<int>(chain.joints[j].axes.size());
-    const int count = static_cast<int>(chain.joints[f.joint].axes.size());
-    for (int a = 0; a < count; ++a) {
-      if (f.axis >= 0 && a != f.axis) continue;
-      if (f.kind == FaultKind::kStuck) state.stuck[f.chain][first + a] = true;
-      if (f.kind == FaultKind::kTorque) state.active[f.chain][first + a] = false;
-    }
+  for (const Fault& f : faults) ApplyFault(mechanism, f, state);
+}
+
+void ApplyFault(const Mechanism& mechanism, const Fault& f, FaultedState& state) {
+  if (f.kind == FaultKind::kLost) {
+    state.chain_lost[f.chain] = true;
+    return;
   }
-  return state;
+  const Chain& chain = mechanism.chains[f.chain];
+  int first = 0;
+  for (int j = 0; j < f.joint; ++j) first += static_cast<int>(chain.joints[j].axes.size());
+  const int count = static_cast<int>(chain.joints[f.joint].axes.size());
+  for (int a = 0; a < count; ++a) {
+    if (f.axis >= 0 && a != f.axis) continue;
+    if (f.kind == FaultKind::kStuck) state.stuck[f.chain][first + a] = true;
+    if (f.kind == FaultKind::kTorque) state.active[f.chain][first + a] = false;
+  }
 }
 
 }  // namespace ocmb

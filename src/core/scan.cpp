@@ -1,6 +1,7 @@
 #include "ocmb/scan.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -130,7 +131,8 @@ bool ContainsKnownFailure(const std::vector<int>& set, const SetOfSets& minimal)
   return false;
 }
 
-// Evaluates one set with a thread's own analyzer.
+// Evaluates one set with a thread's own analyzer. `state` is the nominal
+// state between sets: a set's faults are applied in place and undone after.
 struct Worker {
   const Mechanism& m;
   const std::vector<Fault>& universe;
@@ -138,15 +140,27 @@ struct Worker {
   const ScanOptions& options;
   bool pose_ok;
   FastAnalyzer analyzer;
+  FaultedState nominal = {}, state = {};
+  FaultSet faults = {};
 
-  void Evaluate(SetResult& r) {
-    FaultSet faults;
-    for (int i : r.faults) faults.push_back(universe[i]);
+  /// The figures of the set `set` (universe indices) into r (r.faults is not touched).
+  void Evaluate(const std::vector<int>& set, SetResult& r) {
+    faults.clear();
+    for (int i : set) faults.push_back(universe[i]);
     if (!Contradiction(m, faults).empty()) {
       r.skipped = true;
       return;
     }
-    const FaultedState state = ApplyFaults(m, faults);
+    for (const Fault& f : faults) ApplyFault(m, f, state);
+    Figures(r);
+    for (const Fault& f : faults) {
+      state.chain_lost[f.chain] = nominal.chain_lost[f.chain];
+      state.stuck[f.chain] = nominal.stuck[f.chain];
+      state.active[f.chain] = nominal.active[f.chain];
+    }
+  }
+
+  void Figures(SetResult& r) {
     if (options.analysis.method == Method::kDense) {
       const Kinematics k = SolveDense(m, state, options.analysis);
       const TaskFigures t = EvaluateTask(k, reference, options.analysis.rank_tol);
@@ -168,6 +182,18 @@ struct Worker {
     r.tolerated = pose_ok && f.tolerated;
     r.ill_conditioned = f.ill_conditioned;
   }
+};
+
+// A set's result with what the merge needs, computed in the worker's thread.
+// Its faults are kept in the chunk's `faults` (k per set): no allocation per set.
+struct Evaluated {
+  SetResult result;            ///< without `faults`
+  bool owned = false;
+  bool newly_minimal = false;  ///< failing, and no known minimal failing set is inside it
+};
+struct Chunk {
+  std::vector<Evaluated> sets;
+  std::vector<int> faults;
 };
 
 }  // namespace
@@ -205,12 +231,15 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   std::vector<Worker> workers;
   for (int t = 0; t < threads; ++t)
     workers.push_back(Worker{m, universe, reference, o, pose_ok, FastAnalyzer(m, o.analysis)});
+  for (Worker& w : workers) w.state = w.nominal = ApplyFaults(m, {});
 
   std::uint64_t total = 0, done = 0, index_base = 0;
   for (int k = 1; k <= K; ++k) total += Binomial(n, k);
 
   SetOfSets minimal;  // minimal failing sets of sizes < k (all shards compute them)
-  constexpr std::uint64_t kChunk = 2048;
+  // Each round evaluates kRound sets in chunks that the threads take in turn
+  // (load balance), then merges them in enumeration order (memory stays flat).
+  constexpr std::uint64_t kChunk = 256, kRound = 16384;
   for (int k = 1; k <= K; ++k) {
     SizeSummary size;
     size.k = k;
@@ -218,58 +247,74 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
     // Smaller sizes are evaluated in full by every shard: minimality needs them.
     const bool evaluate_all = k < K && o.shard_count > 1;
     std::vector<std::vector<int>> found;  // this size's minimal failing sets, in order
-    for (std::uint64_t start = 0; start < count; start += kChunk * threads) {
-      std::vector<std::vector<SetResult>> results(threads);
+    for (std::uint64_t start = 0; start < count; start += kRound) {
+      const std::uint64_t round_end = std::min(count, start + kRound);
+      const std::uint64_t chunks = (round_end - start + kChunk - 1) / kChunk;
+      std::vector<Chunk> results(chunks);
+      std::atomic<std::uint64_t> next_chunk{0};
       auto run = [&](int t) {
-        const std::uint64_t begin = start + kChunk * static_cast<std::uint64_t>(t);
-        if (begin >= count) return;
-        const std::uint64_t end = std::min(count, begin + kChunk);
-        std::vector<int> c = Unrank(begin, n, k);
-        for (std::uint64_t i = begin; i < end; ++i) {
-          const std::uint64_t index = index_base + i;
-          const bool owned = index % static_cast<std::uint64_t>(o.shard_count) ==
-                             static_cast<std::uint64_t>(o.shard_index);
-          if (owned || evaluate_all) {
-            SetResult r;
-            r.index = index;
-            r.faults = c;
-            workers[t].Evaluate(r);
-            if (owned || (!r.skipped && !r.tolerated)) results[t].push_back(std::move(r));
+        for (std::uint64_t chunk; (chunk = next_chunk++) < chunks;) {
+          const std::uint64_t begin = start + chunk * kChunk, end = std::min(round_end, begin + kChunk);
+          std::vector<int> c = Unrank(begin, n, k);
+          for (std::uint64_t i = begin; i < end; ++i) {
+            const std::uint64_t index = index_base + i;
+            const bool owned = index % static_cast<std::uint64_t>(o.shard_count) ==
+                               static_cast<std::uint64_t>(o.shard_index);
+            if (owned || evaluate_all) {
+              Evaluated e;
+              e.owned = owned;
+              e.result.index = index;
+              workers[t].Evaluate(c, e.result);
+              const bool failing = !e.result.skipped && !e.result.tolerated;
+              // `minimal` holds sizes < k only: read-only while size k runs.
+              e.newly_minimal = failing && !ContainsKnownFailure(c, minimal);
+              if (owned || e.newly_minimal) {
+                results[chunk].sets.push_back(e);
+                results[chunk].faults.insert(results[chunk].faults.end(), c.begin(), c.end());
+              }
+            }
+            NextCombination(c, n);
           }
-          NextCombination(c, n);
         }
       };
       std::vector<std::thread> pool;
       for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
       run(0);
       for (std::thread& th : pool) th.join();
-      for (const auto& chunk : results) {
-        for (const SetResult& r : chunk) {
-          const bool owned = r.index % static_cast<std::uint64_t>(o.shard_count) ==
-                             static_cast<std::uint64_t>(o.shard_index);
-          const bool failing = !r.skipped && !r.tolerated;
-          if (failing && !ContainsKnownFailure(r.faults, minimal)) {
+      SetResult r;  // one row at a time, its faults copied back from the chunk
+      for (const Chunk& chunk : results) {
+        for (size_t j = 0; j < chunk.sets.size(); ++j) {
+          const Evaluated& e = chunk.sets[j];
+          r = e.result;  // keeps r.faults' storage
+          r.faults.assign(chunk.faults.begin() + j * k, chunk.faults.begin() + (j + 1) * k);
+          if (e.newly_minimal) {
             found.push_back(r.faults);
-            if (owned) summary.minimal_failing_sets.push_back(r.faults);
+            if (e.owned) summary.minimal_failing_sets.push_back(r.faults);
           }
-          if (!owned) continue;
+          if (!e.owned) continue;
           ++size.sets;
           if (r.skipped) {
             ++size.skipped;
           } else {
             (r.tolerated ? size.tolerated : size.failing)++;
             size.ill_conditioned += r.ill_conditioned ? 1 : 0;
-            const double ratio = RoundToReported(r.manipulability_ratio);
-            if (size.worst_set.empty() || ratio < size.worst_manipulability_ratio) {
-              size.worst_manipulability_ratio = ratio;
-              size.worst_set = r.faults;
-              size.worst_index = r.index;
+            // Ranked on the reported (rounded) value. Rounding is monotone and moves
+            // a value by under 1e-11 of it: only a ratio that close to the worst can win.
+            const double ratio = r.manipulability_ratio;
+            const bool first = size.worst_set.empty();
+            if (first || ratio <= size.worst_manipulability_ratio * (1 + 1e-11)) {
+              const double rounded = RoundToReported(ratio);
+              if (first || rounded < size.worst_manipulability_ratio) {
+                size.worst_manipulability_ratio = rounded;
+                size.worst_set = r.faults;
+                size.worst_index = r.index;
+              }
             }
           }
           if (rows) rows(r);
         }
       }
-      done += std::min(count - start, kChunk * threads);
+      done += round_end - start;
       if (progress) progress(done, total);
     }
     for (auto& f : found) minimal.insert(std::move(f));
