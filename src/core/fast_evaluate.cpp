@@ -33,7 +33,10 @@ using Order = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, small::kMax, 1>;
 template <class Work, class M>
 int ClearRank(const M& X, double keep, double drop, double* product = nullptr) {
   const Index k = std::min(X.rows(), X.cols());
-  if (k == 0) return 0;
+  if (k == 0) {
+    if (product) *product = 1;  // the empty product
+    return 0;
+  }
   const bool tall = X.rows() >= X.cols();
   Work Y = tall ? Work(X) : Work(X.transpose()), R_inverse;
   small::Vector tau;

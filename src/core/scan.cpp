@@ -118,10 +118,10 @@ struct SetKey {
 };
 using SetOfSets = std::unordered_set<std::vector<int>, SetKey>;
 
-// True when some proper non-empty subset of `set` is a known minimal failing set.
-bool ContainsKnownFailure(const std::vector<int>& set, const SetOfSets& minimal) {
+// True when some proper non-empty subset of `set` is a known minimal failing set
+// (`subset` is scratch).
+bool ContainsKnownFailure(const std::vector<int>& set, const SetOfSets& minimal, std::vector<int>& subset) {
   const int k = static_cast<int>(set.size());
-  std::vector<int> subset;
   for (unsigned mask = 1; mask + 1 < (1u << k); ++mask) {
     subset.clear();
     for (int i = 0; i < k; ++i)
@@ -255,7 +255,7 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
       auto run = [&](int t) {
         for (std::uint64_t chunk; (chunk = next_chunk++) < chunks;) {
           const std::uint64_t begin = start + chunk * kChunk, end = std::min(round_end, begin + kChunk);
-          std::vector<int> c = Unrank(begin, n, k);
+          std::vector<int> c = Unrank(begin, n, k), subset;
           for (std::uint64_t i = begin; i < end; ++i) {
             const std::uint64_t index = index_base + i;
             const bool owned = index % static_cast<std::uint64_t>(o.shard_count) ==
@@ -267,7 +267,7 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
               workers[t].Evaluate(c, e.result);
               const bool failing = !e.result.skipped && !e.result.tolerated;
               // `minimal` holds sizes < k only: read-only while size k runs.
-              e.newly_minimal = failing && !ContainsKnownFailure(c, minimal);
+              e.newly_minimal = failing && !ContainsKnownFailure(c, minimal, subset);
               if (owned || e.newly_minimal) {
                 results[chunk].sets.push_back(e);
                 results[chunk].faults.insert(results[chunk].faults.end(), c.begin(), c.end());

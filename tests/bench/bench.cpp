@@ -71,7 +71,17 @@ void BM_AnalysisDense(benchmark::State& state) {
   }
 }
 
+// For comparison: the fast method's full kinematics (names, T, J̄, margins), as `ocmb analyze` uses.
+void BM_SolveFast(benchmark::State& state) {
+  const Mechanism m = Platform(static_cast<int>(state.range(0)));
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateTask(analyzer.Solve(faulted), ref, 1e-9));
+}
+
 BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
+BENCHMARK(BM_SolveFast)->Arg(6);
 BENCHMARK(BM_AnalysisCold)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 BENCHMARK(BM_AnalysisDense)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 
@@ -108,11 +118,20 @@ int main(int argc, char** argv) {
   std::printf("analysis_cold_us: %.3f\n", us("BM_AnalysisCold/6"));
   std::printf("analysis_dense_us: %.3f\n", us("BM_AnalysisDense/6"));
   std::printf("dense_over_fast: %.1f\n", us("BM_AnalysisDense/6") / us("BM_AnalysisFast/6"));
-  for (int n : {8, 12, 24})
-    std::printf("analysis_fast_us_%d_struts: %.3f\nanalysis_dense_us_%d_struts: %.3f\n", n,
-                us("BM_AnalysisFast/" + std::to_string(n)), n, us("BM_AnalysisDense/" + std::to_string(n)));
+  std::printf("solve_fast_us: %.3f\n", us("BM_SolveFast/6"));
+  for (int n : {8, 12, 24}) {
+    const std::string arg = "/" + std::to_string(n);
+    std::printf("analysis_fast_us_%d_struts: %.3f\nanalysis_cold_us_%d_struts: %.3f\nanalysis_dense_us_%d_struts: %.3f\n",
+                n, us("BM_AnalysisFast" + arg), n, us("BM_AnalysisCold" + arg), n, us("BM_AnalysisDense" + arg));
+  }
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const Mechanism hexapod = Platform(6);
+  {  // which route analysis_fast_us measured: 1 when the certified QR route decided
+    FastAnalyzer analyzer(hexapod, {});
+    const TaskReference ref = analyzer.Reference();
+    analyzer.Evaluate(ApplyFaults(hexapod, ParseFaultList(hexapod, hexapod.chains[3].name + "-top")), ref);
+    std::printf("analysis_fast_certified: %d\n", analyzer.svd_evaluations() == 0 ? 1 : 0);
+  }
   std::uint64_t sets = 0;
   for (int k = 1; k <= 3; ++k) {
     const double s = ScanSeconds(hexapod, k, threads, sets);
