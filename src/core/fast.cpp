@@ -23,10 +23,11 @@ small::SixRows StackColumns(const MatrixXd& J, const std::vector<int>& ids) {
   return out;
 }
 
-// J_ip's rank r and W (orthonormal rows spanning N(J_ipᵀ)) from a pivoted QR
-// J_ip P = Q [R11 R12; 0 X22], when the decision is clear: σ_r ≥ 1/‖R11⁻¹‖_F
-// lies above, and σ_{r+1} ≤ ‖X22‖_F below, the ill-conditioned band by a factor
-// 2, with σ_max between the largest column norm and ‖J_ip‖_F. False otherwise.
+// J_ip's rank r and W (orthonormal rows spanning N(J_ipᵀ)) from a QR
+// J_ip P = Q [R11 R12; 0 X22] (P = I unless pivoting is needed), when the
+// decision is clear: σ_r ≥ 1/‖R11⁻¹‖_F lies above, and σ_{r+1} ≤ ‖X22‖_F below,
+// the ill-conditioned band by a factor 2, with σ_max between the largest column
+// norm and ‖J_ip‖_F. False otherwise.
 bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, FastAnalyzer::Basis* W) {
   if (J_p.cols() == 0) {
     *rank = 0;
@@ -36,9 +37,13 @@ bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, FastAna
   small::SixRows X = J_p;
   const double largest = X.colwise().norm().maxCoeff(), upper = X.norm();
   small::Vector tau;
-  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, small::kMax, 1> order;
   double rest = 0;
-  const Index r = small::FactorPivoted(X, tol * largest, tau, order, &rest);
+  Index r = small::FactorUnpivoted(X, tol * largest, tau, &rest);
+  if (r < 0) {  // a dependent column before independent ones: pivot
+    X = J_p;
+    Eigen::Matrix<int, Eigen::Dynamic, 1, 0, small::kMax, 1> order;
+    r = small::FactorPivoted(X, tol * largest, tau, order, &rest);
+  }
   if (!(rest < tol / 2e3 * largest)) return false;
   small::SixCols R_inverse;
   if (r > 0 && !(small::InvertTriangle(X, r, R_inverse) > 2e3 * tol * upper)) return false;

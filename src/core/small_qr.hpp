@@ -96,6 +96,37 @@ inline Index FactorPivoted(M& X, double negligible, Vector& tau,
   return j;
 }
 
+/// The same without pivoting, which is cheaper when the dependent columns come
+/// last (as in most chains): stops before the first column whose remaining
+/// norm is at most `negligible`, and succeeds when every remaining column is
+/// that small too (then r and `rest` as for FactorPivoted). Returns −1 when a
+/// negligible column comes before others that are not: pivoting is needed.
+template <class M>
+inline Index FactorUnpivoted(M& X, double negligible, Vector& tau, double* rest) {
+  const Index m = X.rows(), n = X.cols(), k = std::min(m, n);
+  tau.resize(k);
+  for (Index j = 0; j < k; ++j) {
+    const double* x = &X(j, j);
+    double norm = 0;
+    for (Index i = 0; i < m - j; ++i) norm += x[i] * x[i];
+    if (!(std::sqrt(norm) > negligible)) {
+      double total = 0, largest = 0;
+      for (Index c = j; c < n; ++c) {
+        const double* y = &X(j, c);
+        double column = 0;
+        for (Index i = 0; i < m - j; ++i) column += y[i] * y[i];
+        total += column;
+        largest = std::max(largest, column);
+      }
+      *rest = std::sqrt(total);
+      return std::sqrt(largest) > negligible ? -1 : j;
+    }
+    ReflectColumn(X, j, tau);
+  }
+  *rest = 0;
+  return k;
+}
+
 /// M ← M H_0 H_1 … H_{k−1} = M Q for the reflectors FactorColumns left in X
 /// (M has X.rows() columns).
 template <class MX, class MM>
