@@ -12,8 +12,7 @@ struct AnalyzeArgs {
   std::string file, format = "text", output;
   std::vector<std::string> fails, scenarios;
   bool require_tolerated = false;
-  double rank_tol = 1e-9;
-  std::string method = "fast";
+  AnalysisArgs analysis;
   std::string export_controller;
 };
 }  // namespace
@@ -34,21 +33,14 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", args->output, "write the report to this file instead of standard output");
   cmd->add_flag("--require-tolerated", args->require_tolerated,
                 "exit 1 when the fault set is not tolerated (for scripts and CI)");
-  cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
-      ->check(CLI::Range(1e-15, 1e-2));
-  cmd->add_option("--method", args->method,
-                  "fast (per-chain reciprocal wrenches, default) or dense (the paper's stacked J_C form)")
-      ->check(CLI::IsMember({"fast", "dense"}));
+  AddAnalysisOptions(cmd, args->analysis);
   cmd->add_option("--export-controller", args->export_controller,
                   "also write what a controller needs (T, Jbar, S, T (S Jbar)^+, T N(S Jbar)) as JSON to this file");
   cmd->callback([args, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
     const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
-    Options options;
-    options.rank_tol = args->rank_tol;
-    StringToMethod(args->method, &options.method);
-    const Analysis analysis = Analyze(loaded.mechanism, faults, options);
+    const Analysis analysis = Analyze(loaded.mechanism, faults, args->analysis.ToOptions());
     Output out(args->output);
     if (args->format == "json") io::WriteJsonReport(analysis, out.stream());
     else if (args->format == "yaml") io::WriteYamlReport(analysis, out.stream());

@@ -50,4 +50,19 @@ void PrintWarnings(const io::LoadedMechanism& loaded) {
   for (const std::string& w : loaded.warnings) std::cerr << w << "\n";
 }
 
+Options AnalysisArgs::ToOptions() const {
+  Options options;
+  options.rank_tol = rank_tol;
+  StringToMethod(method, &options.method);
+  return options;
+}
+
+void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args) {
+  cmd->add_option("--rank-tol", args.rank_tol, "relative tolerance of every rank decision (default 1e-9)")
+      ->check(CLI::Range(1e-15, 1e-2));
+  cmd->add_option("--method", args.method,
+                  "fast (per-chain reciprocal wrenches, default) or dense (the paper's stacked J_C form)")
+      ->check(CLI::IsMember({"fast", "dense"}));
+}
+
 }  // namespace ocmb::cli

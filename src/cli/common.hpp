@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ocmb/io/load.hpp"
+#include "ocmb/kinematics.hpp"
 
 namespace ocmb::cli {
 
@@ -30,6 +31,14 @@ class Output {
   std::string path_;
   std::unique_ptr<std::ofstream> file_;
 };
+
+/// `--rank-tol` and `--method`, shared by the commands that analyse.
+struct AnalysisArgs {
+  double rank_tol = 1e-9;
+  std::string method = "fast";
+  Options ToOptions() const;
+};
+void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args);
 
 /// Prints the loader's warnings to stderr.
 void PrintWarnings(const io::LoadedMechanism& loaded);

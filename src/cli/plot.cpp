@@ -14,8 +14,7 @@ struct PlotArgs {
   std::string file, output, coords, kind = "velocity";
   std::vector<std::string> fails, scenarios;
   bool overlay = false;
-  double rank_tol = 1e-9;
-  std::string method = "fast";
+  AnalysisArgs analysis;
 };
 }  // namespace
 
@@ -36,10 +35,7 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"velocity", "force"}));
   cmd->add_flag("--overlay", args->overlay, "one panel with both ellipses instead of side by side");
   cmd->add_option("-o,--output", args->output, "write the SVG to this file (default: standard output)");
-  cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
-      ->check(CLI::Range(1e-15, 1e-2));
-  cmd->add_option("--method", args->method, "fast (default) or dense (the paper's form), as for analyze")
-      ->check(CLI::IsMember({"fast", "dense"}));
+  AddAnalysisOptions(cmd, args->analysis);
   cmd->callback([args, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
@@ -54,9 +50,7 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
     }
     EllipseKind kind = EllipseKind::kVelocity;
     StringToEllipseKind(args->kind, &kind);
-    Options options;
-    options.rank_tol = args->rank_tol;
-    StringToMethod(args->method, &options.method);
+    const Options options = args->analysis.ToOptions();
     const Analysis nominal = Analyze(loaded.mechanism, {}, options);
     const Analysis faulted = Analyze(loaded.mechanism, faults, options);
     Output out(args->output);

@@ -17,10 +17,10 @@ namespace {
 
 struct ScanArgs {
   std::string file, kinds = "stuck,torque,lost", granularity = "joint", only, poses, shard = "0/1";
-  std::string format = "text", output, method = "fast", plot;
+  std::string format = "text", output, plot;
   int max_faults = 2, threads = 0, workspace = 0;
   bool rows = false;
-  double rank_tol = 1e-9;
+  AnalysisArgs analysis;
 };
 
 std::vector<std::string> Split(const std::string& text) {
@@ -56,8 +56,7 @@ ScanOptions Options(const ScanArgs& a) {
     throw InputError("--shard '" + a.shard + "': write I/N with 0 ≤ I < N, e.g. --shard 0/4", "command line");
   o.shard_index = index;
   o.shard_count = count;
-  o.analysis.rank_tol = a.rank_tol;
-  StringToMethod(a.method, &o.analysis.method);
+  o.analysis = a.analysis.ToOptions();
   return o;
 }
 
@@ -98,9 +97,7 @@ void RegisterScan(CLI::App& app, int& exit_code) {
   cmd->add_flag("--rows", a->rows, "stream one CSV row per fault set instead of the summary");
   cmd->add_option("-o,--output", a->output, "write to this file instead of standard output");
   cmd->add_option("--plot", a->plot, "also draw the tolerated fraction and worst manipulability per k (SVG)");
-  cmd->add_option("--method", a->method, "fast (default) or dense")->check(CLI::IsMember({"fast", "dense"}));
-  cmd->add_option("--rank-tol", a->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
-      ->check(CLI::Range(1e-15, 1e-2));
+  AddAnalysisOptions(cmd, a->analysis);
   cmd->callback([a, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);

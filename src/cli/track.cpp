@@ -14,8 +14,7 @@ namespace {
 struct TrackArgs {
   std::string file, output, svg, coords, spiral, format = "text";
   std::vector<std::string> fails, scenarios;
-  double rank_tol = 1e-9;
-  std::string method = "fast";
+  AnalysisArgs analysis;
 };
 }  // namespace
 
@@ -41,18 +40,14 @@ void RegisterTrack(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", args->format, "report format")->check(CLI::IsMember({"text", "csv", "json"}));
   cmd->add_option("-o,--output", args->output, "write the report to this file instead of standard output");
   cmd->add_option("--svg", args->svg, "also write the three traced paths vs the desired spiral as SVG");
-  cmd->add_option("--rank-tol", args->rank_tol, "relative tolerance of every rank decision (default 1e-9)")
-      ->check(CLI::Range(1e-15, 1e-2));
-  cmd->add_option("--method", args->method, "fast (default) or dense (the paper's form), as for analyze")
-      ->check(CLI::IsMember({"fast", "dense"}));
+  AddAnalysisOptions(cmd, args->analysis);
   cmd->callback([args, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
     const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
     TrackOptions options;
     options.coordinates = DefaultCoordinatePair(loaded.mechanism);
-    options.analysis.rank_tol = args->rank_tol;
-    StringToMethod(args->method, &options.analysis.method);
+    options.analysis = args->analysis.ToOptions();
     try {
       if (!args->coords.empty()) options.coordinates = ParseCoordinatePair(args->coords);
     } catch (const InputError& e) {
