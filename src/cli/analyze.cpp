@@ -23,12 +23,7 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
                                                 "ellipsoids, internal force, verdict");
   cmd->add_option("FILE", args->file, "mechanism file (.yaml, .yml or .json); '-' reads standard input")
       ->required();
-  cmd->add_option("--fail", args->fails,
-                  "fault(s): CHAIN-JOINT[.AXIS][:stuck|:torque] or CHAIN:lost; repeatable or "
-                  "comma-separated, e.g. --fail strut4-top")
-      ->allow_extra_args(false);
-  cmd->add_option("--scenario", args->scenarios, "a named fault set from the file's 'scenarios'; repeatable")
-      ->allow_extra_args(false);
+  AddFaultOptions(cmd, args->fails, args->scenarios);
   cmd->add_option("--format", args->format, "report format")->check(CLI::IsMember({"text", "json", "yaml"}));
   cmd->add_option("-o,--output", args->output, "write the report to this file instead of standard output");
   cmd->add_flag("--require-tolerated", args->require_tolerated,

@@ -57,6 +57,15 @@ Options AnalysisArgs::ToOptions() const {
   return options;
 }
 
+void AddFaultOptions(CLI::App* cmd, std::vector<std::string>& fails, std::vector<std::string>& scenarios) {
+  cmd->add_option("--fail", fails,
+                  "fault(s): CHAIN-JOINT[.AXIS][:stuck|:torque] or CHAIN:lost; repeatable or "
+                  "comma-separated, e.g. --fail strut4-top")
+      ->allow_extra_args(false);
+  cmd->add_option("--scenario", scenarios, "a named fault set from the file's 'scenarios'; repeatable")
+      ->allow_extra_args(false);
+}
+
 void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args) {
   cmd->add_option("--rank-tol", args.rank_tol, "relative tolerance of every rank decision (default 1e-9)")
       ->check(CLI::Range(1e-15, 1e-2));

@@ -32,6 +32,9 @@ class Output {
   std::unique_ptr<std::ofstream> file_;
 };
 
+/// `--fail` and `--scenario`, shared by the commands that take a fault set.
+void AddFaultOptions(CLI::App* cmd, std::vector<std::string>& fails, std::vector<std::string>& scenarios);
+
 /// `--rank-tol` and `--method`, shared by the commands that analyse.
 struct AnalysisArgs {
   double rank_tol = 1e-9;

@@ -23,10 +23,7 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("plot", "SVG of the task ellipse, nominal vs faulted (the paper's Fig. 2)");
   cmd->add_option("FILE", args->file, "mechanism file (.yaml, .yml or .json); '-' reads standard input")
       ->required();
-  cmd->add_option("--fail", args->fails, "fault(s), as for analyze; repeatable or comma-separated")
-      ->allow_extra_args(false);
-  cmd->add_option("--scenario", args->scenarios, "a named fault set from the file's 'scenarios'; repeatable")
-      ->allow_extra_args(false);
+  AddFaultOptions(cmd, args->fails, args->scenarios);
   cmd->add_option("--coords", args->coords,
                   "the two task coordinates of the plane, e.g. rx,ry (default: the file's task when it "
                   "requires exactly two, else rx,ry)");
