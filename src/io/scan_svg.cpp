@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ocmb/io/scan_report.hpp"
+#include "xml_escape.hpp"
 
 namespace ocmb::io {
 
@@ -15,22 +16,12 @@ std::string F(double x) {
   return b;
 }
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
-  }
-  return out;
-}
 
 // One panel: bars of values[k] in [0, top], labelled, at (x0, y0) of size w×h.
 void Panel(std::ostream& out, double x0, double y0, double w, double h, const std::string& title,
            const std::vector<double>& values, const std::vector<bool>& defined, double top) {
   out << "<text x=\"" << F(x0 + w / 2) << "\" y=\"" << F(y0 - 24) << "\" text-anchor=\"middle\" font-size=\"14\">"
-      << Escape(title) << "</text>\n";
+      << XmlEscape(title) << "</text>\n";
   out << "<rect x=\"" << F(x0) << "\" y=\"" << F(y0) << "\" width=\"" << F(w) << "\" height=\"" << F(h)
       << "\" fill=\"none\" stroke=\"#444\"/>\n";
   for (int t = 0; t <= 4; ++t) {
@@ -79,7 +70,7 @@ void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
                                 ? "none (nominal not tolerated)"
                                 : std::to_string(report["fault_tolerance_order"].get<int>());
   out << "<text x=\"" << F(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">"
-      << Escape(report["mechanism"].get<std::string>()) << ": fault-tolerance order " << order << "</text>\n";
+      << XmlEscape(report["mechanism"].get<std::string>()) << ": fault-tolerance order " << order << "</text>\n";
   Panel(out, 70, 80, 330, 270, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
   Panel(out, 520, 80, 330, 270, "worst-case manipulability ratio (vs nominal)", worst, has_worst, top_worst);
   out << "</svg>\n";

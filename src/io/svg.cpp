@@ -1,3 +1,4 @@
+#include "xml_escape.hpp"
 #include "ocmb/io/svg.hpp"
 
 #include <algorithm>
@@ -20,17 +21,6 @@ const char* const kFaultedColour = "#c8281e";
 const char* const kCorrectedColour = "#1e8c3a";
 const char* const kDesiredColour = "#202020";
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 std::string Px(double value) {
   char buffer[32];
@@ -64,7 +54,7 @@ class Svg {
   void Text(double x, double y, const std::string& text, double size, const std::string& anchor = "start",
             const std::string& extra = "") {
     body_ << "<text x=\"" << Px(x) << "\" y=\"" << Px(y) << "\" font-size=\"" << Px(size)
-          << "\" text-anchor=\"" << anchor << "\"" << (extra.empty() ? "" : " " + extra) << ">" << Escape(text)
+          << "\" text-anchor=\"" << anchor << "\"" << (extra.empty() ? "" : " " + extra) << ">" << XmlEscape(text)
           << "</text>\n";
   }
   void Line(double x1, double y1, double x2, double y2, const std::string& style) {
