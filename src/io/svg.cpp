@@ -1,4 +1,3 @@
-#include "xml_escape.hpp"
 #include "ocmb/io/svg.hpp"
 
 #include <algorithm>
@@ -7,6 +6,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "xml_escape.hpp"
 
 namespace ocmb::io {
 
