@@ -59,9 +59,11 @@ bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, FastAna
 
 FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
     : mechanism_(mechanism), options_(options), cache_(mechanism.chains.size()),
-      uncached_(mechanism.chains.size()), last_key_(mechanism.chains.size()),
+      last_key_(mechanism.chains.size()),
       last_variant_(mechanism.chains.size(), nullptr) {
   OCMB_DEMAND(mechanism.characteristic_length > 0);
+  J_.reserve(mechanism.chains.size());
+  variants_.reserve(mechanism.chains.size());
   for (const Chain& c : mechanism.chains)
     J_.push_back(ChainJacobian(c, mechanism.p_BO_B, mechanism.characteristic_length));
 }
@@ -130,7 +132,10 @@ FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<b
                                                   const std::vector<bool>& active) {
   // Key: stuck bits, then active bits; chains of more than 32 axes are not cached.
   const size_t n = stuck.size();
-  if (n > 32) return uncached_[chain] = MakeVariant(chain, stuck, active);
+  if (n > 32) {
+    if (uncached_.empty()) uncached_.resize(mechanism_.chains.size());  // only when needed: large
+    return uncached_[chain] = MakeVariant(chain, stuck, active);
+  }
   std::uint64_t key = 0;
   for (size_t a = 0; a < n; ++a)
     key |= (std::uint64_t{stuck[a]} << a) | (std::uint64_t{active[a]} << (32 + a));

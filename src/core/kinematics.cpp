@@ -17,10 +17,13 @@ MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L) {
   int c = 0;
   for (const Joint& joint : chain.joints) {
     for (const Axis& a : joint.axes) {
-      if (a.kind == AxisKind::kRevolute)
-        J_i.col(c) << a.u_B, a.u_B.cross(p_BO_B - a.p_BQ_B) / L;
-      else
-        J_i.col(c) << Vector3d::Zero(), a.u_B;
+      if (a.kind == AxisKind::kRevolute) {
+        J_i.col(c).head<3>() = a.u_B;
+        J_i.col(c).tail<3>() = a.u_B.cross(p_BO_B - a.p_BQ_B) / L;
+      } else {
+        J_i.col(c).head<3>().setZero();
+        J_i.col(c).tail<3>() = a.u_B;
+      }
       ++c;
     }
   }
