@@ -1,16 +1,18 @@
 // FastAnalyzer::Evaluate: the figures a scan needs of one fault set.
 //
-// Two routes to the same decisions. The clear route certifies, with thin QR
-// factorisations, that every matrix of the decision chain (W, [ᴸW̃ B; E], J̄,
-// S J̄) has full rank with its smallest singular value at least twice the edge
-// of the ill-conditioned band (σ_min > 2·10³·rank_tol·scale). Such a decision
-// cannot differ from the SVD's, so the figures are the SVD route's, at a
-// fraction of the cost. When any certificate fails (a rank drop, or a value near
-// a threshold) the SVD route decides, as the dense form does.
+// Two routes to the same decisions. The clear route decides each rank of the
+// chain (W, [ᴸW̃ B; E], J̄, S J̄) from a thin QR factorisation (pivoted where a
+// rank drop is possible) and accepts it only when the kept singular values lie
+// above, and the dropped ones below, the ill-conditioned band [tol/1e3, tol·1e3]
+// (relative to the decision's scale) by a factor 2. Such a decision cannot differ
+// from the SVD's, so the figures are the SVD route's, at a fraction of the cost.
+// When any bound fails (a value near a threshold, or a shape the route does not
+// handle) the SVD route decides.
 //
-// The certificate: for X = Q R (or Xᵀ = Q R when X is wide), σ_i(X) = σ_i(R)
-// and σ_min(R) ≥ 1/‖R⁻¹‖_F; the scales it compares against are upper bounds
-// (‖W‖_F ≥ ‖W‖₂, and ‖J_a‖ / lower bound of σ_min(W) for the product rule).
+// The bounds: for X P = Q [R11 R12; 0 X22] (or the same of Xᵀ when X is wide),
+// σ_r(X) ≥ σ_min(R11) ≥ 1/‖R11⁻¹‖_F and σ_{r+1}(X) ≤ ‖X22‖_F; each scale is
+// bounded on the conservative side (‖W‖_F ≥ ‖W‖₂; σ_min(W) between 1/‖R⁻¹‖_F and
+// min |R_ii| for the product rule's ‖J_a‖ / σ_min(W)).
 #include <cmath>
 
 #include "ocmb/fast.hpp"
