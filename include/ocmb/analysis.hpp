@@ -106,6 +106,12 @@ struct TaskFigures {
 };
 TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& reference, double rank_tol);
 
+/// The file-unit unit of S J̄ ("rad/mm", "mm/mm", …) when the task rows are all
+/// rotations or all translations and the actuators all prismatic or all
+/// revolute; "" when they mix (then only the dimensionless values mean anything).
+std::string TaskRateUnit(const std::vector<int>& rows, const std::vector<bool>& active_is_prismatic,
+                         const std::string& length_unit);
+
 /// The verdict's rule (SPEC §4) without the pose's stroke check: stable, task
 /// available, and the manipulability threshold when there is one. Shared by
 /// Analyze and the scan so that they cannot disagree.

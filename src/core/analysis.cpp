@@ -65,15 +65,13 @@ void Ellipsoids(const Kinematics& k, Analysis& a) {
 // Task semi-axes in file units when the rows and the actuators are each of one kind.
 void PhysicalTaskUnits(const Mechanism& m, const Kinematics& k, const std::vector<int>& rows,
                        const VectorXd& semi_axes, VectorXd& physical, std::string& unit) {
-  bool rotational = true, translational = true;
-  for (int r : rows) (r < 3 ? translational : rotational) = false;
-  bool prismatic = true, revolute = true;
-  for (bool p : k.active_is_prismatic) (p ? revolute : prismatic) = false;
-  if (!(rotational || translational) || !(prismatic || revolute) || k.active_is_prismatic.empty()) return;
+  const std::string rate_unit = TaskRateUnit(rows, k.active_is_prismatic, m.length_unit);
+  if (rate_unit.empty()) return;
+  const bool rotational = rows.empty() || rows[0] < 3, prismatic = k.active_is_prismatic[0];
   const double L = m.characteristic_length;
   const double row_scale = rotational ? 1.0 : L, column_scale = prismatic ? L : 1.0;
   physical = semi_axes * (row_scale / column_scale);
-  unit = std::string(rotational ? "rad" : m.length_unit) + "/" + (prismatic ? m.length_unit : std::string("rad"));
+  unit = rate_unit;
 }
 
 double Manipulability(const VectorXd& semi_axes, int count) {
@@ -197,6 +195,16 @@ TaskReference MakeTaskReference(const Mechanism& m, const Kinematics& nominal, d
   ref.nominal_rank = t.rank.rank;
   ref.nominal_manipulability = Manipulability(t.semi_axes, ref.nominal_rank);
   return ref;
+}
+
+std::string TaskRateUnit(const std::vector<int>& rows, const std::vector<bool>& active_is_prismatic,
+                         const std::string& length_unit) {
+  bool rotational = true, translational = true;
+  for (int r : rows) (r < 3 ? translational : rotational) = false;
+  bool prismatic = true, revolute = true;
+  for (bool p : active_is_prismatic) (p ? revolute : prismatic) = false;
+  if (!(rotational || translational) || !(prismatic || revolute) || active_is_prismatic.empty()) return "";
+  return std::string(rotational ? "rad" : length_unit) + "/" + (prismatic ? length_unit : std::string("rad"));
 }
 
 TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& ref, double rank_tol) {

@@ -42,15 +42,10 @@ TaskRows SelectTaskRows(const Analysis& analysis, const std::vector<int>& coordi
   const double threshold = analysis.rank_tol * k.scale_J;  // the product rule, as EvaluateTask
   while (t.rank < s.size() && s[t.rank] > threshold) ++t.rank;
 
-  bool rotational = true, translational = true;
-  for (int c : coordinates) (IsRotation(c) ? translational : rotational) = false;
-  bool prismatic = true, revolute = true;
-  for (bool p : k.active_is_prismatic) (p ? revolute : prismatic) = false;
-  t.physical = (rotational || translational) && (prismatic || revolute) && !k.active_is_prismatic.empty();
+  t.unit = TaskRateUnit(coordinates, k.active_is_prismatic, analysis.length_unit);
+  t.physical = !t.unit.empty();
   if (t.physical) {
     t.SJbar = Rows(analysis.Jbar, coordinates);
-    t.unit = std::string(rotational ? "rad" : analysis.length_unit) + "/" +
-             (prismatic ? analysis.length_unit : std::string("rad"));
   } else {
     t.SJbar = SJbar_dimensionless;
     t.unit = "1";
