@@ -57,6 +57,15 @@ inline void FactorColumns(M& X, Index k, Vector& tau) {
   for (Index j = 0; j < k; ++j) ReflectColumn(X, j, tau);
 }
 
+/// ‖X(j:, c)‖²: what remains of column c below row j.
+template <class M>
+inline double TailNorm2(const M& X, Index j, Index c) {
+  const double* x = &X(j, c);
+  double norm = 0;
+  for (Index i = 0; i < X.rows() - j; ++i) norm += x[i] * x[i];
+  return norm;
+}
+
 /// QR with column pivoting, X P = Q [R11 R12; 0 X22], the largest remaining
 /// column first. Stops before step r when every remaining column norm is at
 /// most `negligible` (or no rows or columns remain); returns r and sets
@@ -74,9 +83,7 @@ inline Index FactorPivoted(M& X, double negligible, Vector& tau,
     Index best = j;
     double best_norm = 0, total = 0;
     for (Index c = j; c < n; ++c) {
-      const double* x = &X(j, c);
-      double norm = 0;
-      for (Index i = 0; i < m - j; ++i) norm += x[i] * x[i];
+      const double norm = TailNorm2(X, j, c);
       total += norm;
       if (norm > best_norm) {
         best_norm = norm;
@@ -106,15 +113,10 @@ inline Index FactorUnpivoted(M& X, double negligible, Vector& tau, double* rest)
   const Index m = X.rows(), n = X.cols(), k = std::min(m, n);
   tau.resize(k);
   for (Index j = 0; j < k; ++j) {
-    const double* x = &X(j, j);
-    double norm = 0;
-    for (Index i = 0; i < m - j; ++i) norm += x[i] * x[i];
-    if (!(std::sqrt(norm) > negligible)) {
+    if (!(std::sqrt(TailNorm2(X, j, j)) > negligible)) {
       double total = 0, largest = 0;
       for (Index c = j; c < n; ++c) {
-        const double* y = &X(j, c);
-        double column = 0;
-        for (Index i = 0; i < m - j; ++i) column += y[i] * y[i];
+        const double column = TailNorm2(X, j, c);
         total += column;
         largest = std::max(largest, column);
       }
