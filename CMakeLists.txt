@@ -34,6 +34,9 @@ add_library(ocmb_core
   src/core/kinematics.cpp
   src/core/fast.cpp
   src/core/fast_evaluate.cpp
+  src/core/capacity.cpp
+  src/core/statics.cpp
+  src/core/verdict.cpp
   src/core/scan.cpp
   src/core/analysis.cpp
   src/core/track.cpp)
@@ -61,7 +64,8 @@ add_library(ocmb_io
   src/io/scan_report.cpp
   src/io/scan_svg.cpp
   src/io/svg.cpp
-  src/io/track_report.cpp)
+  src/io/track_report.cpp
+  src/io/verdict_text.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
 target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)

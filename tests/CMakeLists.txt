@@ -1,10 +1,11 @@
 find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(Catch)
 add_library(ocmb_test_main OBJECT test_main.cpp)
 target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
-    fast_test scan_test edge_test alloc_test small_qr_test)
+    fast_test scan_test edge_test alloc_test small_qr_test statics_test capacity_test)
 foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)
@@ -15,8 +16,15 @@ target_include_directories(small_qr_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_link_libraries(edge_test PRIVATE ocmb_io)  # ReportTree: no NaN/inf in a report
 target_compile_options(edge_test PRIVATE ${OCMB_WARNINGS})
 
+# Capacity against a real linear-programming solver (scipy's linprog, HiGHS) on
+# seeded random mechanisms and fault sets: tests/capacity_lp_test.py.
+add_executable(capacity_cases capacity_cases.cpp)
+target_link_libraries(capacity_cases PRIVATE ocmb_core nlohmann_json::nlohmann_json)
+target_include_directories(capacity_cases PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME capacity_matches_linear_programmes
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/capacity_lp_test.py $<TARGET_FILE:capacity_cases> 320)
+
 # CLI tests: the real executable on the shipped files.
-find_package(nlohmann_json 3 REQUIRED)
 set(OCMB_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${OCMB_TEST_TMP})
 foreach(t cli_test invalid_input_test scan_cli_test)

@@ -20,13 +20,15 @@ TEST_CASE("force ellipsoid: reciprocal semi-axes, unbounded outside range(J̄)",
   CHECK(test::Gap(a.velocity.axes, a.kinematics.Jbar) < 1e-9);
 }
 
-TEST_CASE("verdict reasons are words, and a lost DOF without a task fails", "[analysis]") {
+TEST_CASE("verdict reasons are codes, and a lost DOF without a task fails", "[analysis]") {
   const Mechanism m = test::CubicHexapod();
   const Analysis a = Analyze(m, ParseFaultList(m, "strut4-top"));
   CHECK_FALSE(a.task.given);
   CHECK_FALSE(a.verdict.tolerated);
   REQUIRE(a.verdict.reasons.size() >= 2);
-  CHECK_THAT(a.verdict.reasons[1], Catch::Contains("DOF dropped from 6 to 4"));
+  CHECK(a.verdict.reasons[1] == Reason::kDofDropped);
+  CHECK(a.dof == 4);
+  CHECK(a.verdict.status == VerdictStatus::kNotTolerated);
   Mechanism with_task = m;
   with_task.task_required = {2};  // rz only
   CHECK(Analyze(with_task, ParseFaultList(m, "strut4-top")).verdict.tolerated);
@@ -39,7 +41,7 @@ TEST_CASE("a manipulability threshold adds a failing reason", "[analysis]") {
   const Analysis a = Analyze(m, ParseFaultList(m, "strut4-top"));
   CHECK(a.task.available);
   CHECK_FALSE(a.verdict.tolerated);
-  CHECK_THAT(a.verdict.reasons.back(), Catch::Contains("too little manipulability"));
+  CHECK(a.verdict.reasons.back() == Reason::kManipulabilityTooLow);
 }
 
 TEST_CASE("task semi-axes in physical units for homogeneous rows and actuators", "[analysis]") {

@@ -172,6 +172,10 @@ TEST_CASE("help, version and usage errors", "[cli]") {
   CHECK(Run("frobnicate").code == 2);
   CHECK(Run("analyze mechanisms/uw_hexapod.yaml --format pdf").code == 2);
   CHECK(Run("validate mechanisms/uw_hexapod.yaml mechanisms/planar_five_bar.yaml").code == 0);
+  // validate knows the capacity keys (README "Capacity after faults").
+  const auto mirror = Run("validate mechanisms/mirror_octopod.yaml");
+  CHECK(mirror.code == 0);
+  CHECK_THAT(mirror.out, Catch::Contains("; limits on 8 of 8 actuators; load 50 kg; rates for rx ry"));
 }
 
 TEST_CASE("bad faults on the command line list the valid names", "[cli]") {

@@ -169,7 +169,7 @@ void CompareRoutes(const Mechanism& m, const FaultSet& faults, RouteCounts& coun
     CHECK(f->dof == k.dof);
     CHECK(f->redundant_constraints == k.redundant_constraints);
     CHECK(f->task_rank == t.rank.rank);
-    CHECK(f->tolerated == Tolerated(k, t, ref));
+    CHECK(f->status == DecideVerdict(Criteria(k, t, ref, nullptr)));
     CHECK(f->ill_conditioned == false);
     CHECK(std::abs(f->manipulability_ratio - t.manipulability_ratio) <= 1e-9 * (1 + t.manipulability_ratio));
   }

@@ -39,6 +39,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <set>
@@ -282,6 +283,18 @@ const Figures kFigures[] = {
     // Two fixed tips leave the turn about the line through them: unstable;
     // the tips' rates obey one rigid-body relation (6 actuators, 5 columns of T).
     {"three_finger_grasp.finger1-lost", 5, 1, false, 5, false},
+    // mirror_octopod: 8 U-P-S struts in four crossing pairs, task rx, ry; the
+    // verdicts also need the load held and the rates reached, asserted from
+    // the strut lines and the limits below ("mirror_octopod goldens").
+    {"mirror_octopod.nominal", 6, 2, true, 2, true},
+    {"mirror_octopod.strut3-lost", 6, 1, true, 2, true},
+    {"mirror_octopod.strut3-torque", 6, 1, true, 2, true},
+    // Opposite struts gone: the six left come in centrally symmetric pairs, singular (as in the octopod).
+    {"mirror_octopod.strut3-strut7-lost", 5, 1, false, 2, false},
+    // A whole pair gone: six struts in three pairs, a regular Gough-Stewart platform.
+    {"mirror_octopod.strut3-strut4-lost", 6, 0, true, 2, true},
+    // strut2's length fixed: 5 DOF, 8 active joints for 5 columns of T.
+    {"mirror_octopod.strut2-stuck", 5, 3, true, 2, true},
 };
 
 }  // namespace
@@ -378,11 +391,16 @@ TEST_CASE("golden figures: DOF, redundant constraints, stability, task rank, ver
 //   torque failure or lost chain frees the linkage: 0 of 9.
 // - general_6_6_hexapod (task: all six): any stuck joint costs DOF, any torque
 //   failure or lost leg leaves 5: 0 of 30.
+// - mirror_octopod (task rx, ry with load and rates): a stuck base, a stuck
+//   actuator, a torque failure or a lost strut keep rx, ry within the limits
+//   (the golden figures below); a stuck top joint leaves the payload turning
+//   about that strut's base joint, far from the mirror, which needs too much
+//   strut speed for the rates (asserted in "mirror_octopod goldens"): 32 of 40.
 TEST_CASE("scan goldens: single-fault counts and the actuator-only scan", "[golden]") {
   const std::vector<std::tuple<std::string, int, int, int>> counts = {
       {"uw_hexapod.scan", 30, 18, 0},      {"redundant_octopod.scan", 40, 16, 0},
       {"three_finger_grasp.scan", 24, 9, 0}, {"planar_five_bar.scan", 9, 0, 0},
-      {"general_6_6_hexapod.scan", 30, 0, 0}};
+      {"general_6_6_hexapod.scan", 30, 0, 0},  {"mirror_octopod.scan", 40, 32, 0}};
   for (const auto& [name, sets, tolerated, order] : counts) {
     INFO(name);
     const json g = Golden(name);
@@ -525,6 +543,176 @@ TEST_CASE("planar_five_bar goldens: the payload's planar twists in closed form",
     const json g = Golden(name);
     CHECK(g["internal_force"]["dependent_dimension"] == 3);
     CHECK(g["internal_force"]["resolvable"] == false);
+  }
+}
+
+// min x_last subject to A x ≤ b, by enumerating the vertices of the feasible set
+// (every choice of p = cols rows met with equality, kept when feasible): an
+// exact linear programme for the few variables of the capacity checks below.
+// +inf when no vertex is feasible.
+double MinimumByVertices(const MatrixXd& A, const VectorXd& b) {
+  const int m = static_cast<int>(A.rows()), p = static_cast<int>(A.cols());
+  std::vector<int> rows(static_cast<size_t>(p));
+  for (int i = 0; i < p; ++i) rows[static_cast<size_t>(i)] = i;
+  double best = std::numeric_limits<double>::infinity();
+  while (true) {
+    MatrixXd S(p, p);
+    VectorXd r(p);
+    for (int i = 0; i < p; ++i) {
+      S.row(i) = A.row(rows[static_cast<size_t>(i)]);
+      r[i] = b[rows[static_cast<size_t>(i)]];
+    }
+    const Eigen::FullPivLU<MatrixXd> lu(S);
+    if (lu.isInvertible()) {
+      const VectorXd x = lu.solve(r);
+      if (((A * x - b).array() <= 1e-9 * (1 + b.cwiseAbs().maxCoeff())).all()) best = std::min(best, x[p - 1]);
+    }
+    int i = p - 1;  // next combination of rows
+    while (i >= 0 && rows[static_cast<size_t>(i)] == m - p + i) --i;
+    if (i < 0) break;
+    ++rows[static_cast<size_t>(i)];
+    for (int j = i + 1; j < p; ++j) rows[static_cast<size_t>(j)] = rows[static_cast<size_t>(j - 1)] + 1;
+  }
+  return best;
+}
+
+// min t with x = x0 + N z (z free) and t·lo_i ≤ x_i ≤ t·hi_i: the utilization of
+// the affine set x0 + range(N) against the limits [lo, hi].
+double Utilization(const VectorXd& x0, const MatrixXd& N, const VectorXd& lo, const VectorXd& hi) {
+  const Eigen::Index n = x0.size(), q = N.cols();
+  MatrixXd A(2 * n, q + 1);
+  VectorXd b(2 * n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    A.row(2 * i) << N.row(i), -hi[i];  //  x_i ≤ t·hi_i
+    b[2 * i] = -x0[i];
+    A.row(2 * i + 1) << -N.row(i), lo[i];  // −x_i ≤ −t·lo_i
+    b[2 * i + 1] = x0[i];
+  }
+  return MinimumByVertices(A, b);
+}
+
+TEST_CASE("mirror_octopod goldens: load and rate utilization from the strut lines and limits", "[golden]") {
+  // The file's data, restated: 2 kN and 10 mm/s (strut3: −1.5 kN to +2.5 kN),
+  // 50 kg at 0.12 m above the payload origin, a ±[60 60 20 N·m, 500 500 250 N]
+  // box, ± 0.02 rad/s about x and y.
+  const ocmb::Mechanism m = Load("mirror_octopod");
+  const Struts s(m);
+  const std::vector<std::string> all = {"strut1", "strut2", "strut3", "strut4",
+                                        "strut5", "strut6", "strut7", "strut8"};
+  const double g = 9.80665, mass = 50, rate = 1.146 * 3.14159265358979323846 / 180;
+  VectorXd w0(6);  // the weight as [torque; force] at the payload origin (com straight above it)
+  w0 << 0, 0, 0, 0, 0, -mass * g;
+  const double half[6] = {60, 60, 20, 500, 500, 250};
+  struct Case {
+    const char* golden;
+    std::set<std::string> gone, stuck;  // lost or free struts; stuck actuators
+  };
+  const Case cases[] = {{"mirror_octopod.nominal", {}, {}},
+                        {"mirror_octopod.strut3-lost", {"strut3"}, {}},
+                        {"mirror_octopod.strut3-torque", {"strut3"}, {}},
+                        {"mirror_octopod.strut3-strut4-lost", {"strut3", "strut4"}, {}},
+                        {"mirror_octopod.strut2-stuck", {}, {"strut2"}}};
+  for (const Case& c : cases) {
+    INFO(c.golden);
+    const json report = Golden(c.golden);
+    const std::vector<std::string> present = Except(all, c.gone);
+    std::vector<std::string> moving;  // the struts whose force and rate are limited
+    for (const std::string& strut : present)
+      if (!c.stuck.count(strut)) moving.push_back(strut);
+    const MatrixXd M = s.Rows(present), M_moving = s.Rows(moving);
+    REQUIRE(Rank(M) == 6);
+    VectorXd lo(static_cast<Eigen::Index>(moving.size())), hi(lo.size());
+    for (size_t i = 0; i < moving.size(); ++i) {
+      const bool weak = moving[i] == "strut3";
+      lo[static_cast<Eigen::Index>(i)] = weak ? -1500 : -2000;
+      hi[static_cast<Eigen::Index>(i)] = weak ? 2500 : 2000;
+    }
+    // Load: Σ_present M_iᵀ τ_i = f = −w at every vertex (a stuck strut's τ is its jam's reaction,
+    // unlimited), so the moving struts' τ = τ0 + N z with N spanning the rest.
+    double worst = 0;
+    for (int vertex = 0; vertex < 64; ++vertex) {
+      VectorXd w = w0;
+      for (int k = 0; k < 6; ++k) w[k] += (vertex >> k & 1 ? 1 : -1) * half[k];
+      const MatrixXd Mt = M.transpose();
+      const Eigen::FullPivLU<MatrixXd> lu(Mt);
+      const VectorXd tau0 = Mt.completeOrthogonalDecomposition().solve(-w);
+      MatrixXd N = lu.kernel();
+      if (lu.rank() == Mt.cols()) N = MatrixXd::Zero(Mt.cols(), 0);
+      std::vector<Eigen::Index> rows;  // the moving struts' rows in τ over `present`
+      for (size_t i = 0; i < present.size(); ++i)
+        if (!c.stuck.count(present[i])) rows.push_back(static_cast<Eigen::Index>(i));
+      VectorXd x0(static_cast<Eigen::Index>(rows.size()));
+      MatrixXd Nm(x0.size(), N.cols());
+      for (size_t i = 0; i < rows.size(); ++i) {
+        x0[static_cast<Eigen::Index>(i)] = tau0[rows[i]];
+        Nm.row(static_cast<Eigen::Index>(i)) = N.row(rows[i]);
+      }
+      worst = std::max(worst, Utilization(x0, Nm, lo, hi));
+    }
+    const json& cap = report["capacity"];
+    CHECK(cap["load_utilization"].get<double>() == Approx(worst).epsilon(1e-9));
+    CHECK(cap["load_holds"] == (worst <= 1));
+    // Rates: θ̇_i = M_i V for the moving struts, 0 for a stuck one; S V = ẋ at every vertex.
+    double worst_rate = 0;
+    for (int vertex = 0; vertex < 4; ++vertex) {
+      MatrixXd E = MatrixXd::Zero(2 + static_cast<Eigen::Index>(c.stuck.size()), 6);
+      VectorXd e = VectorXd::Zero(E.rows());
+      E(0, 0) = E(1, 1) = 1;
+      e[0] = (vertex & 1 ? 1 : -1) * rate;
+      e[1] = (vertex & 2 ? 1 : -1) * rate;
+      int row = 2;
+      for (const std::string& strut : c.stuck) E.row(row++) = s.Row(strut);
+      const VectorXd V0 = E.completeOrthogonalDecomposition().solve(e);
+      const MatrixXd Z = NullSpace(E);
+      worst_rate = std::max(worst_rate, Utilization(M_moving * V0, M_moving * Z, -0.01 * VectorXd::Ones(lo.size()),
+                                                    0.01 * VectorXd::Ones(lo.size())));
+    }
+    CHECK(cap["rate_utilization"].get<double>() == Approx(worst_rate).epsilon(1e-9));
+    CHECK(cap["rates_reached"] == (worst_rate <= 1));
+    CHECK(report["verdict"]["tolerated"] == (worst <= 1 && worst_rate <= 1));
+    if (c.stuck.empty()) {  // the minimum-norm forces: the least-norm τ with Mᵀ τ = f
+      const VectorXd tau = M.transpose().completeOrthogonalDecomposition().solve(-w0);
+      std::vector<double> reported;
+      for (const auto& x : cap["actuator_forces"])
+        if (!x.is_null()) reported.push_back(x.get<double>());
+      REQUIRE(reported.size() == static_cast<size_t>(tau.size()));
+      for (size_t i = 0; i < reported.size(); ++i) CHECK(reported[i] == Approx(tau[static_cast<Eigen::Index>(i)]).margin(1e-6));
+    }
+  }
+  // strut1's top stuck: the payload turns about strut1's base universal joint (first axis horizontal
+  // ⟂ the strut at home, the pose; second = first × strut) and slides along it. Every strut's
+  // rate is M_i V; S V = ẋ leaves one free parameter. The scan's worst rate is this set's.
+  {
+    const int i1 = s.index.at("strut1");
+    const Vector3d first = Vector3d::UnitZ().cross(s.u[i1]).normalized(), second = first.cross(s.u[i1]).normalized();
+    const MatrixXd mobility = Stack({Turn(first, s.base[i1], s.O), Turn(second, s.base[i1], s.O), Slide(s.u[i1])});
+    const MatrixXd M = s.Rows(all);
+    double worst_rate = 0;
+    for (int vertex = 0; vertex < 4; ++vertex) {
+      VectorXd e(2);
+      e << (vertex & 1 ? 1 : -1) * rate, (vertex & 2 ? 1 : -1) * rate;
+      const MatrixXd S_mobility = mobility.topRows(2);
+      const VectorXd q0 = S_mobility.completeOrthogonalDecomposition().solve(e);
+      worst_rate = std::max(worst_rate, Utilization(M * mobility * q0, M * mobility * NullSpace(S_mobility),
+                                                    -0.01 * VectorXd::Ones(8), 0.01 * VectorXd::Ones(8)));
+    }
+    const json scan = Golden("mirror_octopod.scan");
+    CHECK(scan["by_size"][0]["worst_rate_set"] == json::array({"strut1-top"}));
+    CHECK(scan["by_size"][0]["worst_rate_utilization"].get<double>() == Approx(worst_rate).epsilon(1e-9));
+    CHECK(worst_rate > 1);
+  }
+  // Opposite struts 3 and 7 gone: the six left are singular, the weight pushes along the free twist.
+  const MatrixXd six = s.Rows(Except(all, {"strut3", "strut7"}));
+  CHECK(Rank(six) == 5);
+  const json lost = Golden("mirror_octopod.strut3-strut7-lost");
+  CheckUnactuated(lost, NullSpace(six));
+  CHECK(lost["capacity"]["load_utilization"].is_null());
+  CHECK(lost["capacity"]["load_along_unactuated_motion"] == true);
+  CHECK(lost["verdict"]["status"] == "not_tolerated");
+  for (const auto& [name, command] : Manifest()) {
+    if (name.rfind("mirror_octopod.", 0) != 0 || IsScanGolden(name)) continue;
+    INFO(name);
+    CheckStewart(Golden(name), s);
   }
 }
 

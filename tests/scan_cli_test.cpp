@@ -1,6 +1,8 @@
 // ocmb scan and ocmb merge through the executable: shards merge into exactly the
 // unsharded report, thread counts do not change a byte, bad options exit 2.
 #include <catch2/catch.hpp>
+
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_util.hpp"
@@ -58,7 +60,73 @@ TEST_CASE("scan JSON keys and the actuator-only figures", "[scan-cli]") {
   CHECK(j["by_size"][3]["failing"] == 3);
   CHECK(j["minimal_failing_sets"].size() == 3);
   const auto csv = Run("scan mechanisms/uw_hexapod.yaml --kinds stuck --only '*-actuator' --max-faults 5 --format csv");
-  CHECK(csv.out.rfind("k,sets,tolerated,failing,skipped", 0) == 0);
+  CHECK(csv.out.rfind("k,sets,tolerated,indeterminate,failing,skipped", 0) == 0);
+}
+
+// Three-state verdicts: the fast evaluation and the dense paper form must reach
+// the same status on every fault set of size ≤ 2 of every shipped mechanism.
+TEST_CASE("fast and dense reach the same status on every set of up to two faults", "[scan-cli]") {
+  int files = 0, sets = 0, indeterminate = 0, capacity = 0;
+  for (const char* file : {"uw_hexapod", "redundant_octopod", "mirror_octopod", "three_finger_grasp",
+                           "planar_five_bar", "general_6_6_hexapod"}) {
+    INFO(file);
+    const std::string scan = std::string("scan mechanisms/") + file + ".yaml --max-faults 2 --rows --method ";
+    const auto fast = Run(scan + "fast"), dense = Run(scan + "dense");
+    REQUIRE(fast.code == 0);
+    REQUIRE(dense.code == 0);
+    std::istringstream a(fast.out), b(dense.out);
+    std::string line_a, line_b;
+    std::getline(a, line_a);
+    std::getline(b, line_b);
+    REQUIRE(line_a.find(",status,") != std::string::npos);
+    auto column = [](const std::string& line, int index) {
+      std::istringstream fields(line);
+      std::string field;
+      for (int i = 0; i <= index; ++i) std::getline(fields, field, ',');
+      return field;
+    };
+    while (std::getline(a, line_a) && std::getline(b, line_b)) {
+      INFO(line_a << "\n" << line_b);
+      CHECK(column(line_a, 2) == column(line_b, 2));    // the set
+      CHECK(column(line_a, 11) == column(line_b, 11));  // status
+      ++sets;
+      indeterminate += column(line_a, 11) == "indeterminate" ? 1 : 0;
+      capacity += column(line_a, 12).empty() ? 0 : 1;
+    }
+    CHECK_FALSE(std::getline(b, line_b));
+    ++files;
+  }
+  CHECK(files == 6);
+  CHECK(sets > 2000);
+  CHECK(indeterminate >= 12);  // the UW hexapod's near-singular stuck pairs
+  CHECK(capacity >= 780);      // the mirror's sets are judged with their load and rates
+}
+
+TEST_CASE("scans judge the load and the rates: the mirror platform", "[scan-cli]") {
+  const auto r = Run("scan mechanisms/mirror_octopod.yaml --kinds torque,lost --max-faults 2 --format json");
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  REQUIRE(j.contains("capacity"));
+  CHECK(j["capacity"]["load"] == true);
+  const json& one = j["by_size"][0];
+  CHECK(one["tolerated"] == 16);  // one torque failure or lost strut: held and reached
+  CHECK(one["worst_load_utilization"].get<double>() < 1);
+  CHECK(one["worst_load_utilization"].get<double>() > j["capacity"]["nominal_load_utilization"].get<double>());
+  const json& two = j["by_size"][1];
+  CHECK(two["worst_load_utilization"].is_null());  // an unstable pair: the weight is not held
+  CHECK_FALSE(two["worst_load_set"].empty());
+  // Shards merge into exactly the unsharded report, capacity figures included.
+  const std::string scan = "scan mechanisms/mirror_octopod.yaml --kinds torque,lost --max-faults 2 --format json";
+  std::string files;
+  for (int i = 0; i < 3; ++i) {
+    const std::string path = ocmb::test::TempPath("mirror_shard" + std::to_string(i) + ".json");
+    REQUIRE(Run(scan + " --shard " + std::to_string(i) + "/3 -o " + path).code == 0);
+    files += " " + path;
+  }
+  CHECK(json::parse(Run("merge" + files).out) == j);
+  const auto text = Run("scan mechanisms/mirror_octopod.yaml --kinds torque,lost --max-faults 2");
+  CHECK_THAT(text.out, Catch::Contains("Worst load utilization per k"));
+  CHECK_THAT(text.out, Catch::Contains("indeterminate"));
 }
 
 TEST_CASE("bad scan options exit 2 with a message", "[scan-cli]") {

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "ocmb/capacity.hpp"
 #include "ocmb/fault.hpp"
 #include "ocmb/kinematics.hpp"
 #include "ocmb/mechanism.hpp"
+#include "ocmb/verdict.hpp"
 
 namespace ocmb {
 
@@ -33,6 +35,13 @@ struct TaskResult {
   std::string physical_unit;   ///< e.g. "rad/mm"; empty when not homogeneous
   double manipulability = 0;   ///< product of the first `nominal rank` semi-axes
   double manipulability_ratio = 0;  ///< over the nominal mechanism's
+  double min_manipulability_ratio = 0;  ///< the file's threshold (0: none)
+};
+
+/// A strut outside its stroke at the pose: displacement from home and the range.
+struct StrokeViolation {
+  std::string strut;
+  double displacement = 0, min = 0, max = 0;  ///< length unit
 };
 
 struct HexapodResult {
@@ -42,7 +51,25 @@ struct HexapodResult {
   std::vector<std::string> strut_names;
   bool has_stroke = false;
   bool within_stroke = true;
-  std::vector<std::string> out_of_stroke;  ///< "strut3: +0.700 outside [-0.635, 0.635]"
+  std::vector<StrokeViolation> out_of_stroke;
+};
+
+/// Capacity after faults (README "Capacity after faults"), file units. A
+/// utilization is +inf when no finite multiple of the limits reaches it.
+struct CapacityResult {
+  bool load = false, rates = false;      ///< which criteria the file asks for
+  std::vector<std::string> actuators;    ///< every nominal active joint: the entries below
+  /// τ = T J̄ᵀ f for the load without disturbance (eq. 18–19, τ_η = 0); NaN for
+  /// an actuator that is free (torque failure) or lost, 0 for a stuck one.
+  VectorXd actuator_forces, nominal_actuator_forces;
+  double load_utilization = 0, nominal_load_utilization = 0;
+  bool load_holds = true, load_along_unactuated_motion = false;
+  Vector6d worst_load_vertex = Vector6d::Zero();  ///< the load w at the worst vertex
+  std::vector<std::string> limiting;     ///< actuators at their force limit there ("NAME (max)")
+  double rate_utilization = 0, nominal_rate_utilization = 0;
+  bool rates_reached = true;
+  VectorXd worst_rate_vertex;            ///< task rates at the worst vertex (rad/s, length unit/s)
+  std::vector<std::string> rate_limiting;///< actuators at their rate limit there
 };
 
 /// The paper's §3.3 counting estimate (errata: stable when n ≥ m1 + m2).
@@ -53,14 +80,10 @@ struct CountingEstimate {
   bool stable = true;
 };
 
-struct Verdict {
-  bool tolerated = false;
-  std::vector<std::string> reasons;
-};
-
 struct Analysis {
   std::string mechanism;
   std::string length_unit;
+  std::string force_unit;                 ///< of the limits, loads and actuator forces
   std::vector<std::string> faults;  ///< canonical names
   double characteristic_length = 1;
   double rank_tol = 1e-9;
@@ -79,6 +102,7 @@ struct Analysis {
   std::optional<HexapodResult> hexapod;
   std::vector<RankDecision> rank_margins;
   bool ill_conditioned = false;
+  std::optional<CapacityResult> capacity;  ///< when the file gives a load or task rates
   CountingEstimate counting;
   Verdict verdict;
   Kinematics kinematics;                  ///< the dimensionless internals
@@ -92,6 +116,7 @@ struct TaskReference {
   int nominal_rank = 0;         ///< rank of S J̄ without faults
   double nominal_manipulability = 0;
   double min_ratio = 0;         ///< the file's min_manipulability_ratio (0: none)
+  CapacityProblem capacity;     ///< the load and rates to check (MakeCapacityProblem)
 };
 TaskReference MakeTaskReference(const Mechanism& mechanism, const Kinematics& nominal, double rank_tol);
 
@@ -112,10 +137,21 @@ TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& reference, do
 std::string TaskRateUnit(const std::vector<int>& rows, const std::vector<bool>& active_is_prismatic,
                          const std::string& length_unit);
 
-/// The verdict's rule (SPEC §4) without the pose's stroke check: stable, task
-/// available, and the manipulability threshold when there is one. Shared by
-/// Analyze and the scan so that they cannot disagree.
-bool Tolerated(const Kinematics& k, const TaskFigures& task, const TaskReference& reference);
+/// The task reference's availability: rank S J̄ = |required| when a task is
+/// given, else the nominal DOF kept.
+bool TaskAvailable(const TaskReference& reference, int task_rank, int dof);
+
+/// The verdict's criteria of one fault state (the stroke at the pose is the
+/// caller's: `within_stroke` is left unset), for DecideVerdict. Every path
+/// (Analyze, FastAnalyzer::Evaluate, the scans) builds them here.
+VerdictCriteria Criteria(const TaskReference& reference, bool stable, bool task_available,
+                         double manipulability_ratio, const CapacityFigures* capacity, bool ill_conditioned);
+/// The same from the dense or fast Kinematics and its task figures.
+VerdictCriteria Criteria(const Kinematics& k, const TaskFigures& task, const TaskReference& reference,
+                         const CapacityFigures* capacity);
+/// The capacity figures of one fault state (its T, J̄ and unactuated motion).
+CapacityFigures EvaluateCapacity(const Mechanism& mechanism, const FaultedState& state, const Kinematics& k,
+                                 const TaskFigures& task, const TaskReference& reference);
 /// Any rank decision behind the verdict within 1e3 × rank_tol of its threshold.
 bool VerdictIllConditioned(const Kinematics& k, const TaskFigures& task);
 

@@ -34,7 +34,10 @@ class FastAnalyzer {
     bool stable = false;
     int dof = 0, redundant_constraints = 0, task_rank = 0;
     double manipulability_ratio = 0;
-    bool tolerated = false;
+    /// When the reference asks for them (README "Capacity after faults"); +inf: unbounded.
+    double load_utilization = 0, rate_utilization = 0;
+    VerdictStatus status = VerdictStatus::kNotTolerated;  ///< without the pose's stroke check
+    bool tolerated = false;                               ///< status == kTolerated
     bool ill_conditioned = false;
   };
   /// kAuto takes the certified QR route when every decision is clearly away from
@@ -88,6 +91,11 @@ class FastAnalyzer {
   // The routes of Evaluate (fast_evaluate.cpp), on the assembled WB_.
   bool EvaluateClear(const TaskReference& reference, Figures& figures) const;
   Figures EvaluateBySvd(const TaskReference& reference) const;
+  /// The verdict (and capacity when asked) from the decided ranks and the
+  /// dimensionless T, J̄ and unactuated motion of either route.
+  void Finish(Figures& f, double manipulability, const TaskReference& reference,
+              const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
+              const Eigen::Ref<const MatrixXd>& unactuated) const;
   Figures EvaluateLarge(const FaultedState& state, const TaskReference& reference);
 
   const Mechanism& mechanism_;
@@ -95,6 +103,8 @@ class FastAnalyzer {
   // Scratch reused across calls (a scan calls Evaluate millions of times).
   std::vector<const Variant*> variants_;
   std::vector<int> stuck_actives_;
+  std::vector<std::vector<ActuatorSlot>> chain_slots_;  ///< per chain, per axis: limits (dimensionless)
+  std::vector<ActuatorSlot> slots_;                     ///< the assembled actives, T's rows
   double active_norm_ = 0;
   bool passive_ill_ = false;
   static constexpr int kMaxStack = 48;  ///< rows and columns of the fixed-capacity matrices

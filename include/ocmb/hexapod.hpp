@@ -27,6 +27,7 @@ struct StrutSpec {
   JointType top_joint = JointType::kSpherical;   ///< spherical or universal
   std::optional<Vector3d> base_axis_B;  ///< universal joints: first axis (default below)
   std::optional<std::array<double, 2>> stroke;  ///< [min, max] displacement from home
+  std::optional<Range> force_limit, velocity_limit;  ///< the actuator's (force unit; length unit/s)
 };
 
 struct HexapodSpec {
@@ -49,8 +50,8 @@ Eigen::MatrixXd InverseJacobian(const HexapodGeometry& geometry, const Vector3d&
                                 const std::vector<std::string>& chains = {});
 Eigen::VectorXd StrutLengths(const HexapodGeometry& geometry);
 
-/// `base` rebuilt at `pose` from `spec`, keeping its name, unit, task,
-/// threshold and characteristic length (so that rank decisions compare).
+/// `base` rebuilt at `pose` from `spec`, keeping its name, units, task,
+/// threshold, rates, load and characteristic length (so that rank decisions compare).
 Mechanism RebuildHexapod(const Mechanism& base, const HexapodSpec& spec, const Pose& pose);
 
 /// `count` poses near home, each within every strut's stroke: translations

@@ -11,6 +11,7 @@
 namespace ocmb {
 
 using Eigen::Vector3d;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 enum class JointType { kRevolute, kPrismatic, kUniversal, kSpherical, kCylindrical };
 std::string ToString(JointType type);
@@ -22,12 +23,20 @@ std::vector<std::string> JointTypeNames();
 /// The kind of a one-axis joint.
 enum class AxisKind { kRevolute, kPrismatic };
 
+/// A closed interval [min, max] with min < 0 < max: an actuator limit.
+struct Range {
+  double min = 0, max = 0;
+};
+
 /// A one-axis joint: the columns of the chain Jacobian come from these.
 struct Axis {
   AxisKind kind = AxisKind::kRevolute;
   Vector3d u_B = Vector3d::UnitZ();   ///< unit axis direction, base frame
   Vector3d p_BQ_B = Vector3d::Zero(); ///< a point Q on the axis (revolute), base frame
   bool active = false;
+  /// Active joints only: force (prismatic, force unit) or torque (revolute, force
+  /// unit × length unit) it can apply, and its rate (length unit/s or rad/s).
+  std::optional<Range> force_limit, velocity_limit;
 };
 
 /// A named joint: one-axis, or compound (universal: 2 axes, spherical: 3,
@@ -79,6 +88,17 @@ struct HexapodGeometry {
   std::vector<StrutGeometry> struts;
 };
 
+/// What gravity and the environment apply to the payload (README "Capacity
+/// after faults"); the mechanism must hold it at every vertex of the box.
+struct PayloadLoad {
+  double mass = 0;                     ///< kg
+  Vector3d p_PC_P = Vector3d::Zero();  ///< centre of mass, payload frame, length unit
+  Vector3d g_B = Vector3d(0, 0, -9.80665);  ///< gravity, base frame, m/s²
+  Vector6d wrench_B = Vector6d::Zero();     ///< extra [torque; force] at the payload origin, base frame, file units
+  Vector6d disturbance = Vector6d::Zero();  ///< ± half-widths of the box around it, file units
+  double force_per_newton = 1;         ///< the file's force unit: 1 (N), 1e-3 (kN), 1/4.448… (lbf)
+};
+
 struct Mechanism {
   std::string name;
   std::string length_unit = "m";      ///< for reports only: the math is unit-free
@@ -88,6 +108,10 @@ struct Mechanism {
   std::vector<Chain> chains;
   std::vector<int> task_required;     ///< task coordinate indices, ascending
   double min_manipulability_ratio = 0;///< optional threshold (0: none)
+  /// ± required task rates, one per task_required row (rad/s, length unit/s); empty: none.
+  Eigen::VectorXd task_rates;
+  std::optional<PayloadLoad> load;    ///< the load to hold, when given
+  std::string force_unit = "N";       ///< for reports only
   std::optional<HexapodGeometry> hexapod;
 
   int AxisCount() const;

@@ -36,16 +36,29 @@ struct SetResult {
   bool stable = false;
   int dof = 0, redundant_constraints = 0, task_rank = 0;
   double manipulability_ratio = 0;
-  bool tolerated = false;
+  double load_utilization = 0, rate_utilization = 0;  ///< when the file asks (+inf: unbounded)
+  VerdictStatus status = VerdictStatus::kNotTolerated;
+  bool tolerated = false;  ///< status == kTolerated
   bool ill_conditioned = false;
+};
+
+/// The largest (or smallest) figure over a size's sets and the first set, in
+/// enumeration order, that attains it.
+struct Extreme {
+  double value = 0;
+  std::vector<int> set;
+  std::uint64_t index = 0;
+  bool found() const { return !set.empty(); }
 };
 
 struct SizeSummary {
   int k = 0;
-  std::uint64_t sets = 0, tolerated = 0, failing = 0, skipped = 0, ill_conditioned = 0;
+  /// sets = tolerated + indeterminate + failing (not tolerated) + skipped.
+  std::uint64_t sets = 0, tolerated = 0, indeterminate = 0, failing = 0, skipped = 0, ill_conditioned = 0;
   double worst_manipulability_ratio = 1;   ///< over analysed sets; 1 when there is none
   std::vector<int> worst_set;              ///< the first set (in enumeration order) attaining it
   std::uint64_t worst_index = 0;
+  Extreme worst_load, worst_rate;          ///< the largest load and rate utilization (capacity only)
 };
 
 struct ScanSummary {
@@ -53,9 +66,11 @@ struct ScanSummary {
   std::vector<std::string> universe;       ///< fault names
   std::vector<SizeSummary> by_size;        ///< k = 1..K
   int fault_tolerance_order = 0;           ///< largest k with every set of size ≤ k tolerated
-  std::vector<std::vector<int>> minimal_failing_sets;  ///< owned by this shard, enumeration order
+  std::vector<std::vector<int>> minimal_failing_sets;  ///< not tolerated (or indeterminate), owned by this shard
   int shard_index = 0, shard_count = 1;
-  bool nominal_tolerated = true;           ///< the empty set (stroke at the pose, threshold)
+  bool nominal_tolerated = true;           ///< the empty set (stroke at the pose, threshold, capacity)
+  bool load = false, rates = false;        ///< the capacity criteria the file asks for
+  double nominal_load_utilization = 0, nominal_rate_utilization = 0;
 };
 
 /// Called with every owned set, in enumeration order, from the calling thread.
@@ -69,7 +84,8 @@ using ProgressSink = std::function<void(std::uint64_t, std::uint64_t)>;
 ScanSummary Scan(const Mechanism& mechanism, const ScanOptions& options, const RowSink& rows = nullptr,
                  const ProgressSink& progress = nullptr);
 
-/// The order and the per-size fields recomputed from `by_size` (used by merge).
+/// The order from the per-size counts (used by merge): the largest k such that
+/// no set of size ≤ k fails or is indeterminate; −1 when the nominal set is not tolerated.
 int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated);
 
 /// `x` rounded to the 12 significant digits that reports carry. The scan ranks

@@ -113,7 +113,8 @@ void RegisterScan(CLI::App& app, int& exit_code) {
     RowSink rows;
     if (a->rows) {
       io::WriteRowHeader(out.stream());
-      rows = [&](const SetResult& r) { io::WriteRow(r, universe, out.stream()); };
+      const bool load = loaded.mechanism.load.has_value(), rates = loaded.mechanism.task_rates.size() > 0;
+      rows = [&, load, rates](const SetResult& r) { io::WriteRow(r, universe, load, rates, out.stream()); };
     }
     const ScanSummary at_pose = Scan(loaded.mechanism, options, rows, std::ref(progress));
     std::vector<Pose> poses;

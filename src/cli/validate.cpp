@@ -1,10 +1,35 @@
 // ocmb validate FILE…: load each file (and its scenarios) and report what it holds.
 #include <iostream>
+#include <sstream>
 
 #include "common.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb::cli {
+
+namespace {
+
+// "; limits on 8 of 8 actuators, load 50 kg, rates for rx, ry" (empty without capacity data).
+std::string CapacitySummary(const Mechanism& m) {
+  int actuators = 0, limited = 0;
+  for (const Chain& c : m.chains)
+    for (const Joint& j : c.joints)
+      for (const Axis& a : j.axes)
+        if (a.active) {
+          ++actuators;
+          limited += a.force_limit || a.velocity_limit ? 1 : 0;
+        }
+  std::ostringstream out;
+  if (limited > 0) out << "; limits on " << limited << " of " << actuators << " actuators";
+  if (m.load) out << "; load " << m.load->mass << " kg";
+  if (m.task_rates.size() > 0) {
+    out << "; rates for";
+    for (int r : m.task_required) out << " " << kTaskCoordinateNames[r];
+  }
+  return out.str();
+}
+
+}  // namespace
 
 void RegisterValidate(CLI::App& app, int& exit_code) {
   auto files = std::make_shared<std::vector<std::string>>();
@@ -19,7 +44,7 @@ void RegisterValidate(CLI::App& app, int& exit_code) {
         const Mechanism& m = loaded.mechanism;
         std::cout << (f == "-" ? "<stdin>" : f) << ": ok: '" << m.name << "', " << m.chains.size()
                   << " chains, " << m.AxisCount() << " one-axis joints, " << loaded.scenarios.size()
-                  << " scenario(s)\n";
+                  << " scenario(s)" << CapacitySummary(m) << "\n";
       } catch (const InputError& e) {
         std::cerr << e.Formatted() << "\n";
         exit_code = kBadInput;

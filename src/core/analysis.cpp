@@ -1,11 +1,12 @@
 #include "ocmb/analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "ocmb/error.hpp"
 #include "ocmb/fast.hpp"
 #include "ocmb/hexapod.hpp"
+#include "ocmb/statics.hpp"
 
 namespace ocmb {
 
@@ -15,19 +16,6 @@ Kinematics Solve(const Mechanism& mechanism, const FaultedState& state, const Op
 }
 
 namespace {
-
-std::string Fixed(double value, int digits = 3) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-  return buffer;
-}
-
-std::string CoordinateList(const std::vector<int>& coordinates) {
-  std::string out;
-  for (size_t i = 0; i < coordinates.size(); ++i)
-    out += (i ? ", " : "") + std::string(kTaskCoordinateNames[coordinates[i]]);
-  return out;
-}
 
 // Physical units: D_V = diag(1,1,1,L,L,L) on V, D_a = L on prismatic actuator rates.
 void ToPhysical(const Mechanism& m, const Kinematics& k, Analysis& a) {
@@ -99,8 +87,7 @@ void Hexapod(const Mechanism& m, Analysis& a) {
     const double slack = 1e-9 * g.struts[i].home_length;
     if (d < lo - slack || d > hi + slack) {
       h.within_stroke = false;
-      h.out_of_stroke.push_back(g.struts[i].chain + " at " + Fixed(d, 4) + " " + m.length_unit +
-                                " from home, outside [" + Fixed(lo, 4) + ", " + Fixed(hi, 4) + "]");
+      h.out_of_stroke.push_back(StrokeViolation{g.struts[i].chain, d, lo, hi});
     }
   }
   a.hexapod = h;
@@ -132,53 +119,82 @@ CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Opti
   return c;
 }
 
-void Decide(const Mechanism& m, Analysis& a) {
-  Verdict& v = a.verdict;
-  bool ok = true;
-  if (a.stable) {
-    v.reasons.push_back("stable: no task motion is possible with the actuators locked");
-  } else {
-    ok = false;
-    v.reasons.push_back("unstable: with every actuator locked the payload can still move, along " +
-                        std::to_string(a.kinematics.unactuated_task_motion.cols()) +
-                        " direction(s) (see unactuated_task_motion)");
+// The reasons of the verdict, one code per criterion checked (the words are the writers').
+std::vector<Reason> Reasons(const Analysis& a, const VerdictCriteria& c) {
+  std::vector<Reason> r;
+  r.push_back(a.stable ? Reason::kStable : Reason::kUnstable);
+  if (a.task.given) r.push_back(a.task.available ? Reason::kTaskAvailable : Reason::kTaskUnavailable);
+  else r.push_back(a.task.available ? Reason::kDofKept : Reason::kDofDropped);
+  if (c.enough_manipulability)
+    r.push_back(*c.enough_manipulability ? Reason::kManipulabilityEnough : Reason::kManipulabilityTooLow);
+  if (c.within_stroke && !*c.within_stroke) r.push_back(Reason::kOutOfStroke);
+  if (a.capacity && a.capacity->load) {
+    if (a.capacity->load_along_unactuated_motion) r.push_back(Reason::kLoadAlongUnactuatedMotion);
+    else r.push_back(a.capacity->load_holds ? Reason::kLoadHeld : Reason::kLoadNotHeld);
   }
-  if (a.task.given) {
-    if (a.task.available) {
-      v.reasons.push_back("required task coordinates " + CoordinateList(a.task.required) +
-                          " remain available (rank S·J̄ = " + std::to_string(a.task.rank.rank) + ")");
-    } else {
-      ok = false;
-      v.reasons.push_back("required task coordinates " + CoordinateList(a.task.required) +
-                          " are not all available: rank S·J̄ = " + std::to_string(a.task.rank.rank) +
-                          " < " + std::to_string(a.task.required.size()));
-    }
-  } else if (a.dof == a.nominal_dof) {
-    v.reasons.push_back("no task given: the nominal " + std::to_string(a.nominal_dof) + " DOF are kept");
-  } else {
-    ok = false;
-    v.reasons.push_back("no task given, so every nominal DOF is required: DOF dropped from " +
-                        std::to_string(a.nominal_dof) + " to " + std::to_string(a.dof));
+  if (a.capacity && a.capacity->rates) {
+    if (!a.stable) r.push_back(Reason::kRatesUnstable);
+    else if (!a.task.available) r.push_back(Reason::kRatesTaskUnavailable);
+    else r.push_back(a.capacity->rates_reached ? Reason::kRatesReached : Reason::kRatesNotReached);
   }
-  if (m.min_manipulability_ratio > 0) {
-    const bool enough = a.task.manipulability_ratio >= m.min_manipulability_ratio;
-    ok = ok && enough;
-    v.reasons.push_back(std::string(enough ? "" : "too little manipulability: ") +
-                        "task manipulability ratio " + Fixed(a.task.manipulability_ratio) +
-                        (enough ? " ≥ " : " < ") + "the required " + Fixed(m.min_manipulability_ratio));
+  if (a.counting.stable != a.stable) r.push_back(Reason::kCountingDisagrees);
+  if (a.ill_conditioned) r.push_back(Reason::kIllConditioned);
+  return r;
+}
+
+// Names of the slots set in `mask` (bits of T's rows), with the limit they sit at.
+void AddLimiting(const std::vector<std::string>& names, std::uint64_t at_max, std::uint64_t at_min,
+                 std::vector<std::string>& out) {
+  for (size_t i = 0; i < names.size() && i < 64; ++i) {
+    if (at_max >> i & 1) out.push_back(names[i] + " (max)");
+    if (at_min >> i & 1) out.push_back(names[i] + " (min)");
   }
-  if (a.hexapod && a.hexapod->has_stroke && !a.hexapod->within_stroke) {
-    ok = false;
-    for (const std::string& s : a.hexapod->out_of_stroke) v.reasons.push_back("out of stroke: " + s);
+}
+
+// τ = T J̄ᵀ f in file units, per nominal actuator (NaN: free or lost).
+VectorXd ForcesPerActuator(const Mechanism& m, const Kinematics& k, const std::vector<std::string>& actuators) {
+  const double L = m.characteristic_length;
+  Vector6d D_V;
+  D_V << 1, 1, 1, L, L, L;
+  const VectorXd f = -D_V.cwiseProduct(LoadWrench(m));  // what the mechanism applies, dimensionless
+  const VectorXd tau = ActuatorForces(k, f).tau;
+  VectorXd out = VectorXd::Constant(static_cast<Eigen::Index>(actuators.size()), std::nan(""));
+  for (size_t i = 0; i < k.active_ids.size(); ++i) {
+    const std::string& name = k.joint_names[k.active_ids[i]];
+    const auto it = std::find(actuators.begin(), actuators.end(), name);
+    OCMB_DEMAND(it != actuators.end());
+    out[it - actuators.begin()] = tau[static_cast<Eigen::Index>(i)] / (k.active_is_prismatic[i] ? L : 1.0);
   }
-  if (a.counting.stable != a.stable)
-    v.reasons.push_back(std::string("note: the counting estimate (n ≥ m1 + m2) says ") +
-                        (a.counting.stable ? "stable" : "unstable") +
-                        "; the numerical test above decides");
-  if (a.ill_conditioned)
-    v.reasons.push_back("ill-conditioned: a rank decision lies within 1e3 × rank_tol of its "
-                        "threshold; the verdict may be decided by rounding (see rank_margins)");
-  v.tolerated = ok;
+  return out;
+}
+
+// The report's capacity figures: `now` of the fault set, `before` of the nominal mechanism.
+CapacityResult Capacity(const Mechanism& m, const Kinematics& nominal, const Kinematics& k,
+                        const CapacityFigures& now, const CapacityFigures& before, const TaskReference& ref) {
+  CapacityResult c;
+  c.load = ref.capacity.load;
+  c.rates = ref.capacity.rates;
+  for (int id : nominal.active_ids) c.actuators.push_back(nominal.joint_names[id]);
+  std::vector<std::string> active;
+  for (int id : k.active_ids) active.push_back(k.joint_names[id]);
+  if (c.load) {
+    c.actuator_forces = ForcesPerActuator(m, k, c.actuators);
+    c.nominal_actuator_forces = ForcesPerActuator(m, nominal, c.actuators);
+    c.load_utilization = now.load_utilization;
+    c.nominal_load_utilization = before.load_utilization;
+    c.load_holds = WithinLimits(now.load_utilization);
+    c.load_along_unactuated_motion = now.load_along_unactuated_motion;
+    c.worst_load_vertex = LoadWrench(m) + now.worst_load_sign.cwiseProduct(m.load->disturbance);
+    AddLimiting(active, now.at_max, now.at_min, c.limiting);
+  }
+  if (c.rates) {
+    c.rate_utilization = now.rate_utilization;
+    c.nominal_rate_utilization = before.rate_utilization;
+    c.rates_reached = WithinLimits(now.rate_utilization);
+    c.worst_rate_vertex = now.worst_rate_sign.cwiseProduct(m.task_rates);
+    AddLimiting(active, now.rate_at_max, now.rate_at_min, c.rate_limiting);
+  }
+  return c;
 }
 
 }  // namespace
@@ -189,6 +205,7 @@ TaskReference MakeTaskReference(const Mechanism& m, const Kinematics& nominal, d
   ref.rows = ref.given ? m.task_required : std::vector<int>{0, 1, 2, 3, 4, 5};
   ref.nominal_dof = nominal.dof;
   ref.min_ratio = m.min_manipulability_ratio;
+  ref.capacity = MakeCapacityProblem(m);
   // The nominal figures are their own reference: rank first, then manipulability.
   ref.nominal_rank = static_cast<int>(ref.rows.size());
   const TaskFigures t = EvaluateTask(nominal, ref, rank_tol);
@@ -218,14 +235,40 @@ TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& ref, double r
   t.semi_axes.head(t.rank.rank) = svd.s.head(t.rank.rank);
   t.axes = svd.U;
   FixSigns(t.axes);
-  t.available = ref.given ? t.rank.rank == static_cast<int>(ref.rows.size()) : k.dof == ref.nominal_dof;
+  t.available = TaskAvailable(ref, t.rank.rank, k.dof);
   t.manipulability = Manipulability(t.semi_axes, ref.nominal_rank);
   t.manipulability_ratio = ref.nominal_manipulability > 0 ? t.manipulability / ref.nominal_manipulability : 0;
   return t;
 }
 
-bool Tolerated(const Kinematics& k, const TaskFigures& task, const TaskReference& ref) {
-  return k.stable && task.available && (ref.min_ratio <= 0 || task.manipulability_ratio >= ref.min_ratio);
+bool TaskAvailable(const TaskReference& ref, int task_rank, int dof) {
+  return ref.given ? task_rank == static_cast<int>(ref.rows.size()) : dof == ref.nominal_dof;
+}
+
+VerdictCriteria Criteria(const TaskReference& ref, bool stable, bool task_available, double manipulability_ratio,
+                         const CapacityFigures* capacity, bool ill_conditioned) {
+  VerdictCriteria c;
+  c.stable = stable;
+  c.task_available = task_available;
+  if (ref.min_ratio > 0) c.enough_manipulability = manipulability_ratio >= ref.min_ratio;
+  if (capacity && ref.capacity.load) c.load_holds = WithinLimits(capacity->load_utilization);
+  if (capacity && ref.capacity.rates) c.rates_reached = WithinLimits(capacity->rate_utilization);
+  c.ill_conditioned = ill_conditioned;
+  return c;
+}
+
+VerdictCriteria Criteria(const Kinematics& k, const TaskFigures& task, const TaskReference& ref,
+                         const CapacityFigures* capacity) {
+  return Criteria(ref, k.stable, task.available, task.manipulability_ratio, capacity, VerdictIllConditioned(k, task));
+}
+
+CapacityFigures EvaluateCapacity(const Mechanism& m, const FaultedState& state, const Kinematics& k,
+                                 const TaskFigures& task, const TaskReference& ref) {
+  std::vector<ActuatorSlot> slots;
+  ActuatorSlots(m, state, slots);
+  OCMB_DEMAND(slots.size() == k.active_ids.size());
+  return EvaluateCapacity(k.T, k.Jbar, k.unactuated_task_motion, slots.data(), ref.capacity, ref.rows,
+                          task.available && ref.given);
 }
 
 bool VerdictIllConditioned(const Kinematics& k, const TaskFigures& task) {
@@ -238,6 +281,7 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   Analysis a;
   a.mechanism = m.name;
   a.length_unit = m.length_unit;
+  a.force_unit = m.force_unit;
   for (const Fault& f : faults) a.faults.push_back(FaultName(m, f));
   a.characteristic_length = m.characteristic_length;
   a.rank_tol = options.rank_tol;
@@ -274,6 +318,7 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   t.available = figures.available;
   t.manipulability = figures.manipulability;
   t.manipulability_ratio = figures.manipulability_ratio;
+  t.min_manipulability_ratio = ref.min_ratio;
   t.nominal_semi_axes = nominal_figures.semi_axes;
   PhysicalTaskUnits(m, k, t.required, t.semi_axes, t.semi_axes_physical, t.physical_unit);
   PhysicalTaskUnits(m, nominal, t.required, t.nominal_semi_axes, t.nominal_semi_axes_physical, t.physical_unit);
@@ -285,10 +330,17 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   // Resolvability (the last decision) is reported but does not decide the verdict.
   a.ill_conditioned = VerdictIllConditioned(k, figures);
   a.counting = Counting(m, faults, options);
-  Decide(m, a);
-  // The reasons above explain the one rule that the scan applies too.
-  const bool stroke_ok = !a.hexapod || a.hexapod->within_stroke;
-  OCMB_DEMAND(a.verdict.tolerated == (Tolerated(k, figures, ref) && stroke_ok));
+  std::optional<CapacityFigures> capacity;
+  if (ref.capacity.load || ref.capacity.rates) {
+    capacity = EvaluateCapacity(m, ApplyFaults(m, faults), k, figures, ref);
+    const CapacityFigures before = EvaluateCapacity(m, ApplyFaults(m, {}), nominal, nominal_figures, ref);
+    a.capacity = Capacity(m, nominal, k, *capacity, before, ref);
+  }
+  VerdictCriteria criteria = Criteria(k, figures, ref, capacity ? &*capacity : nullptr);
+  if (a.hexapod && a.hexapod->has_stroke) criteria.within_stroke = a.hexapod->within_stroke;
+  a.verdict.status = DecideVerdict(criteria);
+  a.verdict.tolerated = a.verdict.status == VerdictStatus::kTolerated;
+  a.verdict.reasons = Reasons(a, criteria);
   return a;
 }
 

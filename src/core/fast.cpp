@@ -66,6 +66,16 @@ FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
   variants_.reserve(mechanism.chains.size());
   for (const Chain& c : mechanism.chains)
     J_.push_back(ChainJacobian(c, mechanism.p_BO_B, mechanism.characteristic_length));
+  // Every axis's limits on the dimensionless problem, gathered per fault state in Assemble.
+  const FaultedState nominal = ApplyFaults(mechanism, {});
+  FaultedState all_active = nominal;
+  for (std::vector<bool>& chain : all_active.active) std::fill(chain.begin(), chain.end(), true);
+  std::vector<ActuatorSlot> slots;
+  ActuatorSlots(mechanism, all_active, slots);
+  chain_slots_.resize(mechanism.chains.size());
+  for (size_t c = 0, next = 0; c < mechanism.chains.size(); ++c)
+    for (int a = 0; a < mechanism.chains[c].AxisCount(); ++a) chain_slots_[c].push_back(slots[next++]);
+  slots_.reserve(slots.size());
 }
 
 FastAnalyzer::Variant FastAnalyzer::MakeVariant(int chain, const std::vector<bool>& stuck,
@@ -245,6 +255,7 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
 bool FastAnalyzer::Assemble(const FaultedState& state) {
   variants_.clear();
   stuck_actives_.clear();
+  slots_.clear();
   active_norm_ = 0;
   passive_ill_ = false;
   rows_ = 0;
@@ -254,6 +265,10 @@ bool FastAnalyzer::Assemble(const FaultedState& state) {
     const Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
     variants_.push_back(&v);
     for (int j : v.stuck_slots) stuck_actives_.push_back(actives_ + j);
+    for (size_t j = 0; j < v.active_axes.size(); ++j) {
+      slots_.push_back(chain_slots_[c][v.active_axes[j]]);
+      slots_.back().stuck = v.IsStuck(static_cast<int>(j));
+    }
     rows_ += static_cast<int>(v.W.rows());
     actives_ += static_cast<int>(v.active_axes.size());
     active_norm_ = std::max(active_norm_, v.active_norm);

@@ -56,17 +56,6 @@ int ClearRank(const M& X, double keep, double drop, double* product = nullptr) {
   return static_cast<int>(r);
 }
 
-// The verdict's figures from the decided ranks and the manipulability (the
-// product of the first nominal_rank semi-axes; 1 when there are none).
-void Finish(FastAnalyzer::Figures& f, double manipulability, const TaskReference& reference) {
-  f.manipulability_ratio =
-      reference.nominal_manipulability > 0 ? manipulability / reference.nominal_manipulability : 0;
-  const bool available = reference.given ? f.task_rank == static_cast<int>(reference.rows.size())
-                                         : f.dof == reference.nominal_dof;
-  f.tolerated = f.stable && available &&
-                (reference.min_ratio <= 0 || f.manipulability_ratio >= reference.min_ratio);
-}
-
 }  // namespace
 
 FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const TaskReference& reference,
@@ -78,9 +67,15 @@ FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const Ta
   Figures f;
   if (rows_ == 0) {  // nothing holds the payload: unstable, only the stuck actuators constrain
     ++clear_evaluations_;
-    f.redundant_constraints = static_cast<int>(stuck_actives_.size());
+    const Index stuck = static_cast<Index>(stuck_actives_.size());
+    f.redundant_constraints = static_cast<int>(stuck);
     f.ill_conditioned = passive_ill_;
-    Finish(f, reference.nominal_rank == 0 ? 1.0 : 0.0, reference);
+    // T: the actuators that are not stuck; J̄ = 0 (W⁺ = 0), every twist unactuated.
+    small::Matrix T = small::Matrix::Zero(actives_, actives_ - stuck);
+    for (Index a = 0, j = 0; a < actives_; ++a)
+      if (!slots_[a].stuck) T(a, j++) = 1;
+    const small::SixRows Jbar = small::SixRows::Zero(6, actives_ - stuck);
+    Finish(f, reference.nominal_rank == 0 ? 1.0 : 0.0, reference, T, Jbar, small::SixCols::Identity(6, 6));
     return f;
   }
   if (route == Route::kAuto && EvaluateClear(reference, f)) {
@@ -108,6 +103,7 @@ TaskReference FastAnalyzer::Reference() {
   ref.nominal_dof = f.dof;
   ref.nominal_manipulability = f.manipulability_ratio;
   ref.min_ratio = m.min_manipulability_ratio;
+  ref.capacity = MakeCapacityProblem(m);
   return ref;
 }
 
@@ -125,6 +121,7 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
   small::SixCols R_inverse;
   small::SixRows J(6, n_a);
   small::Matrix A;
+  small::SixCols unactuated(6, 0);  // N(W), orthonormal
   double sigma_W = 0, sigma_W_upper = 0;
   if (p >= 6) {
     small::Matrix X = WB_;  // [W B] → [R Q₁ᵀB; 0 Q₂ᵀB]
@@ -144,6 +141,9 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
     J.setZero();
     J.topRows(p).noalias() = R_inverse.transpose().lazyProduct(WB_.rightCols(n_a));
     small::MultiplyQ(X, p, tau, J);
+    unactuated.setZero(6, 6 - p);  // the last 6 − p columns of Q
+    unactuated.bottomRows(6 - p).setIdentity();
+    small::MultiplyQ(X, p, tau, unactuated);
     A.resize(stuck, n_a);
   }
   f.stable = p >= 6;
@@ -154,8 +154,10 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
   // with Q's first r columns, so T is the rest of Q.
   const double scale_A = std::max(active_norm_, stuck > 0 ? 1.0 : 0.0);
   small::SixRows Jbar;
+  small::Matrix T;
   if (A.rows() == 0) {
     Jbar = J;
+    T.setIdentity(n_a, n_a);
   } else {
     small::Matrix Y = A.transpose(), A_R_inverse;
     Order order;
@@ -166,6 +168,11 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
     small::MultiplyByQ(Y, r, tau, J);  // J Q
     Jbar = J.rightCols(n_a - r);
     f.redundant_constraints = static_cast<int>(r);
+    if (reference.capacity.load || reference.capacity.rates) {  // T = the last n_a − r columns of Q
+      T.setZero(n_a, n_a - r);
+      T.bottomRows(n_a - r).setIdentity();
+      small::MultiplyQ(Y, r, tau, T);
+    }
   }
 
   // J̄ and S J̄, against the product rule's scale ‖J_a‖ ‖W⁺‖, bounded both ways.
@@ -188,8 +195,8 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
       manipulability = svd.singularValues().head(reference.nominal_rank).prod();
     }
   }
-  Finish(f, manipulability, reference);
   f.ill_conditioned = passive_ill_;
+  Finish(f, manipulability, reference, T, Jbar, unactuated);
   return true;
 }
 
@@ -203,7 +210,14 @@ FastAnalyzer::Figures FastAnalyzer::EvaluateLarge(const FaultedState& state, con
   f.redundant_constraints = k.redundant_constraints;
   f.task_rank = t.rank.rank;
   f.manipulability_ratio = t.manipulability_ratio;
-  f.tolerated = Tolerated(k, t, reference);
+  std::optional<CapacityFigures> capacity;
+  if (reference.capacity.load || reference.capacity.rates) {
+    capacity = EvaluateCapacity(mechanism_, state, k, t, reference);
+    f.load_utilization = capacity->load_utilization;
+    f.rate_utilization = capacity->rate_utilization;
+  }
+  f.status = DecideVerdict(Criteria(k, t, reference, capacity ? &*capacity : nullptr));
+  f.tolerated = f.status == VerdictStatus::kTolerated;
   f.ill_conditioned = VerdictIllConditioned(k, t);
   return f;
 }
@@ -241,7 +255,8 @@ FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference
   Small J = svd_W.matrixU().leftCols(r).transpose() * B;
   J = sW.head(r).cwiseInverse().asDiagonal() * J;
   J = svd_W.matrixV().leftCols(r) * J;
-  Small Jbar = rank_A.rank == 0 ? J : Small(J * svd_A.matrixV().rightCols(n_bar));
+  const Small T = rank_A.rank == 0 ? Small(Small::Identity(n_a, n_a)) : Small(svd_A.matrixV().rightCols(n_bar));
+  Small Jbar = J * T;
   const double scale_J = r > 0 ? active_norm_ / sW[r - 1] : 0.0;
   RankDecision rank_Jbar, rank_task;
   if (n_bar > 0) {
@@ -264,10 +279,30 @@ FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference
     }
   }
   f.task_rank = rank_task.rank;
-  Finish(f, manipulability, reference);
   f.ill_conditioned = passive_ill_ || rank_W.ill_conditioned || rank_A.ill_conditioned ||
                       rank_Jbar.ill_conditioned || rank_task.ill_conditioned;
+  const Small unactuated = svd_W.matrixV().rightCols(6 - r);
+  Finish(f, manipulability, reference, T, Jbar, unactuated);
   return f;
+}
+
+void FastAnalyzer::Finish(Figures& f, double manipulability, const TaskReference& reference,
+                          const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
+                          const Eigen::Ref<const MatrixXd>& unactuated) const {
+  f.manipulability_ratio =
+      reference.nominal_manipulability > 0 ? manipulability / reference.nominal_manipulability : 0;
+  const bool available = TaskAvailable(reference, f.task_rank, f.dof);
+  std::optional<CapacityFigures> capacity;
+  if (reference.capacity.load || reference.capacity.rates) {
+    capacity = EvaluateCapacity(T, Jbar, unactuated, slots_.data(), reference.capacity, reference.rows,
+                                available && reference.given);
+    f.load_utilization = capacity->load_utilization;
+    f.rate_utilization = capacity->rate_utilization;
+  }
+  const VerdictCriteria c = Criteria(reference, f.stable, available, f.manipulability_ratio,
+                                     capacity ? &*capacity : nullptr, f.ill_conditioned);
+  f.status = DecideVerdict(c);
+  f.tolerated = f.status == VerdictStatus::kTolerated;
 }
 
 }  // namespace ocmb

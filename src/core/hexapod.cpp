@@ -61,6 +61,8 @@ Mechanism BuildHexapod(const HexapodSpec& spec, const Pose& pose, const std::str
     chain.joints.push_back(EndJoint(s.name, "base", s.base_joint, s.p_BB_B, Eigen::Matrix3d::Identity(),
                                     first_B, u_B));
     chain.joints.push_back(MakePrismatic("actuator", u_B, /*active=*/true));
+    chain.joints.back().axes[0].force_limit = s.force_limit;
+    chain.joints.back().axes[0].velocity_limit = s.velocity_limit;
     chain.joints.push_back(EndJoint(s.name, "top", s.top_joint, p_BT_B, m.R_BP, first_B, u_B));
     m.chains.push_back(chain);
     geometry.struts.push_back(StrutGeometry{s.name, s.p_BB_B, p_BT_B, home_length, s.stroke});
@@ -101,6 +103,9 @@ Mechanism RebuildHexapod(const Mechanism& base, const HexapodSpec& spec, const P
   m.length_unit = base.length_unit;
   m.task_required = base.task_required;
   m.min_manipulability_ratio = base.min_manipulability_ratio;
+  m.task_rates = base.task_rates;
+  m.load = base.load;
+  m.force_unit = base.force_unit;
   m.characteristic_length = base.characteristic_length;
   return m;
 }

@@ -48,35 +48,35 @@ std::string Joint::AxisName(int axis) const {
 
 Joint MakeRevolute(const std::string& name, const Vector3d& u_B, const Vector3d& p_BQ_B,
                    bool active) {
-  return Joint{name, JointType::kRevolute, {Axis{AxisKind::kRevolute, u_B, p_BQ_B, active}},
+  return Joint{name, JointType::kRevolute, {Axis{AxisKind::kRevolute, u_B, p_BQ_B, active, std::nullopt, std::nullopt}},
                p_BQ_B};
 }
 
 Joint MakePrismatic(const std::string& name, const Vector3d& u_B, bool active) {
   return Joint{name, JointType::kPrismatic,
-               {Axis{AxisKind::kPrismatic, u_B, Vector3d::Zero(), active}}, std::nullopt};
+               {Axis{AxisKind::kPrismatic, u_B, Vector3d::Zero(), active, std::nullopt, std::nullopt}}, std::nullopt};
 }
 
 Joint MakeUniversal(const std::string& name, const Vector3d& p_BJ_B, const Vector3d& u1_B,
                     const Vector3d& u2_B) {
   return Joint{name,
                JointType::kUniversal,
-               {Axis{AxisKind::kRevolute, u1_B, p_BJ_B, false},
-                Axis{AxisKind::kRevolute, u2_B, p_BJ_B, false}},
+               {Axis{AxisKind::kRevolute, u1_B, p_BJ_B, false, std::nullopt, std::nullopt},
+                Axis{AxisKind::kRevolute, u2_B, p_BJ_B, false, std::nullopt, std::nullopt}},
                p_BJ_B};
 }
 
 Joint MakeSpherical(const std::string& name, const Vector3d& p_BJ_B, const Eigen::Matrix3d& R_BA) {
   Joint j{name, JointType::kSpherical, {}, p_BJ_B};
-  for (int c = 0; c < 3; ++c) j.axes.push_back(Axis{AxisKind::kRevolute, R_BA.col(c), p_BJ_B, false});
+  for (int c = 0; c < 3; ++c) j.axes.push_back(Axis{AxisKind::kRevolute, R_BA.col(c), p_BJ_B, false, std::nullopt, std::nullopt});
   return j;
 }
 
 Joint MakeCylindrical(const std::string& name, const Vector3d& u_B, const Vector3d& p_BQ_B) {
   return Joint{name,
                JointType::kCylindrical,
-               {Axis{AxisKind::kRevolute, u_B, p_BQ_B, false},
-                Axis{AxisKind::kPrismatic, u_B, p_BQ_B, false}},
+               {Axis{AxisKind::kRevolute, u_B, p_BQ_B, false, std::nullopt, std::nullopt},
+                Axis{AxisKind::kPrismatic, u_B, p_BQ_B, false, std::nullopt, std::nullopt}},
                p_BQ_B};
 }
 

@@ -169,18 +169,33 @@ struct Worker {
       r.redundant_constraints = k.redundant_constraints;
       r.task_rank = t.rank.rank;
       r.manipulability_ratio = t.manipulability_ratio;
-      r.tolerated = pose_ok && Tolerated(k, t, reference);
+      std::optional<CapacityFigures> capacity;
+      if (reference.capacity.load || reference.capacity.rates) {
+        capacity = EvaluateCapacity(m, state, k, t, reference);
+        r.load_utilization = capacity->load_utilization;
+        r.rate_utilization = capacity->rate_utilization;
+      }
+      r.status = DecideVerdict(WithStroke(Criteria(k, t, reference, capacity ? &*capacity : nullptr)));
       r.ill_conditioned = VerdictIllConditioned(k, t);
-      return;
+    } else {
+      const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference);
+      r.stable = f.stable;
+      r.dof = f.dof;
+      r.redundant_constraints = f.redundant_constraints;
+      r.task_rank = f.task_rank;
+      r.manipulability_ratio = f.manipulability_ratio;
+      r.load_utilization = f.load_utilization;
+      r.rate_utilization = f.rate_utilization;
+      // The pose's stroke is the one criterion Evaluate leaves out: a failure there rejects every set.
+      r.status = pose_ok ? f.status : VerdictStatus::kNotTolerated;
+      r.ill_conditioned = f.ill_conditioned;
     }
-    const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference);
-    r.stable = f.stable;
-    r.dof = f.dof;
-    r.redundant_constraints = f.redundant_constraints;
-    r.task_rank = f.task_rank;
-    r.manipulability_ratio = f.manipulability_ratio;
-    r.tolerated = pose_ok && f.tolerated;
-    r.ill_conditioned = f.ill_conditioned;
+    r.tolerated = r.status == VerdictStatus::kTolerated;
+  }
+
+  VerdictCriteria WithStroke(VerdictCriteria c) const {
+    if (!pose_ok) c.within_stroke = false;
+    return c;
   }
 };
 
@@ -202,11 +217,29 @@ int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_to
   if (!nominal_tolerated) return -1;
   int order = 0;
   for (const SizeSummary& s : by_size) {
-    if (s.failing > 0) break;
+    if (s.failing + s.indeterminate > 0) break;
     order = s.k;
   }
   return order;
 }
+
+namespace {
+
+void OfferExtreme(double value, bool largest, const std::vector<int>& set, std::uint64_t index, Extreme& e) {
+  // Ranked on the reported (rounded) value. Rounding is monotone and moves a
+  // value by under 1e-11 of it: only a value that close to the extreme can win.
+  const bool first = !e.found();
+  const double margin = std::abs(e.value) * 1e-11;
+  if (!first && (largest ? value < e.value - margin : value > e.value + margin)) return;
+  const double rounded = RoundToReported(value);
+  if (first || (largest ? rounded > e.value : rounded < e.value)) {
+    e.value = rounded;
+    e.set = set;
+    e.index = index;
+  }
+}
+
+}  // namespace
 
 ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, const ProgressSink& progress) {
   OCMB_DEMAND(o.shard_count >= 1 && o.shard_index >= 0 && o.shard_index < o.shard_count);
@@ -225,6 +258,12 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   const TaskReference reference = MakeTaskReference(m, nominal, o.analysis.rank_tol);
   const Analysis nominal_analysis = Analyze(m, {}, o.analysis);
   summary.nominal_tolerated = nominal_analysis.verdict.tolerated;
+  summary.load = reference.capacity.load;
+  summary.rates = reference.capacity.rates;
+  if (nominal_analysis.capacity) {
+    summary.nominal_load_utilization = nominal_analysis.capacity->nominal_load_utilization;
+    summary.nominal_rate_utilization = nominal_analysis.capacity->nominal_rate_utilization;
+  }
   const bool pose_ok = !nominal_analysis.hexapod || nominal_analysis.hexapod->within_stroke;
 
   const int threads = std::max(1, o.threads);
@@ -243,6 +282,7 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   for (int k = 1; k <= K; ++k) {
     SizeSummary size;
     size.k = k;
+    Extreme worst_ratio;
     const std::uint64_t count = Binomial(n, k);
     // Smaller sizes are evaluated in full by every shard: minimality needs them.
     const bool evaluate_all = k < K && o.shard_count > 1;
@@ -265,7 +305,7 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
               e.owned = owned;
               e.result.index = index;
               workers[t].Evaluate(c, e.result);
-              const bool failing = !e.result.skipped && !e.result.tolerated;
+              const bool failing = !e.result.skipped && !e.result.tolerated;  // indeterminate too
               // `minimal` holds sizes < k only: read-only while size k runs.
               e.newly_minimal = failing && !ContainsKnownFailure(c, minimal, subset);
               if (owned || e.newly_minimal) {
@@ -296,20 +336,13 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
           if (r.skipped) {
             ++size.skipped;
           } else {
-            (r.tolerated ? size.tolerated : size.failing)++;
+            ++(r.status == VerdictStatus::kTolerated       ? size.tolerated
+               : r.status == VerdictStatus::kIndeterminate ? size.indeterminate
+                                                           : size.failing);
             size.ill_conditioned += r.ill_conditioned ? 1 : 0;
-            // Ranked on the reported (rounded) value. Rounding is monotone and moves
-            // a value by under 1e-11 of it: only a ratio that close to the worst can win.
-            const double ratio = r.manipulability_ratio;
-            const bool first = size.worst_set.empty();
-            if (first || ratio <= size.worst_manipulability_ratio * (1 + 1e-11)) {
-              const double rounded = RoundToReported(ratio);
-              if (first || rounded < size.worst_manipulability_ratio) {
-                size.worst_manipulability_ratio = rounded;
-                size.worst_set = r.faults;
-                size.worst_index = r.index;
-              }
-            }
+            OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, worst_ratio);
+            if (summary.load) OfferExtreme(r.load_utilization, true, r.faults, r.index, size.worst_load);
+            if (summary.rates) OfferExtreme(r.rate_utilization, true, r.faults, r.index, size.worst_rate);
           }
           if (rows) rows(r);
         }
@@ -318,6 +351,11 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
       if (progress) progress(done, total);
     }
     for (auto& f : found) minimal.insert(std::move(f));
+    if (worst_ratio.found()) {
+      size.worst_manipulability_ratio = worst_ratio.value;
+      size.worst_set = worst_ratio.set;
+      size.worst_index = worst_ratio.index;
+    }
     summary.by_size.push_back(size);
     index_base += count;
   }

@@ -16,19 +16,20 @@ namespace ocmb::io {
 namespace {
 
 struct Units {
-  std::string length = "m", angle = "rad";
+  std::string length = "m", angle = "rad", force = "N";
   double to_rad = 1;
+  double force_per_newton = 1;
 };
 
 const std::vector<std::string> kTopKeys = {"ocmb", "name", "description", "units",
                                            "characteristic_length", "hexapod", "chains", "payload",
-                                           "pose", "task", "scenarios"};
+                                           "pose", "task", "limits", "load", "scenarios"};
 
 Units ReadUnits(const Node& root) {
   Units u;
   if (!root.Has("units")) return u;
   const Node units = root.Child("units");
-  units.ExpectMap({"length", "angle"});
+  units.ExpectMap({"length", "angle", "force"});
   if (units.Has("length")) {
     const Node n = units.Child("length");
     u.length = n.String();
@@ -42,7 +43,61 @@ Units ReadUnits(const Node& root) {
       throw n.Error("units.angle '" + u.angle + "' is not supported; use deg or rad");
   }
   u.to_rad = u.angle == "deg" ? 3.14159265358979323846 / 180 : 1.0;
+  if (units.Has("force")) {
+    const Node n = units.Child("force");
+    u.force = n.String();
+    if (u.force == "N") u.force_per_newton = 1;
+    else if (u.force == "kN") u.force_per_newton = 1e-3;
+    else if (u.force == "lbf") u.force_per_newton = 1 / 4.4482216152605;
+    else throw n.Error("units.force '" + u.force + "' is not supported; use N, kN or lbf");
+  }
   return u;
+}
+
+// Actuator limits (README "Capacity after faults"), as written: a ± value or [min, max].
+struct Limits {
+  std::optional<Range> force, velocity;
+};
+
+Range ReadLimit(const Node& n) {
+  if (n.IsScalar()) {
+    const double v = n.Number();
+    if (!(v > 0))
+      throw n.Error(n.path() + " is " + n.String() + "; a ± limit must be positive (2000 allows -2000 to +2000), "
+                    "or give [min, max] with min < 0 < max");
+    return Range{-v, v};
+  }
+  if (!n.IsSequence() || n.yaml().size() != 2)
+    throw n.Error(n.path() + " must be a number (±) or [min, max]");
+  const std::vector<Node> items = n.Items();
+  const double lo = items[0].Number(), hi = items[1].Number();
+  if (!(lo < hi))
+    throw n.Error(n.path() + " [" + items[0].String() + ", " + items[1].String() + "] has min ≥ max; write [min, max] with min < max");
+  if (!(lo < 0 && hi > 0))
+    throw n.Error(n.path() + " [" + items[0].String() + ", " + items[1].String() +
+                  "] must contain 0 inside (min < 0 < max); one-sided limits are not supported yet");
+  return Range{lo, hi};
+}
+
+Limits ReadLimits(const Node& n) {
+  n.ExpectMap({"force", "velocity"});
+  Limits l;
+  if (n.Has("force")) l.force = ReadLimit(n.Child("force"));
+  if (n.Has("velocity")) l.velocity = ReadLimit(n.Child("velocity"));
+  return l;
+}
+
+// `own` over `defaults`, per kind of limit.
+Limits Merge(const Limits& own, const Limits& defaults) {
+  return Limits{own.force ? own.force : defaults.force, own.velocity ? own.velocity : defaults.velocity};
+}
+
+// Sets an active axis's limits: velocities of revolute joints from the file's angle unit to rad/s.
+void SetLimits(Axis& axis, const Limits& limits, const Units& units) {
+  axis.force_limit = limits.force;
+  axis.velocity_limit = limits.velocity;
+  if (axis.velocity_limit && axis.kind == AxisKind::kRevolute)
+    axis.velocity_limit = Range{axis.velocity_limit->min * units.to_rad, axis.velocity_limit->max * units.to_rad};
 }
 
 Pose ReadPose(const Node& n, const Units& units) {
@@ -104,7 +159,7 @@ JointType ReadEndJoint(const Node& n) {
   return t;
 }
 
-void ReadHexapod(const Node& root, const Units& units, LoadedMechanism& out) {
+void ReadHexapod(const Node& root, const Units& units, const Limits& defaults, LoadedMechanism& out) {
   const Node hex = root.Child("hexapod");
   hex.ExpectMap({"joints", "struts", "stroke", "home"});
   JointType base = JointType::kSpherical, top = JointType::kSpherical;
@@ -126,7 +181,7 @@ void ReadHexapod(const Node& root, const Units& units, LoadedMechanism& out) {
                        " strut(s); a Gough-Stewart platform needs six or more (use 'chains' for "
                        "other mechanisms)");
   for (const Node& n : strut_nodes) {
-    n.ExpectMap({"name", "base", "top", "joints", "base_axis", "stroke"});
+    n.ExpectMap({"name", "base", "top", "joints", "base_axis", "stroke", "limits"});
     StrutSpec s;
     const Node name = n.Get("name", "give each strut a name, e.g. name: strut1");
     s.name = name.Name();
@@ -143,6 +198,9 @@ void ReadHexapod(const Node& root, const Units& units, LoadedMechanism& out) {
     }
     if (n.Has("base_axis")) s.base_axis_B = ReadAxis(n.Child("base_axis"), out.warnings);
     s.stroke = n.Has("stroke") ? ReadStroke(n.Child("stroke")) : stroke;
+    const Limits limits = Merge(n.Has("limits") ? ReadLimits(n.Child("limits")) : Limits{}, defaults);
+    s.force_limit = limits.force;
+    s.velocity_limit = limits.velocity;  // a prismatic actuator: length unit/s
     spec.struts.push_back(s);
   }
 
@@ -166,8 +224,8 @@ void ReadHexapod(const Node& root, const Units& units, LoadedMechanism& out) {
   out.pose = pose;
 }
 
-Joint ReadJoint(const Node& n, std::vector<std::string>& warnings) {
-  n.ExpectMap({"name", "type", "axis", "point", "axes", "active"});
+Joint ReadJoint(const Node& n, const Units& units, const Limits& defaults, std::vector<std::string>& warnings) {
+  n.ExpectMap({"name", "type", "axis", "point", "axes", "active", "limits"});
   const std::string name = n.Get("name", "give the joint a name, e.g. name: a").Name();
   const Node type_node = n.Get("type", "give its type: " + JoinNames(JointTypeNames()));
   JointType type;
@@ -184,16 +242,24 @@ Joint ReadJoint(const Node& n, std::vector<std::string>& warnings) {
       throw n.Child("active").Error("joint '" + name + "' is " + ToString(type) +
                                     "; only one-axis joints (revolute, prismatic) may be active");
   }
+  if (n.Has("limits") && !active)
+    throw n.Child("limits").Error("joint '" + name + "' is passive; only active joints have limits (add "
+                                  "'active: true' or drop 'limits')");
+  const Limits limits = Merge(n.Has("limits") ? ReadLimits(n.Child("limits")) : Limits{}, defaults);
   auto point = [&] { return n.Get("point", "give a point on the joint, point: [x, y, z]").Vector3(); };
   auto axis = [&] { return ReadAxis(n.Get("axis", "give its unit axis, axis: [x, y, z]"), warnings); };
+  auto limited = [&](Joint j) {
+    if (active) SetLimits(j.axes[0], limits, units);
+    return j;
+  };
   switch (type) {
     case JointType::kRevolute:
       forbid("axes", "use 'axis'");
-      return MakeRevolute(name, axis(), point(), active);
+      return limited(MakeRevolute(name, axis(), point(), active));
     case JointType::kPrismatic:
       forbid("axes", "use 'axis'");
       forbid("point", "a sliding joint has a direction only");
-      return MakePrismatic(name, axis(), active);
+      return limited(MakePrismatic(name, axis(), active));
     case JointType::kCylindrical:
       forbid("axes", "use 'axis'");
       return MakeCylindrical(name, axis(), point());
@@ -223,7 +289,7 @@ Joint ReadJoint(const Node& n, std::vector<std::string>& warnings) {
   throw n.Error("unreachable joint type");
 }
 
-void ReadChains(const Node& root, LoadedMechanism& out) {
+void ReadChains(const Node& root, const Units& units, const Limits& defaults, LoadedMechanism& out) {
   Mechanism& m = out.mechanism;
   const Node payload = root.Get("payload", "give the payload frame origin, payload: {origin: [x, y, z]}");
   payload.ExpectMap({"origin"});
@@ -239,7 +305,7 @@ void ReadChains(const Node& root, LoadedMechanism& out) {
     const Node joints = c.Get("joints", "list its joints from ground to payload");
     std::set<std::string> joint_names;
     for (const Node& j : joints.Items()) {
-      chain.joints.push_back(ReadJoint(j, out.warnings));
+      chain.joints.push_back(ReadJoint(j, units, defaults, out.warnings));
       if (!joint_names.insert(chain.joints.back().name).second)
         throw j.Child("name").Error("joint name '" + chain.joints.back().name + "' is used twice in chain '" +
                                     chain.name + "'; names must be unique per chain");
@@ -250,11 +316,13 @@ void ReadChains(const Node& root, LoadedMechanism& out) {
   if (m.chains.empty()) throw chains.Error("'chains' is empty; a mechanism needs at least one chain");
 }
 
-void ReadTask(const Node& root, Mechanism& m) {
+void ReadTask(const Node& root, const Units& units, Mechanism& m) {
   if (!root.Has("task")) return;
   const Node task = root.Child("task");
-  task.ExpectMap({"required", "min_manipulability_ratio"});
-  const Node required = task.Get("required", "list the required task coordinates, e.g. required: [rx, ry]");
+  task.ExpectMap({"required", "min_manipulability_ratio", "rates"});
+  const Node required = task.Get("required", task.Has("rates")
+                                                 ? "task.rates needs task.required: the coordinates the rates are for"
+                                                 : "list the required task coordinates, e.g. required: [rx, ry]");
   std::vector<std::string> valid(kTaskCoordinateNames.begin(), kTaskCoordinateNames.end());
   for (const Node& c : required.Items()) {
     const std::string s = c.String();
@@ -265,6 +333,23 @@ void ReadTask(const Node& root, Mechanism& m) {
     m.task_required.push_back(index);
   }
   if (m.task_required.empty()) throw required.Error("task.required is empty; list at least one of " + JoinNames(valid) + " or drop 'task'");
+  if (task.Has("rates")) {
+    // ± rates in the order of `required`; rotations from the file's angle unit to rad/s.
+    const Node rates = task.Child("rates");
+    const std::vector<Node> items = rates.Items();
+    if (items.size() != m.task_required.size())
+      throw rates.Error("task.rates lists " + std::to_string(items.size()) + " rate(s) for " +
+                        std::to_string(m.task_required.size()) + " required coordinate(s); give one ± rate per coordinate, in the order of task.required");
+    std::vector<std::pair<int, double>> by_row;
+    for (size_t i = 0; i < items.size(); ++i) {
+      const double r = items[i].Number();
+      if (r < 0) throw items[i].Error(items[i].path() + " is " + items[i].String() + "; a ± rate is a half-width, so it must be ≥ 0");
+      by_row.emplace_back(m.task_required[i], m.task_required[i] < 3 ? r * units.to_rad : r);
+    }
+    std::sort(by_row.begin(), by_row.end());
+    m.task_rates.resize(static_cast<Eigen::Index>(by_row.size()));
+    for (size_t i = 0; i < by_row.size(); ++i) m.task_rates[static_cast<Eigen::Index>(i)] = by_row[i].second;
+  }
   std::sort(m.task_required.begin(), m.task_required.end());
   if (task.Has("min_manipulability_ratio")) {
     const Node r = task.Child("min_manipulability_ratio");
@@ -272,6 +357,55 @@ void ReadTask(const Node& root, Mechanism& m) {
     if (!(m.min_manipulability_ratio > 0 && m.min_manipulability_ratio <= 1))
       throw r.Error("min_manipulability_ratio must be in (0, 1], not " + r.String());
   }
+}
+
+// The payload load (README "Capacity after faults"): mass in kg, gravity in m/s²,
+// the rest in file units.
+PayloadLoad ReadLoad(const Node& n, const Units& units) {
+  n.ExpectMap({"mass", "com", "gravity", "wrench", "disturbance"});
+  PayloadLoad l;
+  l.force_per_newton = units.force_per_newton;
+  if (n.Has("mass")) {
+    const Node mass = n.Child("mass");
+    l.mass = mass.Number();
+    if (l.mass < 0) throw mass.Error("load.mass is " + mass.String() + "; a mass in kg must be ≥ 0");
+  }
+  if (n.Has("com")) l.p_PC_P = n.Child("com").Vector3();
+  if (n.Has("gravity")) l.g_B = n.Child("gravity").Vector3();
+  if (n.Has("wrench")) l.wrench_B = n.Child("wrench").Vector6();
+  if (n.Has("disturbance")) {
+    const Node d = n.Child("disturbance");
+    l.disturbance = d.Vector6();
+    const std::vector<Node> items = d.Items();
+    for (int i = 0; i < 6; ++i)
+      if (l.disturbance[i] < 0)
+        throw items[i].Error(items[i].path() + " is " + items[i].String() + "; a ± half-width must be ≥ 0");
+  }
+  return l;
+}
+
+// What the capacity check needs: a force limit on every active joint for a load,
+// a velocity limit on every one for rates; `where` locates the complaint.
+void RequireLimits(const Mechanism& m, const Node& where, bool force, const std::string& what) {
+  std::vector<std::string> missing;
+  int actuators = 0;
+  for (const Chain& c : m.chains)
+    for (const Joint& j : c.joints)
+      for (size_t a = 0; a < j.axes.size(); ++a) {
+        if (!j.axes[a].active) continue;
+        ++actuators;
+        if (!(force ? j.axes[a].force_limit : j.axes[a].velocity_limit))
+          missing.push_back(c.name + "-" + j.AxisName(static_cast<int>(a)));
+      }
+  if (!missing.empty())
+    throw where.Error(what + " needs a " + (force ? "force" : "velocity") + " limit on every active joint; " +
+                      JoinNames(missing) + (missing.size() == 1 ? " has" : " have") + " none (add limits: {" +
+                      (force ? "force" : "velocity") + ": …} at the top level as a default, or per " +
+                      (m.hexapod ? "strut" : "active joint") + ")");
+  constexpr int kMaxActuators = 24;  // the exact capacity method enumerates facets
+  if (actuators > kMaxActuators)
+    throw where.Error(what + " is checked for at most " + std::to_string(kMaxActuators) + " active joints; this mechanism has " +
+                      std::to_string(actuators));
 }
 
 void ReadScenarios(const Node& root, LoadedMechanism& out) {
@@ -312,15 +446,16 @@ LoadedMechanism Read(const YAML::Node& yaml, const std::string& file) {
   LoadedMechanism out;
   const Units units = ReadUnits(root);
   out.angle_unit = units.angle;
+  const Limits defaults = root.Has("limits") ? ReadLimits(root.Child("limits")) : Limits{};
   const bool hex = root.Has("hexapod"), chains = root.Has("chains");
   if (hex && chains) throw root.Child("chains").Error("give either 'hexapod' or 'chains', not both");
   if (!hex && !chains) throw root.Error("missing the mechanism: add 'hexapod: {struts: […]}' or 'chains: […]'");
   if (hex) {
     if (root.Has("payload")) throw root.Child("payload").Error("'payload' is for general chains; a hexapod's payload frame is set by 'pose'");
-    ReadHexapod(root, units, out);
+    ReadHexapod(root, units, defaults, out);
   } else {
     if (root.Has("pose")) throw root.Child("pose").Error("'pose' is for hexapods; general chains are given at the analysed configuration, with payload.origin");
-    ReadChains(root, out);
+    ReadChains(root, units, defaults, out);
   }
   Mechanism& m = out.mechanism;
   m.name = root.Has("name") ? root.Child("name").String() : file;
@@ -332,7 +467,13 @@ LoadedMechanism Read(const YAML::Node& yaml, const std::string& file) {
   } else {
     m.characteristic_length = DefaultCharacteristicLength(m);
   }
-  ReadTask(root, m);
+  m.force_unit = units.force;
+  ReadTask(root, units, m);
+  if (root.Has("load")) {
+    m.load = ReadLoad(root.Child("load"), units);
+    RequireLimits(m, root.Child("load"), true, "load");
+  }
+  if (m.task_rates.size() > 0) RequireLimits(m, root.Child("task").Child("rates"), false, "task.rates");
   ReadScenarios(root, out);
   return out;
 }

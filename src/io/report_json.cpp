@@ -9,12 +9,46 @@ namespace ocmb::io {
 
 using nlohmann::ordered_json;
 
+namespace {
+
+// Actuator forces per nominal actuator: null for a free or lost one.
+ordered_json Forces(const VectorXd& tau) {
+  ordered_json out = ordered_json::array();
+  for (Eigen::Index i = 0; i < tau.size(); ++i) out.push_back(std::isnan(tau[i]) ? ordered_json(nullptr) : Number(tau[i]));
+  return out;
+}
+
+ordered_json CapacityTree(const CapacityResult& c) {
+  ordered_json t;
+  t["actuators"] = c.actuators;
+  if (c.load) {
+    t["actuator_forces"] = Forces(c.actuator_forces);
+    t["nominal_actuator_forces"] = Forces(c.nominal_actuator_forces);
+    t["load_utilization"] = Number(c.load_utilization);
+    t["nominal_load_utilization"] = Number(c.nominal_load_utilization);
+    t["load_holds"] = c.load_holds;
+    t["load_along_unactuated_motion"] = c.load_along_unactuated_motion;
+    t["worst_load_vertex"] = Vector(c.worst_load_vertex);
+    t["limiting"] = c.limiting;
+  }
+  if (c.rates) {
+    t["rate_utilization"] = Number(c.rate_utilization);
+    t["nominal_rate_utilization"] = Number(c.nominal_rate_utilization);
+    t["rates_reached"] = c.rates_reached;
+    t["worst_rate_vertex"] = Vector(c.worst_rate_vertex);
+    t["rate_limiting"] = c.rate_limiting;
+  }
+  return t;
+}
+
+}  // namespace
+
 ordered_json ReportTree(const Analysis& a) {
   ordered_json r;
   r["format"] = "ocmb-report";
   r["version"] = 1;
   r["mechanism"] = a.mechanism;
-  r["units"] = {{"length", a.length_unit}, {"angle", "rad"}};
+  r["units"] = {{"length", a.length_unit}, {"angle", "rad"}, {"force", a.force_unit}};
   r["faults"] = a.faults;
   r["characteristic_length"] = Number(a.characteristic_length);
   r["rank_tol"] = a.rank_tol;
@@ -70,10 +104,12 @@ ordered_json ReportTree(const Analysis& a) {
                        {"largest_dropped", Number(d.largest_dropped)},
                        {"ill_conditioned", d.ill_conditioned}};
   r["rank_margins"] = margins;
+  if (a.capacity) r["capacity"] = CapacityTree(*a.capacity);
   r["ill_conditioned"] = a.ill_conditioned;
   r["counting_estimate"] = {{"n", a.counting.n}, {"m1", a.counting.m1}, {"m2", a.counting.m2},
                             {"stable", a.counting.stable}};
-  r["verdict"] = {{"tolerated", a.verdict.tolerated}, {"reasons", a.verdict.reasons}};
+  r["verdict"] = {{"status", ToString(a.verdict.status)}, {"tolerated", a.verdict.tolerated},
+                  {"reasons", VerdictReasons(a)}};
   return r;
 }
 

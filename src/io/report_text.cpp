@@ -66,6 +66,54 @@ std::string Direction(const Eigen::VectorXd& v) {
   return s.empty() ? "0" : s;
 }
 
+std::string Percent(double utilization) {
+  if (!std::isfinite(utilization)) return "unbounded";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.3g %%", 100 * utilization);
+  return b;
+}
+
+// Capacity after faults: utilizations first, then the forces behind them.
+void Capacity(const Analysis& a, std::ostream& out) {
+  const CapacityResult& c = *a.capacity;
+  const std::string torque = a.force_unit + "·" + a.length_unit;
+  out << "Capacity after faults (100 % = at the limits; the redundancy used at its best):\n";
+  if (c.load) {
+    out << "  load utilization: " << Percent(c.load_utilization) << " (nominal " << Percent(c.nominal_load_utilization)
+        << "): " << (c.load_holds ? "held" : "NOT held") << "\n";
+    out << "    worst vertex of the load box w = [" << List(c.worst_load_vertex) << "] (" << torque << ", "
+        << a.force_unit << ")\n";
+    if (!c.limiting.empty()) {
+      out << "    at their limit there:";
+      for (const std::string& l : c.limiting) out << " " << l;
+      out << "\n";
+    }
+    out << "  actuator forces for the load without disturbance (tau = T Jbar^T f, tau_eta = 0):\n";
+    size_t width = 0;
+    for (const std::string& n : c.actuators) width = std::max(width, n.size());
+    for (size_t i = 0; i < c.actuators.size(); ++i) {
+      const double now = c.actuator_forces[static_cast<Eigen::Index>(i)];
+      const double before = c.nominal_actuator_forces[static_cast<Eigen::Index>(i)];
+      out << "    " << c.actuators[i] << std::string(width - c.actuators[i].size(), ' ') << "  "
+          << (std::isnan(now) ? std::string("none (free or lost)") : G(now)) << " (nominal " << G(before) << ")\n";
+    }
+  }
+  if (c.rates) {
+    out << "  rate utilization: " << Percent(c.rate_utilization) << " (nominal " << Percent(c.nominal_rate_utilization)
+        << "): " << (c.rates_reached ? "reached" : "NOT reached") << "\n";
+    if (c.worst_rate_vertex.size() > 0 && std::isfinite(c.rate_utilization)) {
+      out << "    worst vertex of the rate box [" << Coordinates(a.task.required) << "] = [" << List(c.worst_rate_vertex)
+          << "] per s\n";
+      if (!c.rate_limiting.empty()) {
+        out << "    at their limit there:";
+        for (const std::string& l : c.rate_limiting) out << " " << l;
+        out << "\n";
+      }
+    }
+  }
+  out << "\n";
+}
+
 }  // namespace
 
 void WriteTextReport(const Analysis& a, std::ostream& out) {
@@ -79,9 +127,9 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   for (size_t i = 0; i < a.faults.size(); ++i) out << (i ? ", " : "") << a.faults[i];
   out << "\n\n";
 
-  out << "Verdict: " << (a.verdict.tolerated ? "TOLERATED" : "NOT TOLERATED")
-      << (a.ill_conditioned ? " (ill-conditioned)" : "") << "\n";
-  for (const std::string& r : a.verdict.reasons) out << "  - " << r << "\n";
+  out << "Verdict: " << VerdictHeadline(a.verdict.status) << (a.ill_conditioned ? " (ill-conditioned)" : "")
+      << "\n";
+  for (const std::string& r : VerdictReasons(a)) out << "  - " << r << "\n";
   out << "\n";
 
   out << "Degrees of freedom: " << a.dof << " (nominal " << a.nominal_dof << ")\n";
@@ -126,6 +174,7 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
         << "] (held by the structure, no actuator torque)\n";
   out << "\n";
 
+  if (a.capacity) Capacity(a, out);
   out << "Internal force: " << a.internal_redundant_dimension
       << " redundant direction(s) (actuator torques that only make the chains fight); "
       << (a.internal_force_resolvable ? "resolvable" : "NOT resolvable: " +

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "ocmb/error.hpp"
@@ -23,20 +24,39 @@ ordered_json Names(const std::vector<int>& set, const std::vector<std::string>& 
 
 ordered_json Order(int order) { return order < 0 ? ordered_json(nullptr) : ordered_json(order); }
 
+// The largest utilization of a size and its set (null: unbounded, or none analysed).
+void AddExtreme(ordered_json& out, const std::string& name, const Extreme& e, const std::vector<std::string>& universe) {
+  out["worst_" + name + "_utilization"] = e.found() ? Ratio(e.value) : ordered_json(nullptr);
+  out["worst_" + name + "_set"] = Names(e.set, universe);
+  out["worst_" + name + "_index"] = e.index;
+}
+
 }  // namespace
 
 ordered_json ScanSummaryTree(const ScanSummary& s) {
   ordered_json t;
   t["nominal_tolerated"] = s.nominal_tolerated;
   t["fault_tolerance_order"] = Order(s.fault_tolerance_order);
+  if (s.load || s.rates) {
+    ordered_json c;
+    c["load"] = s.load;
+    c["rates"] = s.rates;
+    if (s.load) c["nominal_load_utilization"] = Ratio(s.nominal_load_utilization);
+    if (s.rates) c["nominal_rate_utilization"] = Ratio(s.nominal_rate_utilization);
+    t["capacity"] = c;
+  }
   ordered_json sizes = ordered_json::array();
   for (const SizeSummary& z : s.by_size) {
-    sizes.push_back({{"k", z.k}, {"sets", z.sets}, {"tolerated", z.tolerated}, {"failing", z.failing},
-                     {"skipped", z.skipped}, {"ill_conditioned", z.ill_conditioned},
-                     {"worst_manipulability_ratio", z.worst_set.empty() ? ordered_json(nullptr)
-                                                                        : Ratio(z.worst_manipulability_ratio)},
-                     {"worst_set", Names(z.worst_set, s.universe)},
-                     {"worst_index", z.worst_index}});
+    ordered_json size = {{"k", z.k}, {"sets", z.sets}, {"tolerated", z.tolerated},
+                         {"indeterminate", z.indeterminate}, {"failing", z.failing},
+                         {"skipped", z.skipped}, {"ill_conditioned", z.ill_conditioned},
+                         {"worst_manipulability_ratio", z.worst_set.empty() ? ordered_json(nullptr)
+                                                                            : Ratio(z.worst_manipulability_ratio)},
+                         {"worst_set", Names(z.worst_set, s.universe)},
+                         {"worst_index", z.worst_index}};
+    if (s.load) AddExtreme(size, "load", z.worst_load, s.universe);
+    if (s.rates) AddExtreme(size, "rate", z.worst_rate, s.universe);
+    sizes.push_back(size);
   }
   t["by_size"] = sizes;
   ordered_json minimal = ordered_json::array();
@@ -97,6 +117,42 @@ ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, co
   return r;
 }
 
+namespace {
+
+std::string Short(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+std::string SetText(const ordered_json& set) {
+  std::string out;
+  for (const auto& f : set) out += (out.empty() ? "" : ", ") + f.get<std::string>();
+  return out;
+}
+
+// A utilization in words: "38.2 %", "unbounded" (null with a set), "-" (none).
+std::string UtilizationText(const ordered_json& value, bool has_set) {
+  if (value.is_null()) return has_set ? "unbounded" : "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g %%", 100 * value.get<double>());
+  return b;
+}
+
+void WorstUtilization(const ordered_json& r, const std::string& name, const std::string& limits,
+                      const ordered_json& nominal, std::ostream& out) {
+  out << "\nWorst " << name << " utilization per k (of the " << limits << " limits; nominal "
+      << UtilizationText(nominal, true) << "; above 100 % fails):\n";
+  for (const auto& z : r["by_size"]) {
+    const ordered_json& set = z["worst_" + name + "_set"];
+    out << "  " << z["k"] << "  " << UtilizationText(z["worst_" + name + "_utilization"], !set.empty());
+    if (!set.empty()) out << " (" << SetText(set) << ")";
+    out << "\n";
+  }
+}
+
+}  // namespace
+
 void WriteScanText(const ordered_json& r, std::ostream& out) {
   out << "ocmb scan: " << r["mechanism"].get<std::string>() << "\n";
   const auto& o = r["options"];
@@ -104,31 +160,30 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
       << o["granularity"].get<std::string>() << (o["only"].empty() ? "" : ", only " + o["only"].dump())
       << "), sets of up to " << o["max_faults"] << " faults\n";
   if (r.contains("shard")) out << "  shard " << r["shard"]["index"] << " of " << r["shard"]["count"] << "\n";
-  out << "\n  k        sets   tolerated     failing     skipped  worst manipulability (set)\n";
+  out << "\n  k        sets   tolerated  indeterminate     failing     skipped  worst manipulability (set)\n";
   for (const auto& z : r["by_size"]) {
     char line[160];
     const std::string worst = z["worst_manipulability_ratio"].is_null()
                                   ? "-"
-                                  : [&] { char b[32]; std::snprintf(b, sizeof b, "%.4g", z["worst_manipulability_ratio"].get<double>()); return std::string(b); }();
-    std::snprintf(line, sizeof line, "  %d %11llu %11llu %11llu %11llu  %s ", z["k"].get<int>(),
+                                  : Short(z["worst_manipulability_ratio"].get<double>());
+    std::snprintf(line, sizeof line, "  %d %11llu %11llu %14llu %11llu %11llu  %s ", z["k"].get<int>(),
                   z["sets"].get<unsigned long long>(), z["tolerated"].get<unsigned long long>(),
-                  z["failing"].get<unsigned long long>(), z["skipped"].get<unsigned long long>(), worst.c_str());
-    out << line;
-    std::string set;
-    for (const auto& f : z["worst_set"]) set += (set.empty() ? "" : ", ") + f.get<std::string>();
-    out << "(" << set << ")\n";
+                  z["indeterminate"].get<unsigned long long>(), z["failing"].get<unsigned long long>(),
+                  z["skipped"].get<unsigned long long>(), worst.c_str());
+    out << line << "(" << SetText(z["worst_set"]) << ")\n";
+  }
+  if (r.contains("capacity")) {
+    const auto& c = r["capacity"];
+    if (c["load"].get<bool>()) WorstUtilization(r, "load", "force", c["nominal_load_utilization"], out);
+    if (c["rates"].get<bool>()) WorstUtilization(r, "rate", "velocity", c["nominal_rate_utilization"], out);
   }
   out << "\nFault-tolerance order: ";
   if (r["fault_tolerance_order"].is_null()) out << "none (the nominal mechanism is not tolerated)\n";
   else if (r["fault_tolerance_order"] == 0) out << "0 (some single fault is not tolerated)\n";
   else out << r["fault_tolerance_order"] << " (every set of up to that many faults is tolerated)\n";
   const auto& minimal = r["minimal_failing_sets"];
-  out << "Minimal failing sets: " << minimal.size() << "\n";
-  for (size_t i = 0; i < minimal.size() && i < 40; ++i) {
-    std::string set;
-    for (const auto& f : minimal[i]) set += (set.empty() ? "" : ", ") + f.get<std::string>();
-    out << "  {" << set << "}\n";
-  }
+  out << "Minimal failing sets (not tolerated or indeterminate): " << minimal.size() << "\n";
+  for (size_t i = 0; i < minimal.size() && i < 40; ++i) out << "  {" << SetText(minimal[i]) << "}\n";
   if (minimal.size() > 40) out << "  … " << minimal.size() - 40 << " more (see --format json)\n";
   if (r.contains("workspace")) {
     out << "\nWorkspace: " << r["workspace"]["poses"].size() << " poses; failure-tolerant fraction:";
@@ -139,36 +194,70 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
 }
 
 void WriteScanCsv(const ordered_json& r, std::ostream& out) {
-  out << "k,sets,tolerated,failing,skipped,ill_conditioned,worst_manipulability_ratio,worst_set\n";
+  const bool load = r.contains("capacity") && r["capacity"]["load"].get<bool>();
+  const bool rates = r.contains("capacity") && r["capacity"]["rates"].get<bool>();
+  auto words = [](const ordered_json& set) {
+    std::string s;
+    for (const auto& f : set) s += (s.empty() ? "" : " ") + f.get<std::string>();
+    return s;
+  };
+  auto number = [](const ordered_json& x, bool unbounded) { return x.is_null() ? (unbounded ? "inf" : "") : x.dump(); };
+  out << "k,sets,tolerated,indeterminate,failing,skipped,ill_conditioned,worst_manipulability_ratio,worst_set"
+      << (load ? ",worst_load_utilization,worst_load_set" : "") << (rates ? ",worst_rate_utilization,worst_rate_set" : "")
+      << "\n";
   for (const auto& z : r["by_size"]) {
-    std::string set;
-    for (const auto& f : z["worst_set"]) set += (set.empty() ? "" : " ") + f.get<std::string>();
-    out << z["k"] << "," << z["sets"] << "," << z["tolerated"] << "," << z["failing"] << "," << z["skipped"]
-        << "," << z["ill_conditioned"] << ","
-        << (z["worst_manipulability_ratio"].is_null() ? "" : z["worst_manipulability_ratio"].dump()) << ","
-        << set << "\n";
+    out << z["k"] << "," << z["sets"] << "," << z["tolerated"] << "," << z["indeterminate"] << "," << z["failing"]
+        << "," << z["skipped"] << "," << z["ill_conditioned"] << "," << number(z["worst_manipulability_ratio"], false)
+        << "," << words(z["worst_set"]);
+    for (const char* name : {"load", "rate"}) {
+      if (!(std::string(name) == "load" ? load : rates)) continue;
+      const ordered_json& set = z["worst_" + std::string(name) + "_set"];
+      out << "," << number(z["worst_" + std::string(name) + "_utilization"], !set.empty()) << "," << words(set);
+    }
+    out << "\n";
   }
 }
 
 void WriteRowHeader(std::ostream& out) {
-  out << "index,k,faults,skipped,stable,dof,redundant_constraints,task_rank,manipulability_ratio,tolerated,ill_conditioned\n";
+  out << "index,k,faults,skipped,stable,dof,redundant_constraints,task_rank,manipulability_ratio,tolerated,"
+         "ill_conditioned,status,load_utilization,rate_utilization\n";
 }
 
-void WriteRow(const SetResult& row, const std::vector<std::string>& universe, std::ostream& out) {
+void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
+              std::ostream& out) {
   std::string set;
   for (int i : row.faults) set += (set.empty() ? "" : " ") + universe[i];
   out << row.index << "," << row.faults.size() << "," << set << "," << (row.skipped ? 1 : 0) << ",";
   if (row.skipped) {
-    out << ",,,,,,\n";
+    out << ",,,,,,,,,\n";
     return;
   }
-  char ratio[32];
-  std::snprintf(ratio, sizeof ratio, "%.12g", row.manipulability_ratio);
+  auto number = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.12g", x);
+    return std::string(b);
+  };
   out << (row.stable ? 1 : 0) << "," << row.dof << "," << row.redundant_constraints << "," << row.task_rank << ","
-      << ratio << "," << (row.tolerated ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0) << "\n";
+      << number(row.manipulability_ratio) << "," << (row.tolerated ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0)
+      << "," << ToString(row.status) << "," << (load ? number(row.load_utilization) : "") << ","
+      << (rates ? number(row.rate_utilization) : "") << "\n";
 }
 
 namespace {
+
+// The larger of two shards' worst utilizations (null with a set: unbounded), ties to the first index.
+void MergeLargest(ordered_json& out, const ordered_json& in, const std::string& name) {
+  const std::string value = "worst_" + name + "_utilization", set = "worst_" + name + "_set",
+                    index = "worst_" + name + "_index";
+  if (in[set].empty()) return;
+  auto of = [&](const ordered_json& j) {
+    return j[value].is_null() ? std::numeric_limits<double>::infinity() : j[value].get<double>();
+  };
+  const bool better = out[set].empty() || of(in) > of(out) ||
+                      (of(in) == of(out) && in[index].get<std::uint64_t>() < out[index].get<std::uint64_t>());
+  if (!better) return;
+  for (const std::string& key : {value, set, index}) out[key] = in[key];
+}
 
 // Merges one pose's summaries (the same keys in every shard).
 ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const std::vector<std::string>& universe) {
@@ -189,8 +278,10 @@ ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const
     bool have_worst = false;
     for (const ordered_json* p : parts) {
       const ordered_json& in = (*p)["by_size"][z];
-      for (const char* field : {"sets", "tolerated", "failing", "skipped", "ill_conditioned"})
+      for (const char* field : {"sets", "tolerated", "indeterminate", "failing", "skipped", "ill_conditioned"})
         if (p != parts[0]) out[field] = out[field].get<std::uint64_t>() + in[field].get<std::uint64_t>();
+      for (const char* name : {"load", "rate"})
+        if (p != parts[0] && in.contains("worst_" + std::string(name) + "_set")) MergeLargest(out, in, name);
       if (in["worst_manipulability_ratio"].is_null()) continue;
       const double w = in["worst_manipulability_ratio"].get<double>();
       const std::uint64_t wi = in["worst_index"].get<std::uint64_t>();
@@ -203,6 +294,7 @@ ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const
       }
     }
     s.failing = out["failing"].get<std::uint64_t>();
+    s.indeterminate = out["indeterminate"].get<std::uint64_t>();
     sizes.push_back(s);
   }
   for (const ordered_json* p : parts)

@@ -126,4 +126,13 @@ Eigen::Vector3d Node::Vector3() const {
   return Eigen::Vector3d(items[0].Number(), items[1].Number(), items[2].Number());
 }
 
+Eigen::Matrix<double, 6, 1> Node::Vector6() const {
+  if (!node_.IsSequence() || node_.size() != 6)
+    throw Error(path_ + " must be a list of 6 numbers [tx, ty, tz, fx, fy, fz], not " + Describe());
+  const std::vector<Node> items = Items();
+  Eigen::Matrix<double, 6, 1> v;
+  for (int i = 0; i < 6; ++i) v[i] = items[i].Number();
+  return v;
+}
+
 }  // namespace ocmb::io

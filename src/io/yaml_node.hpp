@@ -43,6 +43,8 @@ class Node {
   bool Bool() const;
   int Integer() const;
   Eigen::Vector3d Vector3() const;
+  /// A spatial 6-vector [tx, ty, tz, fx, fy, fz].
+  Eigen::Matrix<double, 6, 1> Vector6() const;
 
  private:
   std::string Describe() const;

@@ -22,7 +22,9 @@ void WriteScanText(const nlohmann::ordered_json& report, std::ostream& out);
 /// The per-size table as CSV.
 void WriteScanCsv(const nlohmann::ordered_json& report, std::ostream& out);
 void WriteRowHeader(std::ostream& out);
-void WriteRow(const SetResult& row, const std::vector<std::string>& universe, std::ostream& out);
+/// One CSV row; the utilization columns are empty unless the file asks for a load (rates).
+void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
+              std::ostream& out);
 
 /// `scan --plot`: tolerated fraction and worst-case manipulability per k (SVG).
 void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out);

@@ -1,0 +1,289 @@
+// Capacity after faults: the gauges of two zonotopes by hyperplane shifting.
+//
+// A zonotope Z = {G x : lo ≤ x ≤ hi} in R^d (lo < 0 < hi, G spanning R^d) is
+// {y : c·y ≤ h(c)} over the unit normals c of the hyperplanes spanned by d − 1
+// independent generators (both signs), with h(c) = Σ_i max(lo_i c·g_i, hi_i c·g_i).
+// So its gauge is max_c c·y / h(c), and for y = y0 + D δ over a box |δ_k| ≤ 1
+// the worst vertex of each facet is c·y0 + Σ_k |c·D_k|: the box costs one
+// term per half-width, not one pass per vertex. Any unit c gives a lower bound
+// (Z lies in its half-space), the facet normals give the exact value.
+#include "ocmb/capacity.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "ocmb/error.hpp"
+#include "small_qr.hpp"
+
+namespace ocmb {
+
+using small::Index;
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kDependent = 1e-12;  // relative residual below which generators are dependent
+constexpr double kAtLimit = 1e-9;     // |c·g_i| / |g_i| above which generator i is at a bound of a facet
+constexpr double kTie = 1e-10;        // relative: facets closer than this are tied, and so are vertex signs
+
+// The sign of x with a tie (|x| ≤ kTie·scale) going to +1, so that a vertex does not
+// depend on rounding.
+double SignOf(double x, double scale) { return x < -kTie * scale ? -1.0 : 1.0; }
+
+// Calls visit(c) with the unit normal c of every hyperplane spanned by d − 1
+// linearly independent columns of G (d × n), subsets in lexicographic order; a
+// dependent prefix prunes every subset that extends it. d = 1: c = [1], once.
+template <class Visit>
+void ForEachFacetNormal(const small::Matrix& G, Visit&& visit) {
+  const Index d = G.rows(), n = G.cols();
+  small::Vector c(d);
+  if (d == 1) {
+    c[0] = 1;
+    visit(c);
+    return;
+  }
+  small::Matrix Q(d, d - 1);  // orthonormal basis of the chosen generators' span
+  Index candidate[small::kMax];
+  Index depth = 0;
+  candidate[0] = 0;
+  small::Vector v(d);
+  while (depth >= 0) {
+    const Index i = candidate[depth];
+    if (i > n - (d - 1 - depth)) {  // too few generators left for this depth: back up
+      --depth;
+      continue;
+    }
+    ++candidate[depth];
+    const double norm = G.col(i).norm();
+    v = G.col(i);
+    for (int pass = 0; pass < 2; ++pass)  // twice is enough (Kahan–Parlett)
+      for (Index j = 0; j < depth; ++j) v -= Q.col(j) * Q.col(j).dot(v);
+    const double residual = v.norm();
+    if (!(residual > kDependent * norm)) continue;
+    Q.col(depth) = v / residual;
+    if (depth < d - 2) {
+      ++depth;
+      candidate[depth] = i + 1;
+      continue;
+    }
+    // The normal: the coordinate axis farthest from span(Q), made orthogonal to it.
+    Index axis = 0;
+    double farthest = -1;
+    for (Index r = 0; r < d; ++r) {
+      const double distance = 1 - Q.row(r).squaredNorm();
+      if (distance > farthest) {
+        farthest = distance;
+        axis = r;
+      }
+    }
+    c.setZero();
+    c[axis] = 1;
+    for (int pass = 0; pass < 2; ++pass) c -= Q * (Q.transpose() * c);
+    c /= c.norm();
+    visit(c);
+  }
+}
+
+// h(c) and h(−c) of the zonotope {G x : lo ≤ x ≤ hi}, with s_i = c·g_i kept.
+struct Support {
+  double plus = 0, minus = 0;
+};
+Support SupportOf(const small::Matrix& G, const small::Vector& c, const Range* bounds, small::Vector& s) {
+  Support h;
+  s.noalias() = G.transpose() * c;
+  for (Index i = 0; i < G.cols(); ++i) {
+    const double si = s[i];
+    h.plus += si > 0 ? bounds[i].max * si : bounds[i].min * si;
+    h.minus += si > 0 ? -bounds[i].min * si : -bounds[i].max * si;
+  }
+  return h;
+}
+
+// The best facet so far: t = value / support on side `sign` of normal c.
+struct Best {
+  double t = 0;
+  small::Vector c;
+  double sign = 1;
+  bool found = false;
+  void Offer(double value, double support, const small::Vector& normal, double side) {
+    if (!(support > 0)) return;  // cannot happen for a full-dimensional Z; guards rounding
+    const double candidate = std::max(0.0, value / support);
+    // Ties (symmetric mechanisms) go to the first facet, whatever the rounding.
+    if (!found || candidate > t * (1 + kTie)) {
+      t = candidate;
+      c = normal;
+      sign = side;
+      found = true;
+    }
+  }
+};
+
+// The generators at a bound on the best facet: bit i of at_max (at_min) when
+// x_i must sit at hi_i (lo_i) for G x to reach it. `index[i]` is generator i's slot.
+void AtLimits(const small::Matrix& G, const Best& best, const Index* index, std::uint64_t* at_max,
+              std::uint64_t* at_min) {
+  *at_max = *at_min = 0;
+  if (!best.found || best.t == 0) return;
+  for (Index i = 0; i < G.cols(); ++i) {
+    const double s = best.sign * G.col(i).dot(best.c), norm = G.col(i).norm();
+    if (!(std::abs(s) > kAtLimit * norm) || index[i] >= 64) continue;
+    (s > 0 ? *at_max : *at_min) |= std::uint64_t{1} << index[i];
+  }
+}
+
+// The free actuators' rows of T as generators (columns), their bounds and slots.
+struct FreeActuators {
+  small::Matrix T_free;  // n_free × n̄
+  Range force[small::kMax], velocity[small::kMax];
+  Index slot[small::kMax];
+  Index count = 0;
+};
+void GatherFree(const Eigen::Ref<const Eigen::MatrixXd>& T, const ActuatorSlot* slots, FreeActuators& out) {
+  out.count = 0;
+  for (Index i = 0; i < T.rows(); ++i) {
+    if (slots[i].stuck) continue;
+    out.force[out.count] = slots[i].force;
+    out.velocity[out.count] = slots[i].velocity;
+    out.slot[out.count] = i;
+    ++out.count;
+  }
+  out.T_free.resize(out.count, T.cols());
+  for (Index j = 0; j < out.count; ++j) out.T_free.row(j) = T.row(out.slot[j]);
+}
+
+// Load: t* of every vertex of f + f_half_width box in {Tᵀ τ : τ ∈ Box}, eq. (19).
+void LoadGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
+               const CapacityProblem& p, CapacityFigures& out) {
+  const Index n_bar = Jbar.cols();
+  if (n_bar == 0) return;  // no DOF: the structure holds every load
+  const small::Matrix G = free.T_free.transpose();  // n̄ × n_free
+  Best best;
+  small::Vector s(free.count);
+  Vector6d z;
+  ForEachFacetNormal(G, [&](const small::Vector& c) {
+    z.noalias() = Jbar * c;                      // c·J̄ᵀf = (J̄ c)·f
+    const double a = z.dot(p.f), e = z.cwiseAbs().dot(p.f_half_width);
+    const Support h = SupportOf(G, c, free.force, s);
+    best.Offer(a + e, h.plus, c, 1);
+    best.Offer(e - a, h.minus, c, -1);
+  });
+  out.load_utilization = best.t;
+  if (!best.found) return;
+  z.noalias() = Jbar * best.c;  // the vertex: f − J̄-worst δ, i.e. w + δ with δ_k = −sign·sign(z_k)·hw_k
+  const double scale = z.cwiseAbs().maxCoeff();
+  for (int k = 0; k < 6; ++k) out.worst_load_sign[k] = SignOf(-best.sign * z[k], scale);
+  AtLimits(G, best, free.slot, &out.at_max, &out.at_min);
+}
+
+// Rates: t* of every vertex of the ± rate box in {[S J̄ T_freeᵀ; N_freeᵀ] θ̇ : θ̇ ∈ VBox}.
+void RateGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
+               const CapacityProblem& p, const std::vector<int>& rows, CapacityFigures& out) {
+  const Index n_bar = Jbar.cols(), n = free.count, task = static_cast<Index>(rows.size());
+  // N_free: the last n − n̄ columns of Q in T_free = Q R.
+  small::Matrix X = free.T_free;
+  small::Vector tau;
+  small::FactorColumns(X, n_bar, tau);
+  small::Matrix N = small::Matrix::Zero(n, n - n_bar);
+  N.bottomRows(n - n_bar).setIdentity();
+  small::MultiplyQ(X, n_bar, tau, N);
+  small::Matrix G(task + n - n_bar, n);
+  for (Index k = 0; k < task; ++k) G.row(k).noalias() = Jbar.row(rows[k]) * free.T_free.transpose();
+  G.bottomRows(n - n_bar) = N.transpose();
+  Best best;
+  small::Vector s(n);
+  ForEachFacetNormal(G, [&](const small::Vector& c) {
+    const double e = c.head(task).cwiseAbs().dot(p.rate_half_width.head(task));
+    const Support h = SupportOf(G, c, free.velocity, s);
+    best.Offer(e, h.plus, c, 1);
+    best.Offer(e, h.minus, c, -1);
+  });
+  out.rate_utilization = best.t;
+  if (!best.found) return;
+  const double scale = best.c.head(task).cwiseAbs().maxCoeff();
+  for (Index k = 0; k < task; ++k) out.worst_rate_sign[k] = SignOf(best.sign * best.c[k], scale);
+  AtLimits(G, best, free.slot, &out.rate_at_max, &out.rate_at_min);
+}
+
+}  // namespace
+
+Vector6d LoadWrench(const Mechanism& m) {
+  Vector6d w = Vector6d::Zero();
+  if (!m.load) return w;
+  const PayloadLoad& l = *m.load;
+  const Vector3d F_B = l.mass * l.force_per_newton * l.g_B;
+  const Vector3d p_OC_B = m.R_BP * l.p_PC_P;
+  w.head<3>() = p_OC_B.cross(F_B);
+  w.tail<3>() = F_B;
+  return w + l.wrench_B;
+}
+
+CapacityProblem MakeCapacityProblem(const Mechanism& m) {
+  CapacityProblem p;
+  const double L = m.characteristic_length;
+  Vector6d D_V;  // f' = D_V f
+  D_V << 1, 1, 1, L, L, L;
+  if (m.load) {
+    p.load = true;
+    p.f = -D_V.cwiseProduct(LoadWrench(m));
+    p.f_half_width = D_V.cwiseProduct(m.load->disturbance);
+  }
+  if (m.task_rates.size() > 0) {
+    OCMB_DEMAND(m.task_rates.size() == static_cast<Eigen::Index>(m.task_required.size()));
+    p.rates = true;
+    p.rate_half_width.resize(m.task_rates.size());
+    for (Eigen::Index k = 0; k < m.task_rates.size(); ++k)
+      p.rate_half_width[k] = m.task_required[k] < 3 ? m.task_rates[k] : m.task_rates[k] / L;
+  }
+  return p;
+}
+
+void ActuatorSlots(const Mechanism& m, const FaultedState& state, std::vector<ActuatorSlot>& slots) {
+  slots.clear();
+  const double L = m.characteristic_length;
+  for (size_t c = 0; c < m.chains.size(); ++c) {
+    if (state.chain_lost[c]) continue;
+    int axis = 0;
+    for (const Joint& joint : m.chains[c].joints) {
+      for (const Axis& a : joint.axes) {
+        if (state.active[c][axis]) {
+          const double scale = a.kind == AxisKind::kPrismatic ? L : 1.0;
+          ActuatorSlot s;
+          if (a.force_limit) s.force = Range{a.force_limit->min * scale, a.force_limit->max * scale};
+          if (a.velocity_limit) s.velocity = Range{a.velocity_limit->min / scale, a.velocity_limit->max / scale};
+          s.stuck = state.stuck[c][axis];
+          slots.push_back(s);
+        }
+        ++axis;
+      }
+    }
+  }
+}
+
+CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& unactuated, const ActuatorSlot* slots,
+                                 const CapacityProblem& p, const std::vector<int>& task_rows, bool task_available) {
+  OCMB_DEMAND(T.rows() <= small::kMax && T.cols() == Jbar.cols());
+  CapacityFigures out;
+  out.worst_rate_sign.setOnes(static_cast<Index>(task_rows.size()));
+  FreeActuators free;
+  GatherFree(T, slots, free);
+  if (p.load) {
+    // Eq. (13): a load with a component along the unactuated motion cannot be resisted.
+    const double scale = p.f.norm() + p.f_half_width.sum();
+    for (Index j = 0; j < unactuated.cols(); ++j) {
+      const double along = std::abs(unactuated.col(j).dot(p.f)) + unactuated.col(j).cwiseAbs().dot(p.f_half_width);
+      if (along > 1e-9 * scale) out.load_along_unactuated_motion = true;
+    }
+    if (out.load_along_unactuated_motion) out.load_utilization = kInfinity;
+    else LoadGauge(free, Jbar, p, out);
+  }
+  if (p.rates) {
+    // Only actuated motion counts: an unstable set does not control its task motion.
+    if (!task_available || unactuated.cols() > 0) out.rate_utilization = kInfinity;
+    else RateGauge(free, Jbar, p, task_rows, out);
+  }
+  return out;
+}
+
+}  // namespace ocmb
