@@ -56,6 +56,26 @@ TEST_CASE("Evaluate does not allocate once the chain variants are cached", "[fas
     for (const FaultedState& s : states) dof += analyzer.Evaluate(s, ref).dof;
   CHECK(allocations.load() - before == 0);
   CHECK(dof > 0);
+  // With limits, a load box and rates (README "Capacity after faults") it allocates nothing either.
+  Mechanism loaded = m;
+  for (Chain& c : loaded.chains) {
+    c.joints[1].axes[0].force_limit = Range{-50, 60};
+    c.joints[1].axes[0].velocity_limit = Range{-1, 1};
+  }
+  PayloadLoad load;
+  load.mass = 2;
+  load.disturbance << 10, 10, 5, 1, 1, 1;
+  loaded.load = load;
+  loaded.task_rates.setConstant(2, 0.01);
+  FastAnalyzer capacity(loaded, {});
+  const TaskReference loaded_ref = capacity.Reference();
+  for (const FaultedState& s : states) capacity.Evaluate(s, loaded_ref);
+  const long warm = allocations.load();
+  double utilization = 0;
+  for (int i = 0; i < 100; ++i)
+    for (const FaultedState& s : states) utilization += capacity.Evaluate(s, loaded_ref).load_utilization;
+  CHECK(allocations.load() - warm == 0);
+  CHECK(utilization > 0);
   // The counter does count.
   const long mark = allocations.load();
   std::vector<int>* v = new std::vector<int>(3);

@@ -124,6 +124,43 @@ TEST_CASE("require-tolerated exits 1 on a failing set, 0 on a tolerated one", "[
   CHECK(Run("analyze mechanisms/uw_hexapod.yaml --fail strut4:lost").code == 0);  // ran
 }
 
+TEST_CASE("a near-singular fault set is INDETERMINATE, and --require-tolerated exits 1", "[cli]") {
+  // The file's six decimals hide the exact geometry's singularity: a task semi-axis of 7e-8 rad/in.
+  const auto r = Run("analyze mechanisms/uw_hexapod.yaml --fail strut1-base,strut3-top --require-tolerated");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("Verdict: INDETERMINATE (ill-conditioned)"));
+  const json j = AnalyzeJson("mechanisms/uw_hexapod.yaml --fail strut1-base,strut3-top");
+  CHECK(j["verdict"]["status"] == "indeterminate");
+  CHECK(j["verdict"]["tolerated"] == false);
+  CHECK(j["task"]["semi_axes_physical"][1].get<double>() < 1e-7);
+}
+
+TEST_CASE("capacity in the reports: the mirror platform with strut 3 lost", "[cli]") {
+  const auto text = Run("analyze mechanisms/mirror_octopod.yaml --scenario strut3-lost");
+  CHECK(text.code == 0);
+  CHECK_THAT(text.out, Catch::Contains("Verdict: TOLERATED\n"));
+  CHECK_THAT(text.out, Catch::Contains("holds the load with 35.8 % of the force limits (strut5-actuator at its max); "
+                                       "nominal 20 %"));
+  CHECK_THAT(text.out, Catch::Contains("Capacity after faults"));
+  const json j = AnalyzeJson("mechanisms/mirror_octopod.yaml --scenario strut3-lost");
+  const json& c = j["capacity"];
+  CHECK(j["units"]["force"] == "N");
+  CHECK(c["actuators"].size() == 8);
+  CHECK(c["actuator_forces"][2].is_null());  // strut 3 is gone
+  CHECK(c["load_holds"] == true);
+  CHECK(c["rates_reached"] == true);
+  CHECK(c["limiting"] == json::array({"strut5-actuator (max)"}));
+  for (const char* key : {"nominal_actuator_forces", "load_utilization", "nominal_load_utilization",
+                          "worst_load_vertex", "rate_utilization", "nominal_rate_utilization", "worst_rate_vertex"})
+    CHECK(c.contains(key));
+  const auto yaml = Run("analyze mechanisms/mirror_octopod.yaml --scenario strut3-lost --format yaml");
+  CHECK_THAT(yaml.out, Catch::Contains("load_holds: true"));
+  // A double failure whose remaining six struts are singular: the weight pushes along the free motion.
+  const auto lost = Run("analyze mechanisms/mirror_octopod.yaml --scenario strut3-strut7-lost --require-tolerated");
+  CHECK(lost.code == 1);
+  CHECK_THAT(lost.out, Catch::Contains("the load is not held: it pushes along the unactuated motion"));
+}
+
 TEST_CASE("the shipped mechanisms analyse, with their scenarios", "[cli]") {
   const json octo = AnalyzeJson("mechanisms/redundant_octopod.yaml --scenario s3-lost");
   CHECK(octo["dof"] == 6);

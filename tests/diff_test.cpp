@@ -199,6 +199,25 @@ TEST_CASE("diff: a changed DOF, verdict or reason is different", "[diff]") {
   CHECK_THAT(Run("diff " + a + " " + c).out, Catch::StartsWith("verdict.tolerated: true vs false\n"));
 }
 
+TEST_CASE("diff: the capacity figures and the verdict's status are compared", "[diff]") {
+  const ordered_json r = Report("mechanisms/mirror_octopod.yaml --scenario strut3-lost");
+  ordered_json load = r;
+  load["capacity"]["load_utilization"] = r["capacity"]["load_utilization"].get<double>() * (1 + 1e-6);
+  CHECK(Paths(r, load) == std::vector<std::string>{"capacity.load_utilization"});
+  ordered_json tiny = r;  // within the tolerance
+  tiny["capacity"]["load_utilization"] = r["capacity"]["load_utilization"].get<double>() * (1 + 1e-10);
+  CHECK(Paths(r, tiny).empty());
+  ordered_json limiting = r;
+  limiting["capacity"]["limiting"][0] = "strut1-actuator (max)";
+  CHECK(Paths(r, limiting) == std::vector<std::string>{"capacity.limiting[0]"});
+  ordered_json status = r;
+  status["verdict"]["status"] = "indeterminate";
+  CHECK(Lines(r, status) == "verdict.status: \"tolerated\" vs \"indeterminate\"\n");
+  ordered_json gone = r;
+  gone["capacity"]["actuator_forces"][1] = nullptr;
+  CHECK(Paths(r, gone) == std::vector<std::string>{"capacity.actuator_forces[1]"});
+}
+
 TEST_CASE("diff: a turned axis, another range of T, J̄ in another basis than T are different", "[diff]") {
   const ordered_json r = Report("mechanisms/uw_hexapod.yaml --scenario top4-stuck");
   // Well separated semi-axes fix their axes: a turn of 1e-6 rad shows.

@@ -30,9 +30,28 @@ constexpr double kTie = 1e-10;        // relative: facets closer than this are t
 // depend on rounding.
 double SignOf(double x, double scale) { return x < -kTie * scale ? -1.0 : 1.0; }
 
+inline double Dot(const double* a, const double* b, Index n) {
+  double sum = 0;
+  for (Index k = 0; k < n; ++k) sum += a[k] * b[k];
+  return sum;
+}
+
+// v ← v − Σ_j q_j (q_j·v) over the first `count` columns of Q, twice (Kahan–Parlett:
+// twice is enough for orthogonality to working precision).
+inline void Orthogonalize(const small::Matrix& Q, Index count, double* v) {
+  const Index d = Q.rows();
+  for (int pass = 0; pass < 2; ++pass)
+    for (Index j = 0; j < count; ++j) {
+      const double* q = &Q(0, j);
+      const double p = Dot(q, v, d);
+      for (Index k = 0; k < d; ++k) v[k] -= p * q[k];
+    }
+}
+
 // Calls visit(c) with the unit normal c of every hyperplane spanned by d − 1
 // linearly independent columns of G (d × n), subsets in lexicographic order; a
 // dependent prefix prunes every subset that extends it. d = 1: c = [1], once.
+// Plain loops: d and n are small, and this is a scan's inner loop.
 template <class Visit>
 void ForEachFacetNormal(const small::Matrix& G, Visit&& visit) {
   const Index d = G.rows(), n = G.cols();
@@ -46,7 +65,6 @@ void ForEachFacetNormal(const small::Matrix& G, Visit&& visit) {
   Index candidate[small::kMax];
   Index depth = 0;
   candidate[0] = 0;
-  small::Vector v(d);
   while (depth >= 0) {
     const Index i = candidate[depth];
     if (i > n - (d - 1 - depth)) {  // too few generators left for this depth: back up
@@ -54,13 +72,13 @@ void ForEachFacetNormal(const small::Matrix& G, Visit&& visit) {
       continue;
     }
     ++candidate[depth];
-    const double norm = G.col(i).norm();
-    v = G.col(i);
-    for (int pass = 0; pass < 2; ++pass)  // twice is enough (Kahan–Parlett)
-      for (Index j = 0; j < depth; ++j) v -= Q.col(j) * Q.col(j).dot(v);
-    const double residual = v.norm();
-    if (!(residual > kDependent * norm)) continue;
-    Q.col(depth) = v / residual;
+    const double* g = &G(0, i);
+    double* v = &Q(0, depth);
+    for (Index k = 0; k < d; ++k) v[k] = g[k];
+    Orthogonalize(Q, depth, v);
+    const double residual = std::sqrt(Dot(v, v, d));
+    if (!(residual > kDependent * std::sqrt(Dot(g, g, d)))) continue;
+    for (Index k = 0; k < d; ++k) v[k] /= residual;
     if (depth < d - 2) {
       ++depth;
       candidate[depth] = i + 1;
@@ -70,16 +88,17 @@ void ForEachFacetNormal(const small::Matrix& G, Visit&& visit) {
     Index axis = 0;
     double farthest = -1;
     for (Index r = 0; r < d; ++r) {
-      const double distance = 1 - Q.row(r).squaredNorm();
-      if (distance > farthest) {
-        farthest = distance;
+      double near = 0;
+      for (Index j = 0; j < d - 1; ++j) near += Q(r, j) * Q(r, j);
+      if (1 - near > farthest) {
+        farthest = 1 - near;
         axis = r;
       }
     }
-    c.setZero();
-    c[axis] = 1;
-    for (int pass = 0; pass < 2; ++pass) c -= Q * (Q.transpose() * c);
-    c /= c.norm();
+    for (Index k = 0; k < d; ++k) c[k] = k == axis ? 1 : 0;
+    Orthogonalize(Q, d - 1, c.data());
+    const double norm = std::sqrt(Dot(c.data(), c.data(), d));
+    for (Index k = 0; k < d; ++k) c[k] /= norm;
     visit(c);
   }
 }
@@ -90,13 +109,20 @@ struct Support {
 };
 Support SupportOf(const small::Matrix& G, const small::Vector& c, const Range* bounds, small::Vector& s) {
   Support h;
-  s.noalias() = G.transpose() * c;
+  const Index d = G.rows();
   for (Index i = 0; i < G.cols(); ++i) {
-    const double si = s[i];
+    const double si = s[i] = Dot(&G(0, i), c.data(), d);
     h.plus += si > 0 ? bounds[i].max * si : bounds[i].min * si;
     h.minus += si > 0 ? -bounds[i].min * si : -bounds[i].max * si;
   }
   return h;
+}
+
+// z = J̄ c (6 × d times d), column by column.
+inline void TwistOf(const Eigen::Ref<const Eigen::MatrixXd>& Jbar, const small::Vector& c, Vector6d& z) {
+  z.setZero();
+  for (Index j = 0; j < Jbar.cols(); ++j)
+    for (Index k = 0; k < 6; ++k) z[k] += Jbar(k, j) * c[j];
 }
 
 // The best facet so far: t = value / support on side `sign` of normal c.
@@ -161,7 +187,7 @@ void LoadGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
   small::Vector s(free.count);
   Vector6d z;
   ForEachFacetNormal(G, [&](const small::Vector& c) {
-    z.noalias() = Jbar * c;                      // c·J̄ᵀf = (J̄ c)·f
+    TwistOf(Jbar, c, z);                         // c·J̄ᵀf = (J̄ c)·f
     const double a = z.dot(p.f), e = z.cwiseAbs().dot(p.f_half_width);
     const Support h = SupportOf(G, c, free.force, s);
     best.Offer(a + e, h.plus, c, 1);
@@ -169,7 +195,7 @@ void LoadGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
   });
   out.load_utilization = best.t;
   if (!best.found) return;
-  z.noalias() = Jbar * best.c;  // the vertex: f − J̄-worst δ, i.e. w + δ with δ_k = −sign·sign(z_k)·hw_k
+  TwistOf(Jbar, best.c, z);  // the vertex: f − J̄-worst δ, i.e. w + δ with δ_k = −sign·sign(z_k)·hw_k
   const double scale = z.cwiseAbs().maxCoeff();
   for (int k = 0; k < 6; ++k) out.worst_load_sign[k] = SignOf(-best.sign * z[k], scale);
   AtLimits(G, best, free.slot, &out.at_max, &out.at_min);
@@ -187,8 +213,14 @@ void RateGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
   N.bottomRows(n - n_bar).setIdentity();
   small::MultiplyQ(X, n_bar, tau, N);
   small::Matrix G(task + n - n_bar, n);
-  for (Index k = 0; k < task; ++k) G.row(k).noalias() = Jbar.row(rows[k]) * free.T_free.transpose();
-  G.bottomRows(n - n_bar) = N.transpose();
+  for (Index i = 0; i < n; ++i) {  // generator i: [S J̄ (row i of T_free)ᵀ; row i of N_free]
+    for (Index k = 0; k < task; ++k) {
+      double sum = 0;
+      for (Index j = 0; j < n_bar; ++j) sum += Jbar(rows[k], j) * free.T_free(i, j);
+      G(k, i) = sum;
+    }
+    for (Index k = 0; k < n - n_bar; ++k) G(task + k, i) = N(i, k);
+  }
   Best best;
   small::Vector s(n);
   ForEachFacetNormal(G, [&](const small::Vector& c) {

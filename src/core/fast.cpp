@@ -66,6 +66,7 @@ FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
   variants_.reserve(mechanism.chains.size());
   for (const Chain& c : mechanism.chains)
     J_.push_back(ChainJacobian(c, mechanism.p_BO_B, mechanism.characteristic_length));
+  if (!mechanism.load && mechanism.task_rates.size() == 0) return;  // no capacity to check
   // Every axis's limits on the dimensionless problem, gathered per fault state in Assemble.
   const FaultedState nominal = ApplyFaults(mechanism, {});
   FaultedState all_active = nominal;
@@ -265,7 +266,7 @@ bool FastAnalyzer::Assemble(const FaultedState& state) {
     const Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
     variants_.push_back(&v);
     for (int j : v.stuck_slots) stuck_actives_.push_back(actives_ + j);
-    for (size_t j = 0; j < v.active_axes.size(); ++j) {
+    for (size_t j = 0; j < v.active_axes.size() && !chain_slots_.empty(); ++j) {
       slots_.push_back(chain_slots_[c][v.active_axes[j]]);
       slots_.back().stuck = v.IsStuck(static_cast<int>(j));
     }

@@ -13,6 +13,7 @@
 // σ_r(X) ≥ σ_min(R11) ≥ 1/‖R11⁻¹‖_F and σ_{r+1}(X) ≤ ‖X22‖_F; each scale is
 // bounded on the conservative side (‖W‖_F ≥ ‖W‖₂; σ_min(W) between 1/‖R⁻¹‖_F and
 // min |R_ii| for the product rule's ‖J_a‖ / σ_min(W)).
+#include <algorithm>
 #include <cmath>
 
 #include "ocmb/fast.hpp"
@@ -73,7 +74,7 @@ FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const Ta
     // T: the actuators that are not stuck; J̄ = 0 (W⁺ = 0), every twist unactuated.
     small::Matrix T = small::Matrix::Zero(actives_, actives_ - stuck);
     for (Index a = 0, j = 0; a < actives_; ++a)
-      if (!slots_[a].stuck) T(a, j++) = 1;
+      if (std::find(stuck_actives_.begin(), stuck_actives_.end(), a) == stuck_actives_.end()) T(a, j++) = 1;
     const small::SixRows Jbar = small::SixRows::Zero(6, actives_ - stuck);
     Finish(f, reference.nominal_rank == 0 ? 1.0 : 0.0, reference, T, Jbar, small::SixCols::Identity(6, 6));
     return f;

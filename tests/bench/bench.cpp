@@ -80,7 +80,34 @@ void BM_SolveFast(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(EvaluateTask(analyzer.Solve(faulted), ref, 1e-9));
 }
 
+// Limits on every strut, a payload with a 6-D disturbance box (64 vertices) and,
+// with `rates`, ± rates about x and y: what a capacity scan evaluates per set.
+Mechanism WithCapacity(Mechanism m, bool rates) {
+  for (Chain& c : m.chains) {
+    c.joints[1].axes[0].force_limit = Range{-1500, 2000};
+    c.joints[1].axes[0].velocity_limit = Range{-0.01, 0.01};
+  }
+  PayloadLoad load;
+  load.mass = 50;
+  load.p_PC_P = Vector3d(0.01, 0.02, 0.1);
+  load.disturbance << 20, 20, 10, 100, 100, 50;
+  m.load = load;
+  if (rates) m.task_rates.setConstant(2, 0.02);
+  return m;
+}
+
+// One fault set's figures with the capacity criteria, per-chain work cached, as in a scan.
+void BM_Capacity(benchmark::State& state) {
+  const Mechanism m = WithCapacity(Platform(static_cast<int>(state.range(0))), state.range(1) != 0);
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
+  analyzer.Evaluate(faulted, ref);
+  for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
+}
+
 BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
+BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Args({12, 0});
 BENCHMARK(BM_SolveFast)->Arg(6);
 BENCHMARK(BM_AnalysisCold)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 BENCHMARK(BM_AnalysisDense)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
@@ -124,6 +151,10 @@ int main(int argc, char** argv) {
     std::printf("analysis_fast_us_%d_struts: %.3f\nanalysis_cold_us_%d_struts: %.3f\nanalysis_dense_us_%d_struts: %.3f\n",
                 n, us("BM_AnalysisFast" + arg), n, us("BM_AnalysisCold" + arg), n, us("BM_AnalysisDense" + arg));
   }
+  for (int n : {6, 8, 12})
+    std::printf("capacity_us_%d_struts: %.3f\n", n, us("BM_Capacity/" + std::to_string(n) + "/0"));
+  for (int n : {6, 8})
+    std::printf("capacity_with_rates_us_%d_struts: %.3f\n", n, us("BM_Capacity/" + std::to_string(n) + "/1"));
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const Mechanism hexapod = Platform(6);
   {  // which route analysis_fast_us measured: 1 when the certified QR route decided
@@ -145,6 +176,9 @@ int main(int argc, char** argv) {
   std::uint64_t sets1 = 0;
   const double s4_one = ScanSeconds(hexapod, 4, 1, sets1);
   std::printf("scan_axis_k4_s_1_thread: %.3f\n", s4_one);
+  const double s3_capacity = ScanSeconds(WithCapacity(hexapod, true), 3, threads, sets);
+  std::printf("scan_axis_k3_capacity_s: %.3f (%llu sets, load box and rates)\n", s3_capacity,
+              static_cast<unsigned long long>(sets));
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("peak_rss_mb: %.1f\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
