@@ -2,6 +2,7 @@
 // unsharded report, thread counts do not change a byte, bad options exit 2.
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
@@ -127,6 +128,31 @@ TEST_CASE("scans judge the load and the rates: the mirror platform", "[scan-cli]
   const auto text = Run("scan mechanisms/mirror_octopod.yaml --kinds torque,lost --max-faults 2");
   CHECK_THAT(text.out, Catch::Contains("Worst load utilization per k"));
   CHECK_THAT(text.out, Catch::Contains("indeterminate"));
+}
+
+TEST_CASE("workspace: the failure-tolerant fraction counts the load and the rates", "[scan-cli]") {
+  // The mirror platform with 5.5 mm/s actuators: its rates need about 100 % of that at home.
+  std::string text = ocmb::test::Slurp(std::string(OCMB_SOURCE_DIR) + "/mechanisms/mirror_octopod.yaml");
+  const std::string from = "velocity: 0.01}", to = "velocity: 0.0055}";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  const std::string path = TempPath("slow_mirror.yaml");
+  std::ofstream(path) << text;
+  const auto r = Run("scan " + path + " --kinds lost --max-faults 1 --workspace 12 --format json");
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  int reached = 0, tolerant = 0;
+  for (const json& pose : j["workspace"]["poses"]) {
+    const json& c = pose["capacity"];
+    const bool ok = c["nominal_load_utilization"].get<double>() <= 1 && c["nominal_rate_utilization"].get<double>() <= 1;
+    reached += ok ? 1 : 0;
+    CHECK(pose["nominal_tolerated"] == ok);  // kinematically every pose near home is fine
+    tolerant += !pose["fault_tolerance_order"].is_null() && pose["fault_tolerance_order"].get<int>() >= 1 ? 1 : 0;
+  }
+  CHECK(reached > 0);
+  CHECK(reached < 12);  // the rates decide, pose by pose
+  CHECK(j["workspace"]["failure_tolerant_fraction"][0]["fraction"].get<double>() == Approx(reached / 12.0));
+  CHECK(j["workspace"]["failure_tolerant_fraction"][1]["fraction"].get<double>() == Approx(tolerant / 12.0));
 }
 
 TEST_CASE("bad scan options exit 2 with a message", "[scan-cli]") {
