@@ -27,7 +27,7 @@ add_test(NAME capacity_matches_linear_programmes
 # CLI tests: the real executable on the shipped files.
 set(OCMB_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${OCMB_TEST_TMP})
-foreach(t cli_test invalid_input_test scan_cli_test)
+foreach(t cli_test invalid_input_test scan_cli_test report_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
@@ -35,6 +35,7 @@ foreach(t cli_test invalid_input_test scan_cli_test)
   add_dependencies(${t} ocmb)
   catch_discover_tests(${t})
 endforeach()
+target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
 
 # Every shipped mechanism file validates against the JSON Schema of the format.
 add_test(NAME schema_validates_mechanisms

@@ -80,12 +80,25 @@ struct CountingEstimate {
   bool stable = true;
 };
 
+/// A twist as a screw axis in file units: turn about `direction` through
+/// `point` (base frame) while sliding `pitch` length units per radian; a pure
+/// translation has `translation` set, `direction` along it and no point or pitch.
+struct ScrewAxis {
+  Vector3d direction = Vector3d::UnitZ();
+  Vector3d point = Vector3d::Zero();
+  double pitch = 0;  ///< length unit per rad
+  bool translation = false;
+};
+/// The screw of a dimensionless twist V' = [ω; v/L] at the payload origin O.
+ScrewAxis ScrewOf(const VectorXd& twist, double characteristic_length, const Vector3d& p_BO_B);
+
 struct Analysis {
   std::string mechanism;
   std::string length_unit;
   std::string force_unit;                 ///< of the limits, loads and actuator forces
   std::vector<std::string> faults;  ///< canonical names
   double characteristic_length = 1;
+  Vector3d payload_origin = Vector3d::Zero();  ///< O, base frame: where the twists are taken
   double rank_tol = 1e-9;
   std::string method;                     ///< "fast" or "dense"
   int joints = 0, active = 0, passive = 0, constraints = 0;
@@ -94,6 +107,9 @@ struct Analysis {
   std::vector<std::string> active_names;  ///< rows of T
   MatrixXd T, T_projector, Jbar;          ///< file units (angles in rad)
   Ellipsoid velocity, force;              ///< dimensionless
+  /// Orthonormal basis (dimensionless twists) of the nominal mobility range(J̄₀)
+  /// orthogonal to the faulted range(J̄): the motions the faults took away.
+  MatrixXd lost_motion;
   int internal_redundant_dimension = 0;
   int internal_dependent_dimension = 0;
   MatrixXd actuator_null_directions;      ///< n_a × redundant: τ_η directions, file units

@@ -1,10 +1,11 @@
-// ocmb merge SHARD.json… [--format json|text|csv] [-o OUT]: shard outputs of one
+// ocmb merge SHARD.json… [--format json|yaml|text|csv] [-o OUT]: shard outputs of one
 // scan combined into exactly the report of the unsharded scan.
 #include <fstream>
 #include <sstream>
 
 #include "common.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
 
 namespace ocmb::cli {
@@ -15,7 +16,7 @@ void RegisterMerge(CLI::App& app, int& exit_code) {
   auto output = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("merge", "Combine the JSON outputs of 'ocmb scan --shard I/N' into one report");
   cmd->add_option("SHARD", *files, "the shards' JSON reports, all N of them, any order")->required();
-  cmd->add_option("--format", *format, "report format")->check(CLI::IsMember({"text", "csv", "json"}));
+  cmd->add_option("--format", *format, "report format")->check(CLI::IsMember({"text", "csv", "json", "yaml"}));
   cmd->add_option("-o,--output", *output, "write to this file instead of standard output");
   cmd->callback([files, format, output, &exit_code] {
     std::vector<nlohmann::ordered_json> shards;
@@ -33,6 +34,7 @@ void RegisterMerge(CLI::App& app, int& exit_code) {
     const nlohmann::ordered_json merged = io::MergeScanReports(shards, *files);
     Output out(*output);
     if (*format == "json") out.stream() << merged.dump(2) << "\n";
+    else if (*format == "yaml") io::WriteYaml(merged, out.stream());
     else if (*format == "csv") io::WriteScanCsv(merged, out.stream());
     else io::WriteScanText(merged, out.stream());
     out.Close();

@@ -8,6 +8,7 @@
 
 #include "common.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
 #include "ocmb/scan.hpp"
 
@@ -93,8 +94,9 @@ void RegisterScan(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", a->threads, "worker threads (default: all cores); output does not depend on it")
       ->check(CLI::Range(0, 256));
   cmd->add_option("--shard", a->shard, "I/N: this run takes every N-th set from the I-th; combine with 'ocmb merge'");
-  cmd->add_option("--format", a->format, "report format")->check(CLI::IsMember({"text", "csv", "json"}));
-  cmd->add_flag("--rows", a->rows, "stream one CSV row per fault set instead of the summary");
+  cmd->add_option("--format", a->format, "report format; with --rows: csv (default) or json (JSON Lines)")
+      ->check(CLI::IsMember({"text", "csv", "json", "yaml"}));
+  cmd->add_flag("--rows", a->rows, "stream one row per fault set instead of the summary (CSV, or JSON Lines with --format json)");
   cmd->add_option("-o,--output", a->output, "write to this file instead of standard output");
   cmd->add_option("--plot", a->plot, "also draw the tolerated fraction and worst manipulability per k (SVG)");
   AddAnalysisOptions(cmd, a->analysis);
@@ -112,9 +114,16 @@ void RegisterScan(CLI::App& app, int& exit_code) {
     for (const Fault& f : FaultUniverse(loaded.mechanism, options)) universe.push_back(FaultName(loaded.mechanism, f));
     RowSink rows;
     if (a->rows) {
-      io::WriteRowHeader(out.stream());
+      if (a->format != "csv" && a->format != "json" && a->format != "text")
+        throw InputError("--rows writes CSV (--format csv, the default) or JSON Lines (--format json), not " + a->format,
+                         "command line");
       const bool load = loaded.mechanism.load.has_value(), rates = loaded.mechanism.task_rates.size() > 0;
-      rows = [&, load, rates](const SetResult& r) { io::WriteRow(r, universe, load, rates, out.stream()); };
+      if (a->format == "json") {  // JSON Lines: one object per set
+        rows = [&, load, rates](const SetResult& r) { io::WriteRowJson(r, universe, load, rates, out.stream()); };
+      } else {
+        io::WriteRowHeader(out.stream());
+        rows = [&, load, rates](const SetResult& r) { io::WriteRow(r, universe, load, rates, out.stream()); };
+      }
     }
     const ScanSummary at_pose = Scan(loaded.mechanism, options, rows, std::ref(progress));
     std::vector<Pose> poses;
@@ -124,9 +133,11 @@ void RegisterScan(CLI::App& app, int& exit_code) {
     for (const Pose& p : poses)
       per_pose.push_back(Scan(RebuildHexapod(loaded.mechanism, *loaded.hexapod_spec, p), options, nullptr,
                               std::ref(progress)));
-    const nlohmann::ordered_json report = io::ScanReportTree(at_pose, options, poses, per_pose);
+    const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
+    const nlohmann::ordered_json report = io::ScanReportTree(at_pose, options, units, poses, per_pose);
     if (!a->rows) {
       if (a->format == "json") out.stream() << report.dump(2) << "\n";
+      else if (a->format == "yaml") io::WriteYaml(report, out.stream());
       else if (a->format == "csv") io::WriteScanCsv(report, out.stream());
       else io::WriteScanText(report, out.stream());
     }

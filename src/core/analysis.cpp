@@ -199,6 +199,37 @@ CapacityResult Capacity(const Mechanism& m, const Kinematics& nominal, const Kin
 
 }  // namespace
 
+ScrewAxis ScrewOf(const VectorXd& twist, double L, const Vector3d& p_BO_B) {
+  ScrewAxis s;
+  const Vector3d w = twist.head<3>(), v = L * twist.tail<3>();  // file units: rad and length per unit motion
+  if (w.norm() <= 1e-9 * twist.norm()) {
+    s.translation = true;
+    s.direction = v.normalized();
+    return s;
+  }
+  const double w2 = w.squaredNorm();
+  s.direction = w / std::sqrt(w2);
+  s.pitch = w.dot(v) / w2;
+  s.point = p_BO_B + w.cross(v) / w2;  // the point of the axis nearest O
+  return s;
+}
+
+namespace {
+
+// range(J̄₀) ∩ range(J̄)^⊥: what the nominal mechanism could do and the faulted one cannot.
+MatrixXd LostMotion(const Kinematics& nominal, const Kinematics& k) {
+  const MatrixXd U0 = FullSvd(nominal.Jbar).U.leftCols(nominal.dof), U = FullSvd(k.Jbar).U.leftCols(k.dof);
+  const MatrixXd rest = U0 - U * (U.transpose() * U0);
+  const Svd svd = FullSvd(rest);
+  int lost = 0;
+  while (lost < svd.s.size() && svd.s[lost] > 1e-6) ++lost;
+  MatrixXd out = svd.U.leftCols(lost);
+  FixSigns(out);
+  return out;
+}
+
+}  // namespace
+
 TaskReference MakeTaskReference(const Mechanism& m, const Kinematics& nominal, double rank_tol) {
   TaskReference ref;
   ref.given = !m.task_required.empty();
@@ -284,6 +315,7 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   a.force_unit = m.force_unit;
   for (const Fault& f : faults) a.faults.push_back(FaultName(m, f));
   a.characteristic_length = m.characteristic_length;
+  a.payload_origin = m.p_BO_B;
   a.rank_tol = options.rank_tol;
 
   a.method = ToString(options.method);
@@ -302,6 +334,7 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   for (int id : k.active_ids) a.active_names.push_back(k.joint_names[id]);
   ToPhysical(m, k, a);
   Ellipsoids(k, a);
+  a.lost_motion = LostMotion(nominal, k);
   a.internal_redundant_dimension = k.redundant_constraints;
   a.internal_dependent_dimension = k.dependent_constraints;
   a.internal_force_resolvable = k.dependent_constraints == 0;

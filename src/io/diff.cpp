@@ -218,12 +218,20 @@ class Differ {
     if (path == "Jbar") return Jbar(a, b);
     if (path == "T_projector" || path == "hexapod.inverse_jacobian") return PlainMatrix(path, a, b);
     if (path == "unactuated_task_motion" || path == "force_ellipsoid.unbounded_axes" ||
-        path == "internal_force.actuator_null_directions")
+        path == "internal_force.actuator_null_directions" || path == "lost_motion")
       return DirectionSet(path, a, b);
+    if (path == "unactuated_screws" || path == "lost_screws") return Screws(path, a, b);
     if (path == "velocity_ellipsoid.axes") return EllipsoidAxes("velocity_ellipsoid", a, b, true);
     if (path == "force_ellipsoid.axes") return EllipsoidAxes("force_ellipsoid", a, b, false);
     if (path == "task.axes") return EllipsoidAxes("task", a, b, false);
     if (path == "hexapod.residual_M_Jbar_minus_T") return Residual(path, a, b);
+    Generic(path, a, b);
+  }
+
+  // Screw axes of a set of directions: unique for one direction; for more they
+  // depend on the basis (the directions themselves are compared as a set).
+  void Screws(const std::string& path, const ordered_json& a, const ordered_json& b) {
+    if (a.is_array() && b.is_array() && a.size() == b.size() && a.size() > 1) return;
     Generic(path, a, b);
   }
 

@@ -18,6 +18,18 @@ ordered_json Forces(const VectorXd& tau) {
   return out;
 }
 
+// Each direction as a screw axis in file units: {direction, point, pitch} (a slide: point and pitch null).
+ordered_json Screws(const Analysis& a, const MatrixXd& twists) {
+  ordered_json out = ordered_json::array();
+  for (Eigen::Index c = 0; c < twists.cols(); ++c) {
+    const ScrewAxis s = ScrewOf(twists.col(c), a.characteristic_length, a.payload_origin);
+    out.push_back({{"direction", Vector(s.direction)},
+                   {"point", s.translation ? ordered_json(nullptr) : Vector(s.point)},
+                   {"pitch", s.translation ? ordered_json(nullptr) : Number(s.pitch)}});
+  }
+  return out;
+}
+
 ordered_json CapacityTree(const CapacityResult& c) {
   ordered_json t;
   t["actuators"] = c.actuators;
@@ -57,6 +69,9 @@ ordered_json ReportTree(const Analysis& a) {
                  {"constraints", a.constraints}};
   r["stable"] = a.stable;
   r["unactuated_task_motion"] = Directions(a.kinematics.unactuated_task_motion);
+  r["unactuated_screws"] = Screws(a, a.kinematics.unactuated_task_motion);
+  r["lost_motion"] = Directions(a.lost_motion);
+  r["lost_screws"] = Screws(a, a.lost_motion);
   r["dof"] = a.dof;
   r["nominal_dof"] = a.nominal_dof;
   r["redundant_constraints"] = a.redundant_constraints;

@@ -66,6 +66,16 @@ std::string Direction(const Eigen::VectorXd& v) {
   return s.empty() ? "0" : s;
 }
 
+std::string Vector3Text(const Vector3d& v) { return "[" + G(v.x()) + ", " + G(v.y()) + ", " + G(v.z()) + "]"; }
+
+// "turn about [0, 0, 1] through [1, 2, 0] in, pitch 0 in/rad" or "slide along [1, 0, 0]".
+std::string ScrewText(const Analysis& a, const Eigen::VectorXd& twist) {
+  const ScrewAxis s = ScrewOf(twist, a.characteristic_length, a.payload_origin);
+  if (s.translation) return "slide along " + Vector3Text(s.direction);
+  return "turn about " + Vector3Text(s.direction) + " through " + Vector3Text(s.point) + " " + a.length_unit +
+         (std::abs(s.pitch) < 1e-12 ? std::string("") : ", pitch " + G(s.pitch) + " " + a.length_unit + "/rad");
+}
+
 std::string Percent(double utilization) {
   if (!std::isfinite(utilization)) return "unbounded";
   char b[40];
@@ -137,18 +147,30 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   if (a.case_number == 2)
     out << " (case 2: the actuators are constrained; T is " << a.T.rows() << "x" << a.T.cols() << ")\n";
   else
-    out << " (case 1: the actuators move freely; T = I)\n";
+    out << " (case 1: the actuators move freely; T spans every actuator rate, shown below in J̄'s basis)\n";
   out << "Stable: " << (a.stable ? "yes" : "no");
   if (!a.stable) {
     out << "; unactuated task motion along";
     for (Eigen::Index c = 0; c < a.kinematics.unactuated_task_motion.cols(); ++c)
       out << " [" << Direction(a.kinematics.unactuated_task_motion.col(c)) << "]";
+    out << "\n";
+    for (Eigen::Index c = 0; c < a.kinematics.unactuated_task_motion.cols(); ++c)
+      out << "  unactuated: " << ScrewText(a, a.kinematics.unactuated_task_motion.col(c)) << "\n";
+  } else {
+    out << "\n";
   }
-  out << "\n";
+  if (a.lost_motion.cols() > 0) {
+    out << "Lost motion (nominal twists the faults took away" <<
+        (a.lost_motion.cols() > 1 ? "; a basis: every combination is lost too" : "") << "):\n";
+    for (Eigen::Index c = 0; c < a.lost_motion.cols(); ++c)
+      out << "  lost: " << ScrewText(a, a.lost_motion.col(c)) << "\n";
+  }
   const TaskResult& t = a.task;
-  out << "Task " << (t.given ? Coordinates(t.required) : "(none given: all six coordinates)") << ": rank "
-      << t.rank.rank << " of " << (t.given ? t.required.size() : static_cast<size_t>(a.nominal_dof))
-      << (t.available ? ", available" : ", NOT available") << "\n";
+  if (t.given)
+    out << "Task " << Coordinates(t.required) << ": rank " << t.rank.rank << " of " << t.required.size();
+  else
+    out << "Task (none given: every nominal DOF is required): DOF " << a.dof << " of " << a.nominal_dof;
+  out << (t.available ? ", available" : ", NOT available") << "\n";
   if (!t.physical_unit.empty())
     out << "  semi-axes: " << List(t.semi_axes_physical) << " " << t.physical_unit << " (nominal "
         << List(t.nominal_semi_axes_physical) << ")\n";

@@ -85,12 +85,14 @@ void AddWorkspaceFractions(ordered_json& r) {
 
 }  // namespace
 
-ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, const std::vector<Pose>& poses,
-                            const std::vector<ScanSummary>& per_pose) {
+ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, const ReportUnits& units,
+                            const std::vector<Pose>& poses, const std::vector<ScanSummary>& per_pose) {
   ordered_json r;
   r["format"] = "ocmb-scan";
   r["version"] = 1;
   r["mechanism"] = at_pose.mechanism;
+  r["units"] = {{"length", units.length}, {"angle", units.angle}, {"force", units.force}};
+  const double to_file_angle = units.angle == "deg" ? 180 / 3.14159265358979323846 : 1.0;
   ordered_json kinds = ordered_json::array();
   if (o.stuck) kinds.push_back("stuck");
   if (o.torque) kinds.push_back("torque");
@@ -106,7 +108,9 @@ ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, co
     ordered_json list = ordered_json::array();
     for (size_t i = 0; i < poses.size(); ++i) {
       ordered_json p = {{"position", {poses[i].p_BP_B.x(), poses[i].p_BP_B.y(), poses[i].p_BP_B.z()}},
-                        {"rpy", {poses[i].rpy.x(), poses[i].rpy.y(), poses[i].rpy.z()}}};
+                        {"rpy", {RoundToReported(poses[i].rpy.x() * to_file_angle),
+                                 RoundToReported(poses[i].rpy.y() * to_file_angle),
+                                 RoundToReported(poses[i].rpy.z() * to_file_angle)}}};
       const ordered_json pose_summary = ScanSummaryTree(per_pose[i]);
       for (const auto& [key, value] : pose_summary.items()) p[key] = value;
       list.push_back(p);
@@ -186,7 +190,8 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
   for (size_t i = 0; i < minimal.size() && i < 40; ++i) out << "  {" << SetText(minimal[i]) << "}\n";
   if (minimal.size() > 40) out << "  … " << minimal.size() - 40 << " more (see --format json)\n";
   if (r.contains("workspace")) {
-    out << "\nWorkspace: " << r["workspace"]["poses"].size() << " poses; failure-tolerant fraction:";
+    const size_t poses = r["workspace"]["poses"].size();
+    out << "\nWorkspace: " << poses << (poses == 1 ? " pose" : " poses") << "; failure-tolerant fraction:";
     for (const auto& f : r["workspace"]["failure_tolerant_fraction"])
       out << "  k=" << f["k"] << ": " << f["fraction"];
     out << "\n";
@@ -241,6 +246,28 @@ void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bo
       << number(row.manipulability_ratio) << "," << (row.tolerated ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0)
       << "," << ToString(row.status) << "," << (load ? number(row.load_utilization) : "") << ","
       << (rates ? number(row.rate_utilization) : "") << "\n";
+}
+
+void WriteRowJson(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
+                  std::ostream& out) {
+  ordered_json j;
+  j["index"] = row.index;
+  j["k"] = row.faults.size();
+  j["faults"] = Names(row.faults, universe);
+  j["skipped"] = row.skipped;
+  if (!row.skipped) {
+    j["stable"] = row.stable;
+    j["dof"] = row.dof;
+    j["redundant_constraints"] = row.redundant_constraints;
+    j["task_rank"] = row.task_rank;
+    j["manipulability_ratio"] = Ratio(row.manipulability_ratio);
+    j["tolerated"] = row.tolerated;
+    j["ill_conditioned"] = row.ill_conditioned;
+    j["status"] = ToString(row.status);
+    if (load) j["load_utilization"] = Ratio(row.load_utilization);
+    if (rates) j["rate_utilization"] = Ratio(row.rate_utilization);
+  }
+  out << j.dump() << "\n";
 }
 
 namespace {

@@ -13,15 +13,23 @@ namespace ocmb::io {
 /// One pose's summary as a key tree (fault names, not indices).
 nlohmann::ordered_json ScanSummaryTree(const ScanSummary& summary);
 
+/// The file's units, for the report: poses are written in them (degrees in, degrees out).
+struct ReportUnits {
+  std::string length = "m", angle = "rad", force = "N";
+};
+
 /// The whole report: options, the summary at the file's pose and, when given,
 /// the workspace poses with the failure-tolerant fraction per k.
-nlohmann::ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& options,
+nlohmann::ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& options, const ReportUnits& units,
                                       const std::vector<Pose>& poses, const std::vector<ScanSummary>& per_pose);
 
 void WriteScanText(const nlohmann::ordered_json& report, std::ostream& out);
 /// The per-size table as CSV.
 void WriteScanCsv(const nlohmann::ordered_json& report, std::ostream& out);
 void WriteRowHeader(std::ostream& out);
+/// One set as a JSON object on one line (`--rows --format json`: JSON Lines), the CSV row's fields.
+void WriteRowJson(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
+                  std::ostream& out);
 /// One CSV row; the utilization columns are empty unless the file asks for a load (rates).
 void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
               std::ostream& out);
