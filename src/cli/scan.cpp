@@ -1,6 +1,6 @@
 // ocmb scan FILE [--max-faults K] [--kinds stuck,torque,lost] [--granularity joint|axis]
 //           [--only GLOBS] [--poses FILE | --workspace N] [--threads N] [--shard I/N]
-//           [--format text|csv|json] [--rows] [-o OUT] [--plot OUT.svg] [--method fast|dense]
+//           [--format text|csv|json|yaml] [--rows] [-o OUT] [--plot OUT.svg] [--method fast|dense]
 #include <unistd.h>
 
 #include <iostream>
