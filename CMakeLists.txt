@@ -35,6 +35,7 @@ add_library(ocmb_core
   src/core/fast.cpp
   src/core/fast_evaluate.cpp
   src/core/capacity.cpp
+  src/core/controller.cpp
   src/core/statics.cpp
   src/core/verdict.cpp
   src/core/scan.cpp

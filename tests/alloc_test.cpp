@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "ocmb/controller.hpp"
 #include "ocmb/fast.hpp"
 #include "test_util.hpp"
 
@@ -76,9 +77,40 @@ TEST_CASE("Evaluate does not allocate once the chain variants are cached", "[fas
     for (const FaultedState& s : states) utilization += capacity.Evaluate(s, loaded_ref).load_utilization;
   CHECK(allocations.load() - warm == 0);
   CHECK(utilization > 0);
-  // The counter does count.
+  // The counter does count (checked at the end too).
   const long mark = allocations.load();
   std::vector<int>* v = new std::vector<int>(3);
   delete v;
   CHECK(allocations.load() - mark == 2);
+}
+
+TEST_CASE("a controller cycle (pose update, evaluation, command map) does not allocate once warm", "[fast]") {
+  for (JointType base : {JointType::kSpherical, JointType::kUniversal}) {
+    const HexapodSpec spec = MakeCubicHexapod(100, 0.1, base, JointType::kSpherical);
+    Mechanism m = BuildHexapod(spec, spec.home, "cubic");
+    m.task_required = {0, 1};
+    for (const char* faults : {"", "strut4-top", "strut2-actuator:torque"}) {
+      INFO(faults);
+      Controller controller(m, ParseFaultList(m, faults));
+      auto pose_at = [&](int i) {
+        Pose p = spec.home;
+        p.p_BP_B += Vector3d(0.01 * (i % 7), -0.02 * (i % 5), 0.015 * (i % 3));
+        p.rpy = Vector3d(1e-4 * (i % 11), -2e-4 * (i % 13), 1e-4 * (i % 3));
+        return p;
+      };
+      for (int i = 0; i < 3; ++i) {  // warm: variants built, maps sized
+        controller.SetPose(pose_at(i));
+        controller.Evaluate();
+      }
+      const long before = allocations.load();
+      double sum = 0;
+      for (int i = 0; i < 200; ++i) {
+        controller.SetPose(pose_at(i));
+        const CycleMaps& c = controller.Evaluate();
+        sum += c.command_map(0, 0);
+      }
+      CHECK(allocations.load() - before == 0);
+      CHECK(std::isfinite(sum));
+    }
+  }
 }

@@ -30,7 +30,7 @@ TrackOptions Quick(int samples = 48, double turns = 2) {
 
 // Direction of strut `i` in the payload frame at `pose`.
 Vector3d StrutInPayload(const Mechanism& original, const HexapodSpec& spec, const Pose& pose, size_t i) {
-  const Mechanism m = HexapodAtPose(original, spec, pose);
+  const Mechanism m = RebuildHexapod(original, spec, pose);
   const StrutGeometry& g = m.hexapod->struts[i];
   return m.R_BP.transpose() * (g.p_BT_B - g.p_BB_B).normalized();
 }
@@ -55,7 +55,7 @@ TEST_CASE("a hexapod rebuilt from its Mechanism at its pose is the same mechanis
       pose.rpy = Vector3d(0.02, -0.01, 0.03);
       Mechanism m = BuildHexapod(spec, pose, "cubic");
       m.characteristic_length = 42;
-      const Mechanism again = HexapodAtPose(m, HexapodSpecOf(m), pose);
+      const Mechanism again = RebuildHexapod(m, HexapodSpecOf(m), pose);
       CHECK(again.characteristic_length == 42);
       REQUIRE(again.chains.size() == m.chains.size());
       for (size_t c = 0; c < m.chains.size(); ++c) {

@@ -43,7 +43,15 @@ class FastAnalyzer {
   /// kAuto takes the certified QR route when every decision is clearly away from
   /// its threshold, else the SVD route; kSvd always takes the SVD route (for tests).
   enum class Route { kAuto, kSvd };
-  Figures Evaluate(const FaultedState& state, const TaskReference& reference, Route route = Route::kAuto);
+  /// The maps behind the figures, on the dimensionless problem and the stack:
+  /// T (n_a × n̄, orthonormal), J̄ (6 × n̄) and the unactuated motion (6 × u).
+  struct Maps {
+    using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 48, 48>;
+    Matrix T, Jbar, unactuated;
+  };
+  /// `maps`, when given, receives T, J̄ and the unactuated motion of the set.
+  Figures Evaluate(const FaultedState& state, const TaskReference& reference, Route route = Route::kAuto,
+                   Maps* maps = nullptr);
 
   /// MakeTaskReference of the nominal mechanism, from Evaluate's figures (the
   /// nominal DOF, task rank and manipulability) instead of a full Solve.
@@ -54,6 +62,12 @@ class FastAnalyzer {
   std::uint64_t svd_evaluations() const { return svd_evaluations_; }
 
   const Mechanism& mechanism() const { return mechanism_; }
+
+  /// After the mechanism moved in place (SetHexapodPose, or a chain's axes and
+  /// points edited where its configuration changed): recomputes the chain
+  /// Jacobians; cached chain variants are redone in place when next used. No
+  /// heap allocation for chains of one active joint (hexapod struts).
+  void Refresh();
 
   /// At most six orthonormal rows of R⁶, without a heap allocation.
   using Basis = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
@@ -73,6 +87,7 @@ class FastAnalyzer {
     bool exact_margins = false;
     // Solve only (Complete): the resolvability pieces.
     bool complete = false;
+    std::uint64_t generation = 0;   ///< the pose (Refresh count) it was computed at
     MatrixXd W_all;                 ///< rows spanning N(J_i'ᵀ), J_i' = every non-stuck column
     int free_axes = 0;              ///< non-stuck axes
     int free_rank = 0;              ///< rank J_i'
@@ -82,6 +97,7 @@ class FastAnalyzer {
   };
   Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
   Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
+  void FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active, Variant& v) const;
   /// Fills what only Solve reports: the SVD's passive margins and J_i'.
   void Complete(int chain, Variant& variant) const;
 
@@ -89,14 +105,14 @@ class FastAnalyzer {
   /// actuators); false when the mechanism is too large for the stack matrices.
   bool Assemble(const FaultedState& state);
   // The routes of Evaluate (fast_evaluate.cpp), on the assembled WB_.
-  bool EvaluateClear(const TaskReference& reference, Figures& figures) const;
-  Figures EvaluateBySvd(const TaskReference& reference) const;
+  bool EvaluateClear(const TaskReference& reference, Figures& figures, Maps* maps) const;
+  Figures EvaluateBySvd(const TaskReference& reference, Maps* maps) const;
   /// The verdict (and capacity when asked) from the decided ranks and the
   /// dimensionless T, J̄ and unactuated motion of either route.
   void Finish(Figures& f, double manipulability, const TaskReference& reference,
               const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
-              const Eigen::Ref<const MatrixXd>& unactuated) const;
-  Figures EvaluateLarge(const FaultedState& state, const TaskReference& reference);
+              const Eigen::Ref<const MatrixXd>& unactuated, Maps* maps) const;
+  Figures EvaluateLarge(const FaultedState& state, const TaskReference& reference, Maps* maps);
 
   const Mechanism& mechanism_;
   Options options_;
@@ -116,6 +132,7 @@ class FastAnalyzer {
   std::vector<std::uint64_t> last_key_;  ///< per chain: the last cached variant looked up
   std::vector<Variant*> last_variant_;
   std::uint64_t clear_evaluations_ = 0, svd_evaluations_ = 0;
+  std::uint64_t generation_ = 0;  ///< Refresh count
 };
 
 }  // namespace ocmb

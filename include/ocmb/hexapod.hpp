@@ -18,6 +18,8 @@ struct Pose {
   Vector3d rpy = Vector3d::Zero();
 };
 Eigen::Matrix3d RotationFromRpy(const Vector3d& rpy);
+/// Inverse of RotationFromRpy: R = Rz(yaw) Ry(pitch) Rx(roll), pitch in [−π/2, π/2].
+Vector3d RpyFromRotation(const Eigen::Matrix3d& R);
 
 struct StrutSpec {
   std::string name;
@@ -42,6 +44,18 @@ struct HexapodSpec {
 /// horizontal and perpendicular to the strut at home; second = first × strut.
 /// Throws InputError for a zero-length strut.
 Mechanism BuildHexapod(const HexapodSpec& spec, const Pose& pose, const std::string& name = "hexapod");
+
+/// Moves `mechanism` (built by BuildHexapod from `spec`) to `pose` in place: the
+/// payload frame, every joint's axes and points, the struts' top points. No
+/// allocation: the per-cycle pose update of a controller (model apart from
+/// data). Throws InputError for a zero-length strut or a universal axis along it.
+void SetHexapodPose(const HexapodSpec& spec, const Pose& pose, Mechanism& mechanism);
+
+/// A hexapod's geometry recovered from its Mechanism (what BuildHexapod was
+/// given, but with `home` = the mechanism's pose and explicit universal axes),
+/// so that it can be moved to another pose. Throws InputError when the
+/// mechanism is not a hexapod.
+HexapodSpec HexapodSpecOf(const Mechanism& mechanism);
 
 /// Inverse Jacobian M (n×6), rows [((R p_i) × u_i)ᵀ, u_iᵀ] with R p_i from the
 /// payload origin to top point i and u_i the unit strut vector (paper eq. 29).

@@ -25,6 +25,8 @@ struct Options {
 /// Chain Jacobian J_i (6×n_i), columns [u; u×(O−Q)/L] (revolute) or [0; u]
 /// (prismatic): the twist of each one-axis joint at the payload origin O.
 MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L);
+/// The same into `J_i` (already 6 × axes): no allocation, for a per-cycle pose update.
+void ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L, MatrixXd& J_i);
 
 /// Everything of paper §2 for one fault set. Matrices are dimensionless.
 struct Kinematics {

@@ -87,16 +87,6 @@ ControllerMaps ControllerFor(const Analysis& analysis);
 
 // --- tracking a spiral (paper Fig. 3) --------------------------------------------
 
-/// A hexapod's geometry recovered from its Mechanism (what BuildHexapod was
-/// given, but with `home` = the mechanism's pose and explicit universal axes),
-/// so that it can be rebuilt at another pose. Throws InputError when the
-/// mechanism is not a hexapod.
-HexapodSpec HexapodSpecOf(const Mechanism& mechanism);
-/// `original` rebuilt at `pose` from `spec`: same name, units, L, task and home
-/// strut lengths as `original`.
-Mechanism HexapodAtPose(const Mechanism& original, const HexapodSpec& spec, const Pose& pose);
-/// Inverse of RotationFromRpy: R = Rz(yaw) Ry(pitch) Rx(roll), pitch in [−π/2, π/2].
-Vector3d RpyFromRotation(const Eigen::Matrix3d& R);
 
 /// The desired path x_d(t) = a t [cos 2πnt, sin 2πnt], t ∈ [0, 1] (time is
 /// normalised: the spiral takes one time unit), in the two task coordinates,

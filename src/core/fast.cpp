@@ -79,14 +79,31 @@ FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
   slots_.reserve(slots.size());
 }
 
+void FastAnalyzer::Refresh() {
+  for (size_t c = 0; c < mechanism_.chains.size(); ++c)
+    ChainJacobian(mechanism_.chains[c], mechanism_.p_BO_B, mechanism_.characteristic_length, J_[c]);
+  ++generation_;
+}
+
 FastAnalyzer::Variant FastAnalyzer::MakeVariant(int chain, const std::vector<bool>& stuck,
                                                 const std::vector<bool>& active) const {
-  const MatrixXd& J_i = J_[chain];
-  const int n = static_cast<int>(J_i.cols());
   Variant v;
   const auto n_active = std::count(active.begin(), active.end(), true);
   v.active_axes.reserve(n_active);
-  v.passive_axes.reserve(n - n_active);
+  v.passive_axes.reserve(J_[chain].cols() - n_active);
+  FillVariant(chain, stuck, active, v);
+  return v;
+}
+
+void FastAnalyzer::FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active,
+                               Variant& v) const {
+  const MatrixXd& J_i = J_[chain];
+  const int n = static_cast<int>(J_i.cols());
+  v.active_axes.clear();  // refilled in place: a pose update allocates nothing here
+  v.passive_axes.clear();
+  v.stuck_slots.clear();
+  v.exact_margins = v.complete = false;
+  v.generation = generation_;
   for (int a = 0; a < n; ++a) {
     if (active[a]) {
       if (stuck[a]) v.stuck_slots.push_back(static_cast<int>(v.active_axes.size()));
@@ -107,13 +124,14 @@ FastAnalyzer::Variant FastAnalyzer::MakeVariant(int chain, const std::vector<boo
   if (on_stack) {
     const small::SixRows J_a = StackColumns(J_i, v.active_axes);
     v.B = v.W * J_a;
-    v.active_norm = J_a.cols() == 1 ? J_a.norm() : SpectralNorm(J_a);
+    v.active_norm = J_a.cols() == 1 ? J_a.norm()
+                    : J_a.cols() == 0 ? 0.0
+                                      : Eigen::JacobiSVD<small::SixRows>(J_a).singularValues()(0);
   } else {
     const MatrixXd J_a = Columns(J_i, v.active_axes);
     v.B = v.W * J_a;
     v.active_norm = SpectralNorm(J_a);
   }
-  return v;
 }
 
 void FastAnalyzer::Complete(int chain, Variant& v) const {
@@ -145,18 +163,22 @@ FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<b
   const size_t n = stuck.size();
   if (n > 32) {
     if (uncached_.empty()) uncached_.resize(mechanism_.chains.size());  // only when needed: large
-    return uncached_[chain] = MakeVariant(chain, stuck, active);
+    FillVariant(chain, stuck, active, uncached_[chain]);
+    return uncached_[chain];
   }
   std::uint64_t key = 0;
   for (size_t a = 0; a < n; ++a)
     key |= (std::uint64_t{stuck[a]} << a) | (std::uint64_t{active[a]} << (32 + a));
-  if (last_variant_[chain] && last_key_[chain] == key) return *last_variant_[chain];  // most chains repeat
-  auto& cache = cache_[chain];
-  auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, MakeVariant(chain, stuck, active)).first;
-  last_key_[chain] = key;
-  last_variant_[chain] = &it->second;
-  return it->second;
+  Variant* v = last_variant_[chain];
+  if (!v || last_key_[chain] != key) {  // most chains repeat the last one
+    auto& cache = cache_[chain];
+    auto it = cache.find(key);
+    if (it == cache.end()) it = cache.emplace(key, MakeVariant(chain, stuck, active)).first;
+    last_key_[chain] = key;
+    v = last_variant_[chain] = &it->second;
+  }
+  if (v->generation != generation_) FillVariant(chain, stuck, active, *v);  // the pose moved: redo in place
+  return *v;
 }
 
 Kinematics FastAnalyzer::Solve(const FaultedState& state) {

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ocmb/error.hpp"
 #include "ocmb/fast.hpp"
 #include "small_qr.hpp"
 
@@ -60,10 +61,10 @@ int ClearRank(const M& X, double keep, double drop, double* product = nullptr) {
 }  // namespace
 
 FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const TaskReference& reference,
-                                             Route route) {
+                                             Route route, Maps* maps) {
   if (!Assemble(state)) {
     ++svd_evaluations_;
-    return EvaluateLarge(state, reference);
+    return EvaluateLarge(state, reference, maps);
   }
   Figures f;
   if (rows_ == 0) {  // nothing holds the payload: unstable, only the stuck actuators constrain
@@ -76,15 +77,15 @@ FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const Ta
     for (Index a = 0, j = 0; a < actives_; ++a)
       if (std::find(stuck_actives_.begin(), stuck_actives_.end(), a) == stuck_actives_.end()) T(a, j++) = 1;
     const small::SixRows Jbar = small::SixRows::Zero(6, actives_ - stuck);
-    Finish(f, reference.nominal_rank == 0 ? 1.0 : 0.0, reference, T, Jbar, small::SixCols::Identity(6, 6));
+    Finish(f, reference.nominal_rank == 0 ? 1.0 : 0.0, reference, T, Jbar, small::SixCols::Identity(6, 6), maps);
     return f;
   }
-  if (route == Route::kAuto && EvaluateClear(reference, f)) {
+  if (route == Route::kAuto && EvaluateClear(reference, f, maps)) {
     ++clear_evaluations_;
     return f;
   }
   ++svd_evaluations_;
-  return EvaluateBySvd(reference);
+  return EvaluateBySvd(reference, maps);
 }
 
 TaskReference FastAnalyzer::Reference() {
@@ -108,7 +109,7 @@ TaskReference FastAnalyzer::Reference() {
   return ref;
 }
 
-bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) const {
+bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f, Maps* maps) const {
   const double tol = options_.rank_tol;
   const double keep = 2e3 * tol, drop = tol / 2e3;  // the ill-conditioned band's edges, with a factor 2
   const Index p = rows_, n_a = actives_;
@@ -169,7 +170,7 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
     small::MultiplyByQ(Y, r, tau, J);  // J Q
     Jbar = J.rightCols(n_a - r);
     f.redundant_constraints = static_cast<int>(r);
-    if (reference.capacity.load || reference.capacity.rates) {  // T = the last n_a − r columns of Q
+    if (maps || reference.capacity.load || reference.capacity.rates) {  // T = the last n_a − r columns of Q
       T.setZero(n_a, n_a - r);
       T.bottomRows(n_a - r).setIdentity();
       small::MultiplyQ(Y, r, tau, T);
@@ -197,11 +198,12 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f) con
     }
   }
   f.ill_conditioned = passive_ill_;
-  Finish(f, manipulability, reference, T, Jbar, unactuated);
+  Finish(f, manipulability, reference, T, Jbar, unactuated, maps);
   return true;
 }
 
-FastAnalyzer::Figures FastAnalyzer::EvaluateLarge(const FaultedState& state, const TaskReference& reference) {
+FastAnalyzer::Figures FastAnalyzer::EvaluateLarge(const FaultedState& state, const TaskReference& reference,
+                                                  Maps* maps) {
   // Large mechanisms: the general path (same decisions, heap allocated).
   const Kinematics k = Solve(state);
   const TaskFigures t = EvaluateTask(k, reference, options_.rank_tol);
@@ -220,12 +222,18 @@ FastAnalyzer::Figures FastAnalyzer::EvaluateLarge(const FaultedState& state, con
   f.status = DecideVerdict(Criteria(k, t, reference, capacity ? &*capacity : nullptr));
   f.tolerated = f.status == VerdictStatus::kTolerated;
   f.ill_conditioned = VerdictIllConditioned(k, t);
+  if (maps) {
+    OCMB_DEMAND(k.T.rows() <= 48 && k.T.cols() <= 48);
+    maps->T = k.T;
+    maps->Jbar = k.Jbar;
+    maps->unactuated = k.unactuated_task_motion;
+  }
   return f;
 }
 
 using Small = small::Matrix;
 
-FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference) const {
+FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference, Maps* maps) const {
   const double tol = options_.rank_tol;
   Figures f;
   const Index rows = rows_, n_a = actives_;
@@ -283,13 +291,13 @@ FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference
   f.ill_conditioned = passive_ill_ || rank_W.ill_conditioned || rank_A.ill_conditioned ||
                       rank_Jbar.ill_conditioned || rank_task.ill_conditioned;
   const Small unactuated = svd_W.matrixV().rightCols(6 - r);
-  Finish(f, manipulability, reference, T, Jbar, unactuated);
+  Finish(f, manipulability, reference, T, Jbar, unactuated, maps);
   return f;
 }
 
 void FastAnalyzer::Finish(Figures& f, double manipulability, const TaskReference& reference,
                           const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
-                          const Eigen::Ref<const MatrixXd>& unactuated) const {
+                          const Eigen::Ref<const MatrixXd>& unactuated, Maps* maps) const {
   f.manipulability_ratio =
       reference.nominal_manipulability > 0 ? manipulability / reference.nominal_manipulability : 0;
   const bool available = TaskAvailable(reference, f.task_rank, f.dof);
@@ -304,6 +312,11 @@ void FastAnalyzer::Finish(Figures& f, double manipulability, const TaskReference
                                      capacity ? &*capacity : nullptr, f.ill_conditioned);
   f.status = DecideVerdict(c);
   f.tolerated = f.status == VerdictStatus::kTolerated;
+  if (maps) {
+    maps->T = T;
+    maps->Jbar = Jbar;
+    maps->unactuated = unactuated;
+  }
 }
 
 }  // namespace ocmb

@@ -23,18 +23,62 @@ Vector3d DefaultFirstAxis(const Vector3d& u_home_B) {
   return a.normalized();
 }
 
+Vector3d SecondAxis(const std::string& strut, const std::string& joint, const Vector3d& first_B, const Vector3d& u_B);
+
+// The joint's structure (type, name, axis count); SetHexapodPose places it.
 Joint EndJoint(const std::string& strut, const std::string& name, JointType type, const Vector3d& p_BJ_B,
                const Eigen::Matrix3d& R_BA, const Vector3d& first_axis_B, const Vector3d& u_B) {
-  if (type == JointType::kUniversal) {
-    Vector3d second = first_axis_B.cross(u_B);
-    if (second.norm() < 1e-9)
-      throw InputError("strut '" + strut + "': the first axis of universal joint '" + name +
-                       "' is along the strut; "
-                       "give a 'base_axis' that is not parallel to the strut");
-    return MakeUniversal(name, p_BJ_B, first_axis_B, second.normalized());
-  }
+  if (type == JointType::kUniversal)
+    return MakeUniversal(name, p_BJ_B, first_axis_B, SecondAxis(strut, name, first_axis_B, u_B));
   OCMB_DEMAND(type == JointType::kSpherical);
   return MakeSpherical(name, p_BJ_B, R_BA);
+}
+
+}  // namespace
+
+namespace {
+
+// Strut i's geometry at `pose`: the top point, the strut direction, the universal
+// joints' axes. Shared by BuildHexapod (which makes the joints) and
+// SetHexapodPose (which moves them), so that a rebuilt and a moved platform agree.
+struct StrutAtPose {
+  Vector3d p_BT_B, u_B, first_B;
+  double home_length = 0;
+};
+StrutAtPose PlaceStrut(const StrutSpec& s, const Pose& home, const Eigen::Matrix3d& R_BP_home, const Pose& pose,
+                       const Eigen::Matrix3d& R_BP) {
+  StrutAtPose out;
+  out.p_BT_B = pose.p_BP_B + R_BP * s.p_PT_P;
+  const Vector3d p_BT_home_B = home.p_BP_B + R_BP_home * s.p_PT_P;
+  const Vector3d strut_B = out.p_BT_B - s.p_BB_B;
+  out.home_length = (p_BT_home_B - s.p_BB_B).norm();
+  if (strut_B.norm() <= 1e-12 * (1 + s.p_BB_B.norm()) || out.home_length <= 0)
+    throw InputError("strut '" + s.name + "': top equals base; a strut needs non-zero length");
+  out.u_B = strut_B.normalized();
+  out.first_B = s.base_axis_B ? s.base_axis_B->normalized() : DefaultFirstAxis((p_BT_home_B - s.p_BB_B).normalized());
+  return out;
+}
+
+// A universal joint's second axis, first × strut.
+Vector3d SecondAxis(const std::string& strut, const std::string& joint, const Vector3d& first_B, const Vector3d& u_B) {
+  const Vector3d second = first_B.cross(u_B);
+  if (second.norm() < 1e-9)
+    throw InputError("strut '" + strut + "': the first axis of universal joint '" + joint +
+                     "' is along the strut; give a 'base_axis' that is not parallel to the strut");
+  return second.normalized();
+}
+
+// Moves end joint `j` (spherical: axes R_BA's columns; universal: first, first × strut) to point p.
+void PlaceEndJoint(const std::string& strut, Joint& j, const Vector3d& p_BJ_B, const Eigen::Matrix3d& R_BA,
+                   const Vector3d& first_B, const Vector3d& u_B) {
+  j.p_BJ_B = p_BJ_B;
+  if (j.type == JointType::kUniversal) {
+    j.axes[0].u_B = first_B;
+    j.axes[1].u_B = SecondAxis(strut, j.name, first_B, u_B);
+  } else {
+    for (int c = 0; c < 3; ++c) j.axes[c].u_B = R_BA.col(c);
+  }
+  for (Axis& a : j.axes) a.p_BQ_B = p_BJ_B;
 }
 
 }  // namespace
@@ -42,34 +86,41 @@ Joint EndJoint(const std::string& strut, const std::string& name, JointType type
 Mechanism BuildHexapod(const HexapodSpec& spec, const Pose& pose, const std::string& name) {
   Mechanism m;
   m.name = name;
-  m.p_BO_B = pose.p_BP_B;
-  m.R_BP = RotationFromRpy(pose.rpy);
-  const Eigen::Matrix3d R_BP_home = RotationFromRpy(spec.home.rpy);
   HexapodGeometry geometry;
   for (const StrutSpec& s : spec.struts) {
-    const Vector3d p_BT_B = pose.p_BP_B + m.R_BP * s.p_PT_P;
-    const Vector3d p_BT_home_B = spec.home.p_BP_B + R_BP_home * s.p_PT_P;
-    const Vector3d strut_B = p_BT_B - s.p_BB_B;
-    const double home_length = (p_BT_home_B - s.p_BB_B).norm();
-    if (strut_B.norm() <= 1e-12 * (1 + s.p_BB_B.norm()) || home_length <= 0)
-      throw InputError("strut '" + s.name + "': top equals base; a strut needs non-zero length");
-    const Vector3d u_B = strut_B.normalized();
-    const Vector3d first_B = s.base_axis_B ? s.base_axis_B->normalized()
-                                           : DefaultFirstAxis((p_BT_home_B - s.p_BB_B).normalized());
+    const StrutAtPose at = PlaceStrut(s, spec.home, RotationFromRpy(spec.home.rpy), pose, RotationFromRpy(pose.rpy));
     Chain chain;
     chain.name = s.name;
     chain.joints.push_back(EndJoint(s.name, "base", s.base_joint, s.p_BB_B, Eigen::Matrix3d::Identity(),
-                                    first_B, u_B));
-    chain.joints.push_back(MakePrismatic("actuator", u_B, /*active=*/true));
+                                    at.first_B, at.u_B));
+    chain.joints.push_back(MakePrismatic("actuator", at.u_B, /*active=*/true));
     chain.joints.back().axes[0].force_limit = s.force_limit;
     chain.joints.back().axes[0].velocity_limit = s.velocity_limit;
-    chain.joints.push_back(EndJoint(s.name, "top", s.top_joint, p_BT_B, m.R_BP, first_B, u_B));
+    chain.joints.push_back(EndJoint(s.name, "top", s.top_joint, at.p_BT_B, Eigen::Matrix3d::Identity(),
+                                    at.first_B, at.u_B));
     m.chains.push_back(chain);
-    geometry.struts.push_back(StrutGeometry{s.name, s.p_BB_B, p_BT_B, home_length, s.stroke});
+    geometry.struts.push_back(StrutGeometry{s.name, s.p_BB_B, at.p_BT_B, at.home_length, s.stroke});
   }
   m.hexapod = geometry;
+  SetHexapodPose(spec, pose, m);
   m.characteristic_length = DefaultCharacteristicLength(m);
   return m;
+}
+
+void SetHexapodPose(const HexapodSpec& spec, const Pose& pose, Mechanism& m) {
+  OCMB_DEMAND(m.hexapod && m.chains.size() == spec.struts.size());
+  m.p_BO_B = pose.p_BP_B;
+  m.R_BP = RotationFromRpy(pose.rpy);
+  const Eigen::Matrix3d R_BP_home = RotationFromRpy(spec.home.rpy);
+  for (size_t i = 0; i < spec.struts.size(); ++i) {
+    const StrutSpec& s = spec.struts[i];
+    const StrutAtPose at = PlaceStrut(s, spec.home, R_BP_home, pose, m.R_BP);
+    Chain& chain = m.chains[i];
+    PlaceEndJoint(s.name, chain.joints[0], s.p_BB_B, Eigen::Matrix3d::Identity(), at.first_B, at.u_B);
+    chain.joints[1].axes[0].u_B = at.u_B;
+    PlaceEndJoint(s.name, chain.joints[2], at.p_BT_B, m.R_BP, at.first_B, at.u_B);
+    m.hexapod->struts[i].p_BT_B = at.p_BT_B;
+  }
 }
 
 Eigen::MatrixXd InverseJacobian(const HexapodGeometry& geometry, const Vector3d& p_BO_B,
@@ -107,7 +158,46 @@ Mechanism RebuildHexapod(const Mechanism& base, const HexapodSpec& spec, const P
   m.load = base.load;
   m.force_unit = base.force_unit;
   m.characteristic_length = base.characteristic_length;
+  // The home lengths are the model's: a spec recovered at another pose (HexapodSpecOf) keeps them.
+  if (base.hexapod && base.hexapod->struts.size() == m.hexapod->struts.size())
+    for (size_t i = 0; i < m.hexapod->struts.size(); ++i)
+      m.hexapod->struts[i].home_length = base.hexapod->struts[i].home_length;
   return m;
+}
+
+Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
+  // R = Rz(y) Ry(p) Rx(r): R(2,0) = −sin p, R(2,1) = cos p sin r, R(1,0) = sin y cos p.
+  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  const double roll = std::atan2(R(2, 1), R(2, 2));
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  return Vector3d(roll, pitch, yaw);
+}
+
+HexapodSpec HexapodSpecOf(const Mechanism& m) {
+  if (!m.hexapod)
+    throw InputError("'" + m.name + "' is not a hexapod (no 'hexapod' section): tracking is simulated for "
+                     "Gough-Stewart platforms only; use 'ocmb analyze' or 'ocmb plot' for this mechanism");
+  HexapodSpec spec;
+  spec.home.p_BP_B = m.p_BO_B;
+  spec.home.rpy = RpyFromRotation(m.R_BP);
+  for (const StrutGeometry& g : m.hexapod->struts) {
+    const int ch = m.ChainIndex(g.chain);
+    OCMB_DEMAND(ch >= 0);
+    const Chain& chain = m.chains[ch];
+    OCMB_DEMAND(chain.joints.size() == 3);
+    StrutSpec s;
+    s.name = g.chain;
+    s.p_BB_B = g.p_BB_B;
+    s.p_PT_P = m.R_BP.transpose() * (g.p_BT_B - m.p_BO_B);
+    s.base_joint = chain.joints[0].type;
+    s.top_joint = chain.joints[2].type;
+    // Both universal joints of a strut share the first axis, fixed in the base frame.
+    if (s.base_joint == JointType::kUniversal) s.base_axis_B = chain.joints[0].axes[0].u_B;
+    else if (s.top_joint == JointType::kUniversal) s.base_axis_B = chain.joints[2].axes[0].u_B;
+    s.stroke = g.stroke;
+    spec.struts.push_back(s);
+  }
+  return spec;
 }
 
 std::vector<Pose> SampleWorkspace(const HexapodSpec& spec, int count, unsigned seed) {

@@ -14,6 +14,12 @@ bool StringToMethod(const std::string& text, Method* method) {
 
 MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L) {
   MatrixXd J_i(6, chain.AxisCount());
+  ChainJacobian(chain, p_BO_B, L, J_i);
+  return J_i;
+}
+
+void ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L, MatrixXd& J_i) {
+  OCMB_DEMAND(J_i.rows() == 6 && J_i.cols() == chain.AxisCount());
   int c = 0;
   for (const Joint& joint : chain.joints) {
     for (const Axis& a : joint.axes) {
@@ -27,7 +33,6 @@ MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L) {
       ++c;
     }
   }
-  return J_i;
 }
 
 void CanonicalBasis(MatrixXd& T, MatrixXd& Jbar) {

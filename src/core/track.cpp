@@ -1,5 +1,7 @@
 #include "ocmb/track.hpp"
 
+#include "ocmb/controller.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -154,53 +156,6 @@ ControllerMaps ControllerFor(const Analysis& analysis) {
 
 // --- hexapod rebuilt along a path -------------------------------------------------
 
-Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
-  // R = Rz(y) Ry(p) Rx(r): R(2,0) = −sin p, R(2,1) = cos p sin r, R(1,0) = sin y cos p.
-  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  return Vector3d(roll, pitch, yaw);
-}
-
-HexapodSpec HexapodSpecOf(const Mechanism& m) {
-  if (!m.hexapod)
-    throw InputError("'" + m.name + "' is not a hexapod (no 'hexapod' section): tracking is simulated for "
-                     "Gough-Stewart platforms only; use 'ocmb analyze' or 'ocmb plot' for this mechanism");
-  HexapodSpec spec;
-  spec.home.p_BP_B = m.p_BO_B;
-  spec.home.rpy = RpyFromRotation(m.R_BP);
-  for (const StrutGeometry& g : m.hexapod->struts) {
-    const int ch = m.ChainIndex(g.chain);
-    OCMB_DEMAND(ch >= 0);
-    const Chain& chain = m.chains[ch];
-    OCMB_DEMAND(chain.joints.size() == 3);
-    StrutSpec s;
-    s.name = g.chain;
-    s.p_BB_B = g.p_BB_B;
-    s.p_PT_P = m.R_BP.transpose() * (g.p_BT_B - m.p_BO_B);
-    s.base_joint = chain.joints[0].type;
-    s.top_joint = chain.joints[2].type;
-    // Both universal joints of a strut share the first axis, fixed in the base frame.
-    if (s.base_joint == JointType::kUniversal) s.base_axis_B = chain.joints[0].axes[0].u_B;
-    else if (s.top_joint == JointType::kUniversal) s.base_axis_B = chain.joints[2].axes[0].u_B;
-    s.stroke = g.stroke;
-    spec.struts.push_back(s);
-  }
-  return spec;
-}
-
-Mechanism HexapodAtPose(const Mechanism& original, const HexapodSpec& spec, const Pose& pose) {
-  OCMB_DEMAND(original.hexapod && original.hexapod->struts.size() == spec.struts.size());
-  Mechanism m = BuildHexapod(spec, pose, original.name);
-  m.length_unit = original.length_unit;
-  m.characteristic_length = original.characteristic_length;
-  m.task_required = original.task_required;
-  m.min_manipulability_ratio = original.min_manipulability_ratio;
-  for (size_t i = 0; i < spec.struts.size(); ++i)
-    m.hexapod->struts[i].home_length = original.hexapod->struts[i].home_length;
-  return m;
-}
-
 // --- tracking ---------------------------------------------------------------------
 
 std::string ToString(TrackCaseKind kind) {
@@ -268,7 +223,6 @@ Vector6d DexpInv(const Vector6d& u, const Vector6d& k) {
 
 struct Problem {
   const Mechanism& mechanism;
-  HexapodSpec spec;
   FaultSet faults;
   TrackOptions options;
   Eigen::Vector2d weight;  // scaled task coordinate = weight ⊙ physical
@@ -291,46 +245,40 @@ struct Rates {
   double command = 0;             // ‖θ̇_cmd‖
 };
 
-Mechanism AtState(const Problem& p, const State& x) {
-  Pose pose;
-  pose.p_BP_B = x.p_BO_B;
-  pose.rpy = RpyFromRotation(x.R_BP);
-  return HexapodAtPose(p.mechanism, p.spec, pose);
-}
+Pose PoseOf(const State& x) { return Pose{x.p_BO_B, RpyFromRotation(x.R_BP)}; }
 
-Rates Evaluate(const Problem& p, TrackCaseKind kind, const State& x, double t) {
-  const Mechanism m = AtState(p, x);
-  const FaultSet none;
-  const Analysis a = Analyze(m, kind == TrackCaseKind::kNominal ? none : p.faults, p.options.analysis);
-  if (!a.stable)
+// One stage: the case's controller moved to x (SetPose, no rebuild), then its command.
+Rates Evaluate(const Problem& p, TrackCaseKind kind, Controller& controller, const State& x, double t) {
+  controller.SetPose(PoseOf(x));
+  const CycleMaps& c = controller.Evaluate();
+  if (!c.stable)
     throw InputError("at t = " + Format(t) + " of the spiral the " + ToString(kind) +
                      " mechanism is unstable (the payload moves with every actuator locked), so the "
                      "actuator commands do not determine its motion; choose faults the mechanism tolerates");
-  const std::vector<int> coordinates(p.options.coordinates.begin(), p.options.coordinates.end());
-  const Eigen::Vector2d rate_scaled = DesiredRate(p.options.spiral, t);
-  const Eigen::Vector2d rate = rate_scaled.cwiseQuotient(p.weight);  // physical task rates
+  const std::array<int, 2>& coordinates = p.options.coordinates;
+  const Eigen::Vector2d rate = DesiredRate(p.options.spiral, t).cwiseQuotient(p.weight);  // physical task rates
   VectorXd theta_cmd;
   if (kind == TrackCaseKind::kCorrected) {
-    const MatrixXd SJbar = Rows(a.Jbar, coordinates);
-    const int rank = SelectTaskRows(a, coordinates).rank;
-    theta_cmd = a.T * (PseudoInverse(FullSvd(SJbar), rank) * rate);
+    theta_cmd = c.command_map * rate;  // T (S J̄)⁺ ẋ_d, the controller's task rows being the spiral's
   } else {
     Vector6d V_d = Vector6d::Zero();  // S⁺ ẋ_d: the other task coordinates zero
     for (int i = 0; i < 2; ++i) V_d[coordinates[i]] = rate[i];
-    theta_cmd = a.hexapod->M * V_d;
+    theta_cmd = c.M * V_d;
   }
-  const VectorXd theta_bar = a.T.transpose() * theta_cmd;  // the nearest feasible motion
+  const VectorXd theta_bar = c.T.transpose() * theta_cmd;  // the nearest feasible motion
   Rates r;
-  r.V = a.Jbar * theta_bar;
+  r.V = c.Jbar * theta_bar;
   r.command = theta_cmd.norm();
-  r.fight = (theta_cmd - a.T * theta_bar).norm();
+  r.fight = (theta_cmd - c.T * theta_bar).norm();
   if (r.fight <= 1e-12 * r.command) r.fight = 0;  // rounding of T Tᵀ = I on range(T)
   return r;
 }
 
 // Strut displacement and stroke use of the present struts at state x.
-void StrokeAt(const Problem& p, TrackCaseKind kind, const State& x, TrackCase& c, bool& has_stroke) {
-  const Mechanism m = AtState(p, x);
+void StrokeAt(const Problem& p, TrackCaseKind kind, Controller& controller, const State& x, TrackCase& c,
+              bool& has_stroke) {
+  controller.SetPose(PoseOf(x));
+  const Mechanism& m = controller.mechanism();
   const VectorXd lengths = StrutLengths(*m.hexapod);
   for (size_t i = 0; i < m.hexapod->struts.size(); ++i) {
     const StrutGeometry& g = m.hexapod->struts[i];
@@ -356,6 +304,8 @@ TrackCase Simulate(const Problem& p, TrackCaseKind kind, const std::vector<doubl
   TrackCase c;
   c.kind = kind;
   const std::array<int, 2>& coordinates = p.options.coordinates;
+  Controller controller(p.mechanism, kind == TrackCaseKind::kNominal ? FaultSet{} : p.faults,
+                        {coordinates[0], coordinates[1]}, p.options.analysis);
   auto task = [&](const Rates& r) -> Eigen::Vector2d {
     return Eigen::Vector2d(r.V[coordinates[0]], r.V[coordinates[1]]).cwiseProduct(p.weight);
   };
@@ -373,20 +323,20 @@ TrackCase Simulate(const Problem& p, TrackCaseKind kind, const std::vector<doubl
     const double error = (traced - desired[step]).norm();
     error_squares += error * error;
     c.max_error = std::max(c.max_error, error);
-    StrokeAt(p, kind, x, c, has_stroke);
+    StrokeAt(p, kind, controller, x, c, has_stroke);
     if (step == n) break;
     // RKMK4 (Munthe-Kaas) on SO(3) × R³; the traced task integral by classical RK4.
     const double t = time[step];
-    const Rates r1 = Evaluate(p, kind, x, t);
+    const Rates r1 = Evaluate(p, kind, controller, x, t);
     const Vector6d k1 = r1.V;
     const Vector6d u2 = 0.5 * h * k1;
-    const Rates r2 = Evaluate(p, kind, Advance(x, u2), t + 0.5 * h);
+    const Rates r2 = Evaluate(p, kind, controller, Advance(x, u2), t + 0.5 * h);
     const Vector6d k2 = DexpInv(u2, r2.V);
     const Vector6d u3 = 0.5 * h * k2;
-    const Rates r3 = Evaluate(p, kind, Advance(x, u3), t + 0.5 * h);
+    const Rates r3 = Evaluate(p, kind, controller, Advance(x, u3), t + 0.5 * h);
     const Vector6d k3 = DexpInv(u3, r3.V);
     const Vector6d u4 = h * k3;
-    const Rates r4 = Evaluate(p, kind, Advance(x, u4), t + h);
+    const Rates r4 = Evaluate(p, kind, controller, Advance(x, u4), t + h);
     const Vector6d k4 = DexpInv(u4, r4.V);
     x = Advance(x, h / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
     traced += h / 6 * (task(r1) + 2 * task(r2) + 2 * task(r3) + task(r4));
@@ -460,7 +410,8 @@ double DefaultAmplitude(const Mechanism& m, const Analysis& nominal, const Analy
 
 TrackResult Track(const Mechanism& mechanism, const FaultSet& faults, const TrackOptions& options) {
   CheckOptions(options);
-  Problem p{mechanism, HexapodSpecOf(mechanism), faults, options, Eigen::Vector2d::Ones()};
+  HexapodSpecOf(mechanism);  // throws for another mechanism: tracking moves a hexapod's payload
+  Problem p{mechanism, faults, options, Eigen::Vector2d::Ones()};
   TrackResult result;
   result.coordinates = options.coordinates;
   for (const Fault& f : faults) result.faults.push_back(FaultName(mechanism, f));

@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "ocmb/controller.hpp"
 #include "ocmb/fast.hpp"
 #include "ocmb/hexapod.hpp"
 #include "ocmb/scan.hpp"
@@ -106,7 +107,25 @@ void BM_Capacity(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
 }
 
+// One control cycle (include/ocmb/controller.hpp): pose update, fault-state
+// evaluation, T, J̄ and the command map T (S J̄)⁺ in file units, strut 4's top stuck.
+void BM_ControllerCycle(benchmark::State& state) {
+  const HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kSpherical, JointType::kSpherical);
+  Mechanism m = BuildHexapod(spec, spec.home);
+  m.task_required = {0, 1};
+  Controller controller(m, ParseFaultList(m, "strut4-top"));
+  int i = 0;
+  for (auto _ : state) {
+    Pose p = spec.home;
+    p.rpy = Vector3d(1e-4 * (i % 10), -1e-4 * (i % 7), 0);
+    ++i;
+    controller.SetPose(p);
+    benchmark::DoNotOptimize(controller.Evaluate().command_map(0, 0));
+  }
+}
+
 BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
+BENCHMARK(BM_ControllerCycle);
 BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Args({12, 0});
 BENCHMARK(BM_SolveFast)->Arg(6);
 BENCHMARK(BM_AnalysisCold)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
@@ -146,6 +165,7 @@ int main(int argc, char** argv) {
   std::printf("analysis_dense_us: %.3f\n", us("BM_AnalysisDense/6"));
   std::printf("dense_over_fast: %.1f\n", us("BM_AnalysisDense/6") / us("BM_AnalysisFast/6"));
   std::printf("solve_fast_us: %.3f\n", us("BM_SolveFast/6"));
+  std::printf("controller_cycle_us: %.3f\n", us("BM_ControllerCycle"));
   for (int n : {8, 12, 24}) {
     const std::string arg = "/" + std::to_string(n);
     std::printf("analysis_fast_us_%d_struts: %.3f\nanalysis_cold_us_%d_struts: %.3f\nanalysis_dense_us_%d_struts: %.3f\n",

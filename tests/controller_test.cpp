@@ -1,0 +1,82 @@
+// The per-cycle API (model apart from data) against a mechanism rebuilt from
+// scratch at every pose and analysed by Analyze (dense and fast): the moved
+// joints, T, J̄, the command map and M agree, basis-free; and M J̄ = T (eq. 32).
+#include "ocmb/controller.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "test_util.hpp"
+
+using namespace ocmb;
+
+namespace {
+
+// T Tᵀ, J̄ Tᵀ and the command map do not depend on T's basis.
+void CheckSameMaps(const CycleMaps& c, const Analysis& a, const std::vector<int>& rows) {
+  REQUIRE(c.stable == a.stable);
+  REQUIRE(c.dof == a.dof);
+  REQUIRE(c.T.rows() == a.T.rows());
+  REQUIRE(c.T.cols() == a.T.cols());
+  CHECK((c.T * c.T.transpose() - a.T_projector).norm() < 1e-9);
+  CHECK((c.Jbar * c.T.transpose() - a.Jbar * a.T.transpose()).norm() < 1e-9 * (1 + a.Jbar.norm()));
+  MatrixXd SJbar(rows.size(), a.Jbar.cols());
+  for (size_t k = 0; k < rows.size(); ++k) SJbar.row(static_cast<Eigen::Index>(k)) = a.Jbar.row(rows[k]);
+  const Svd svd = FullSvd(SJbar);
+  const MatrixXd K = a.T * PseudoInverse(svd, a.task.rank.rank);
+  CHECK((c.command_map - K).norm() < 1e-8 * (1 + K.norm()));
+  if (a.hexapod) CHECK((c.M - a.hexapod->M).norm() < 1e-9 * (1 + c.M.norm()));
+}
+
+}  // namespace
+
+TEST_CASE("controller: moved in place = rebuilt and analysed, along a path, with faults", "[controller]") {
+  const HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kUniversal, JointType::kSpherical);
+  Mechanism m = BuildHexapod(spec, spec.home, "cubic");
+  m.task_required = {0, 1};
+  int checked = 0;
+  for (const char* faults : {"", "strut4-top", "strut2-actuator", "strut1-base.1,strut5-actuator"}) {
+    INFO(faults);
+    const FaultSet f = ParseFaultList(m, faults);
+    Controller controller(m, f, {1, 0});  // ry, rx: the command map's columns in that order
+    for (int step = 0; step < 5; ++step) {
+      Pose pose = spec.home;
+      pose.p_BP_B += Vector3d(0.4 * step, -0.3 * step, 0.2 * step);
+      pose.rpy = Vector3d(0.004 * step, -0.003 * step, 0.005 * step);
+      controller.SetPose(pose);
+      const CycleMaps& c = controller.Evaluate();
+      Mechanism rebuilt = RebuildHexapod(m, spec, pose);
+      for (Method method : {Method::kFast, Method::kDense}) {
+        const Analysis a = Analyze(rebuilt, f, Options{1e-9, method});
+        CheckSameMaps(c, a, {1, 0});
+      }
+      // Eq. (32), independently of the analysis.
+      CHECK((c.M * c.Jbar - c.T).norm() < 1e-9 * (1 + c.M.norm()));
+      // The task rows: S J̄ is J̄'s rows ry, rx.
+      CHECK((c.SJbar.row(0) - c.Jbar.row(1)).norm() == 0);
+      ++checked;
+    }
+  }
+  CHECK(checked == 20);
+}
+
+TEST_CASE("controller: a general mechanism moved by editing its axes, then Refresh", "[controller]") {
+  std::mt19937 rng(99);
+  Mechanism m = test::RandomMechanism(rng);
+  m.task_required = {3, 4, 5};
+  Controller controller(m, {}, {3, 4, 5});
+  // Turn every axis and point by a small rotation about z, and move the payload origin with it.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.05, Vector3d::UnitZ()).toRotationMatrix();
+  Mechanism moved = m;
+  for (Mechanism* target : {&moved, &controller.mechanism()}) {
+    target->p_BO_B = R * target->p_BO_B;
+    for (Chain& c : target->chains)
+      for (Joint& j : c.joints)
+        for (Axis& a : j.axes) {
+          a.u_B = R * a.u_B;
+          a.p_BQ_B = R * a.p_BQ_B;
+        }
+  }
+  controller.Refresh();
+  const CycleMaps& c = controller.Evaluate();
+  CheckSameMaps(c, Analyze(moved, {}), {3, 4, 5});
+}
