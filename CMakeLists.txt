@@ -40,6 +40,7 @@ add_library(ocmb_core
   src/core/verdict.cpp
   src/core/scan.cpp
   src/core/analysis.cpp
+  src/core/task.cpp
   src/core/track.cpp)
 add_library(ocmb::core ALIAS ocmb_core)
 set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_core)
@@ -68,7 +69,8 @@ add_library(ocmb_io
   src/io/track_report.cpp
   src/io/verdict_text.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
-target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers shared with the core (names.hpp)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
 

@@ -15,9 +15,9 @@ TEST_CASE("force ellipsoid: reciprocal semi-axes, unbounded outside range(J̄)",
   for (int i = 0; i < 4; ++i) CHECK(a.force.semi_axes[i] == Approx(1 / a.velocity.semi_axes[i]));
   CHECK(a.force.unbounded_axes.cols() == 2);
   // Unbounded directions: J̄ᵀ f = 0, a force the structure holds without torque.
-  CHECK((a.kinematics.Jbar.transpose() * a.force.unbounded_axes).norm() < 1e-10);
+  CHECK((a.dimensionless.Jbar.transpose() * a.force.unbounded_axes).norm() < 1e-10);
   // Velocity ellipsoid: the semi-axes are J̄'s singular values, axes in its range.
-  CHECK(test::Gap(a.velocity.axes, a.kinematics.Jbar) < 1e-9);
+  CHECK(test::Gap(a.velocity.axes, a.dimensionless.Jbar) < 1e-9);
 }
 
 TEST_CASE("verdict reasons are codes, and a lost DOF without a task fails", "[analysis]") {
@@ -94,8 +94,8 @@ TEST_CASE("mixed actuators: T is orthonormal in physical rates and spans the sam
     CHECK((a.T.transpose() * a.T - MatrixXd::Identity(n, n)).norm() < 1e-10);
     // Physical ⇄ dimensionless: range(T_phys) = D_a range(T).
     VectorXd D_a(a.active);
-    for (int i = 0; i < a.active; ++i) D_a[i] = a.kinematics.active_is_prismatic[i] ? m.characteristic_length : 1;
-    CHECK(test::Gap(a.T, D_a.asDiagonal() * a.kinematics.T) < 1e-8);
+    for (int i = 0; i < a.active; ++i) D_a[i] = a.dimensionless.active_is_prismatic[i] ? m.characteristic_length : 1;
+    CHECK(test::Gap(a.T, D_a.asDiagonal() * a.dimensionless.T) < 1e-8);
   }
 }
 
@@ -103,7 +103,7 @@ TEST_CASE("no chains left: unstable in every direction", "[analysis]") {
   const Mechanism m = test::CubicHexapod();
   const Analysis a = Analyze(m, ParseFaultList(m, "strut1:lost,strut2:lost,strut3:lost,strut4:lost,strut5:lost,strut6:lost"));
   CHECK_FALSE(a.stable);
-  CHECK(a.kinematics.unactuated_task_motion.cols() == 6);
+  CHECK(a.dimensionless.unactuated_task_motion.cols() == 6);
   CHECK(a.dof == 0);
   CHECK_FALSE(a.verdict.tolerated);
 }

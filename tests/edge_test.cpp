@@ -93,7 +93,7 @@ TEST_CASE("a platform coplanar with its base is unstable, never tolerated", "[ed
   const Analysis a = Analyze(m, {});
   CHECK_FALSE(a.stable);
   CHECK_FALSE(a.verdict.tolerated);
-  CHECK(a.kinematics.rank_unactuated.rank == 3);
+  CHECK(a.dimensionless.rank_unactuated.rank == 3);
   RequireFiniteReport(a);
 }
 
@@ -103,7 +103,7 @@ TEST_CASE("parallel struts are unstable, never tolerated", "[edge][singular]") {
   const Analysis a = Analyze(m, {});
   CHECK_FALSE(a.stable);
   CHECK_FALSE(a.verdict.tolerated);
-  CHECK(a.kinematics.rank_unactuated.rank == 3);
+  CHECK(a.dimensionless.rank_unactuated.rank == 3);
   RequireFiniteReport(a);
 }
 

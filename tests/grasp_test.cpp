@@ -68,7 +68,7 @@ TEST_CASE("a stuck finger joint limits the object to that finger's remaining mob
   const MatrixXd J2 = ChainJacobian(m.chains[1], m.p_BO_B, m.characteristic_length);
   MatrixXd remaining(6, 5);
   remaining << J2.leftCols(1), J2.rightCols(4);
-  CHECK(test::Gap(a.kinematics.Jbar, remaining) < 1e-9);
+  CHECK(test::Gap(a.dimensionless.Jbar, remaining) < 1e-9);
 }
 
 TEST_CASE("a lost finger leaves two point contacts: the object turns about the line through them",
@@ -78,10 +78,10 @@ TEST_CASE("a lost finger leaves two point contacts: the object turns about the l
   const Analysis a = Analyze(m, ParseFaultList(m, "finger1:lost"));
   CHECK(a.counting.stable);
   CHECK_FALSE(a.stable);
-  REQUIRE(a.kinematics.unactuated_task_motion.cols() == 1);
+  REQUIRE(a.dimensionless.unactuated_task_motion.cols() == 1);
   const Vector3d c2 = *m.chains[1].joints[3].p_BJ_B, c3 = *m.chains[2].joints[3].p_BJ_B;
   const Vector3d w = (c3 - c2).normalized();
   Eigen::Matrix<double, 6, 1> turn;
   turn << w, w.cross(m.p_BO_B - c2) / m.characteristic_length;  // twist about the contact line
-  CHECK(test::Gap(a.kinematics.unactuated_task_motion, turn) < 1e-9);
+  CHECK(test::Gap(a.dimensionless.unactuated_task_motion, turn) < 1e-9);
 }

@@ -94,7 +94,7 @@ TEST_CASE("cubic S-P-S hexapod with strut 4's top joint stuck (paper §4, Fig. 2
   const StrutGeometry& s4 = m.hexapod->struts[3];
   const Vector3d u4 = (s4.p_BT_B - s4.p_BB_B).normalized();
   const MatrixXd expected = StuckTopMobility(m, s4.p_BB_B, u4, Eigen::Matrix3d::Identity());
-  CHECK(Gap(a.kinematics.Jbar, expected) < 1e-9);
+  CHECK(Gap(a.dimensionless.Jbar, expected) < 1e-9);
 
   // Fig. 2: the nominal rx/ry ellipse is isotropic; the faulted one is not and
   // is smaller on both axes.
@@ -124,7 +124,7 @@ TEST_CASE("with universal base joints the same fault leaves 3 DOF", "[hexapod]")
   const StrutGeometry& s4 = m.hexapod->struts[3];
   const MatrixXd expected =
       StuckTopMobility(m, s4.p_BB_B, (s4.p_BT_B - s4.p_BB_B).normalized(), axes);
-  CHECK(Gap(a.kinematics.Jbar, expected) < 1e-9);
+  CHECK(Gap(a.dimensionless.Jbar, expected) < 1e-9);
 }
 
 TEST_CASE("stuck top axes: the strut's idle spin absorbs one, then DOF drop", "[hexapod]") {
@@ -191,7 +191,7 @@ TEST_CASE("torque failure and lost strut: unstable on 6 struts, tolerated on 8",
     INFO(f);
     const Analysis a6 = Analyze(m6, Faults(m6, f));
     CHECK_FALSE(a6.stable);
-    CHECK(a6.kinematics.unactuated_task_motion.cols() == 1);
+    CHECK(a6.dimensionless.unactuated_task_motion.cols() == 1);
     CHECK_FALSE(a6.verdict.tolerated);
     CHECK_FALSE(a6.counting.stable);  // n = 0 < m1 + m2 = 1
     const Analysis a8 = Analyze(m8, Faults(m8, f));

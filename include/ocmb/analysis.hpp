@@ -10,6 +10,7 @@
 #include "ocmb/fault.hpp"
 #include "ocmb/kinematics.hpp"
 #include "ocmb/mechanism.hpp"
+#include "ocmb/task.hpp"
 #include "ocmb/verdict.hpp"
 
 namespace ocmb {
@@ -105,7 +106,7 @@ struct Analysis {
   bool stable = true;
   int dof = 0, nominal_dof = 0, redundant_constraints = 0, case_number = 1;
   std::vector<std::string> active_names;  ///< rows of T
-  MatrixXd T, T_projector, Jbar;          ///< file units (angles in rad)
+  MatrixXd T, T_projector, Jbar;          ///< file units (angles in rad); dimensionless.T is the dimensionless T
   Ellipsoid velocity, force;              ///< dimensionless
   /// Orthonormal basis (dimensionless twists) of the nominal mobility range(J̄₀)
   /// orthogonal to the faulted range(J̄): the motions the faults took away.
@@ -121,55 +122,8 @@ struct Analysis {
   std::optional<CapacityResult> capacity;  ///< when the file gives a load or task rates
   CountingEstimate counting;
   Verdict verdict;
-  Kinematics kinematics;                  ///< the dimensionless internals
+  Kinematics dimensionless;               ///< the paper's quantities on the dimensionless problem (lengths / L)
 };
-
-/// What a fault set is measured against: the nominal mechanism's task figures.
-struct TaskReference {
-  std::vector<int> rows;        ///< required task coordinates (all six when none is given)
-  bool given = false;
-  int nominal_dof = 0;
-  int nominal_rank = 0;         ///< rank of S J̄ without faults
-  double nominal_manipulability = 0;
-  double min_ratio = 0;         ///< the file's min_manipulability_ratio (0: none)
-  CapacityProblem capacity;     ///< the load and rates to check (MakeCapacityProblem)
-};
-TaskReference MakeTaskReference(const Mechanism& mechanism, const Kinematics& nominal, double rank_tol);
-
-/// Rank and singular values of S J̄ for the reference's rows, and availability.
-struct TaskFigures {
-  RankDecision rank;
-  VectorXd semi_axes;           ///< |rows| values, padded with zeros
-  MatrixXd axes;
-  bool available = false;       ///< rank = |rows| (task given) or DOF kept (no task)
-  double manipulability = 0;    ///< product of the first nominal_rank semi-axes
-  double manipulability_ratio = 0;
-};
-TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& reference, double rank_tol);
-
-/// The file-unit unit of S J̄ ("rad/mm", "mm/mm", …) when the task rows are all
-/// rotations or all translations and the actuators all prismatic or all
-/// revolute; "" when they mix (then only the dimensionless values mean anything).
-std::string TaskRateUnit(const std::vector<int>& rows, const std::vector<bool>& active_is_prismatic,
-                         const std::string& length_unit);
-
-/// The task reference's availability: rank S J̄ = |required| when a task is
-/// given, else the nominal DOF kept.
-bool TaskAvailable(const TaskReference& reference, int task_rank, int dof);
-
-/// The verdict's criteria of one fault state (the stroke at the pose is the
-/// caller's: `within_stroke` is left unset), for DecideVerdict. Every path
-/// (Analyze, FastAnalyzer::Evaluate, the scans) builds them here.
-VerdictCriteria Criteria(const TaskReference& reference, bool stable, bool task_available,
-                         double manipulability_ratio, const CapacityFigures* capacity, bool ill_conditioned);
-/// The same from the dense or fast Kinematics and its task figures.
-VerdictCriteria Criteria(const Kinematics& k, const TaskFigures& task, const TaskReference& reference,
-                         const CapacityFigures* capacity);
-/// The capacity figures of one fault state (its T, J̄ and unactuated motion).
-CapacityFigures EvaluateCapacity(const Mechanism& mechanism, const FaultedState& state, const Kinematics& k,
-                                 const TaskFigures& task, const TaskReference& reference);
-/// Any rank decision behind the verdict within 1e3 × rank_tol of its threshold.
-bool VerdictIllConditioned(const Kinematics& k, const TaskFigures& task);
 
 /// The kinematics by the method in `options` (fast per-chain path or dense paper form).
 Kinematics Solve(const Mechanism& mechanism, const FaultedState& state, const Options& options);

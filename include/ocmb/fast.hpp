@@ -10,13 +10,12 @@
 ///   J̄                 = W⁺ B T
 /// so every rank decision is on a matrix with 6 columns or n_a columns, and a
 /// fault changes only its own chain's W_i, B_i (cached per chain and local state).
-#include <algorithm>
+#include <Eigen/Dense>
 #include <cstdint>
-#include <unordered_map>
-#include <vector>
+#include <memory>
 
-#include "ocmb/analysis.hpp"
 #include "ocmb/kinematics.hpp"
+#include "ocmb/task.hpp"
 
 namespace ocmb {
 
@@ -29,7 +28,7 @@ class FastAnalyzer {
   Kinematics Solve(const FaultedState& state);
 
   /// What a scan needs of one fault set, without names, bases or the
-  /// resolvability test: the same decisions as Solve + EvaluateTask + Tolerated.
+  /// resolvability test: the same decisions as Solve + EvaluateTask + DecideVerdict.
   struct Figures {
     bool stable = false;
     int dof = 0, redundant_constraints = 0, task_rank = 0;
@@ -58,10 +57,10 @@ class FastAnalyzer {
   TaskReference Reference();
 
   /// How many Evaluate calls each route decided (the benchmark reports the share).
-  std::uint64_t clear_evaluations() const { return clear_evaluations_; }
-  std::uint64_t svd_evaluations() const { return svd_evaluations_; }
+  std::uint64_t clear_evaluations() const;
+  std::uint64_t svd_evaluations() const;
 
-  const Mechanism& mechanism() const { return mechanism_; }
+  const Mechanism& mechanism() const;
 
   /// After the mechanism moved in place (SetHexapodPose, or a chain's axes and
   /// points edited where its configuration changed): recomputes the chain
@@ -69,70 +68,13 @@ class FastAnalyzer {
   /// heap allocation for chains of one active joint (hexapod struts).
   void Refresh();
 
-  /// At most six orthonormal rows of R⁶, without a heap allocation.
-  using Basis = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
+  ~FastAnalyzer();
+  FastAnalyzer(FastAnalyzer&&) noexcept;
+  FastAnalyzer& operator=(FastAnalyzer&&) noexcept;
 
  private:
-  /// One chain under one local fault state.
-  struct Variant {
-    Basis W;                        ///< (6−r)×6, orthonormal rows spanning N(J_ipᵀ)
-    MatrixXd B;                     ///< W J_ia, columns: the chain's actives in order
-    double active_norm = 0;         ///< ‖J_ia‖: with ‖W‖ = 1, the scale of B (product rule)
-    std::vector<int> active_axes;   ///< chain-local indices of the (still) active axes
-    std::vector<int> stuck_slots;   ///< positions in active_axes of the stuck actuators
-    std::vector<int> passive_axes;  ///< non-stuck passive axes: the columns of J_ip
-    /// Rank of J_ip; when a QR certificate decided it (clear of the ill-conditioned
-    /// band), the margins are the SVD's only once Complete has run.
-    RankDecision rank_passive;
-    bool exact_margins = false;
-    // Solve only (Complete): the resolvability pieces.
-    bool complete = false;
-    std::uint64_t generation = 0;   ///< the pose (Refresh count) it was computed at
-    MatrixXd W_all;                 ///< rows spanning N(J_i'ᵀ), J_i' = every non-stuck column
-    int free_axes = 0;              ///< non-stuck axes
-    int free_rank = 0;              ///< rank J_i'
-    bool IsStuck(int slot) const {
-      return std::find(stuck_slots.begin(), stuck_slots.end(), slot) != stuck_slots.end();
-    }
-  };
-  Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
-  Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
-  void FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active, Variant& v) const;
-  /// Fills what only Solve reports: the SVD's passive margins and J_i'.
-  void Complete(int chain, Variant& variant) const;
-
-  /// Gathers the present chains' variants into WB_ = [W B] (and the stuck
-  /// actuators); false when the mechanism is too large for the stack matrices.
-  bool Assemble(const FaultedState& state);
-  // The routes of Evaluate (fast_evaluate.cpp), on the assembled WB_.
-  bool EvaluateClear(const TaskReference& reference, Figures& figures, Maps* maps) const;
-  Figures EvaluateBySvd(const TaskReference& reference, Maps* maps) const;
-  /// The verdict (and capacity when asked) from the decided ranks and the
-  /// dimensionless T, J̄ and unactuated motion of either route.
-  void Finish(Figures& f, double manipulability, const TaskReference& reference,
-              const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
-              const Eigen::Ref<const MatrixXd>& unactuated, Maps* maps) const;
-  Figures EvaluateLarge(const FaultedState& state, const TaskReference& reference, Maps* maps);
-
-  const Mechanism& mechanism_;
-  Options options_;
-  // Scratch reused across calls (a scan calls Evaluate millions of times).
-  std::vector<const Variant*> variants_;
-  std::vector<int> stuck_actives_;
-  std::vector<std::vector<ActuatorSlot>> chain_slots_;  ///< per chain, per axis: limits (dimensionless)
-  std::vector<ActuatorSlot> slots_;                     ///< the assembled actives, T's rows
-  double active_norm_ = 0;
-  bool passive_ill_ = false;
-  static constexpr int kMaxStack = 48;  ///< rows and columns of the fixed-capacity matrices
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStack, kMaxStack> WB_;
-  int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)
-  std::vector<MatrixXd> J_;  ///< per chain, dimensionless
-  std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
-  std::vector<Variant> uncached_;  ///< per chain: the variant of a chain of more than 32 axes
-  std::vector<std::uint64_t> last_key_;  ///< per chain: the last cached variant looked up
-  std::vector<Variant*> last_variant_;
-  std::uint64_t clear_evaluations_ = 0, svd_evaluations_ = 0;
-  std::uint64_t generation_ = 0;  ///< Refresh count
+  class Impl;  // per-chain variants, caches and stack scratch (src/core/fast_impl.hpp)
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace ocmb

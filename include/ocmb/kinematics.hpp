@@ -50,18 +50,10 @@ struct Kinematics {
   int constraints() const { return constraint_rows; }
 };
 
-/// Lists θ (the one-axis joints of the present chains, chain by chain) into
-/// k.joint_names, k.active_ids, k.passive_ids and k.active_is_prismatic, and
-/// returns the θ indices of the stuck axes. Both methods order θ this way.
-std::vector<int> ListAxes(const Mechanism& mechanism, const FaultedState& state, Kinematics& k);
-
 /// The dense paper form: assembles J_T and J_C (one block row per chain 2..k,
 /// one row e_jᵀ per stuck axis) and works through eq. (5)–(25). Lost chains
 /// are left out. T's basis is canonical: the right singular vectors of J̄,
 /// signs fixed.
 Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, const Options& options);
-
-/// T ← T V, J̄ ← J̄ V with J̄ = U Σ Vᵀ, then each column's sign fixed by T.
-void CanonicalBasis(MatrixXd& T, MatrixXd& Jbar);
 
 }  // namespace ocmb

@@ -1,4 +1,6 @@
-#include "ocmb/fast.hpp"
+#include "fast_impl.hpp"
+
+#include "kinematics_internal.hpp"
 
 #include <algorithm>
 
@@ -28,10 +30,10 @@ small::SixRows StackColumns(const MatrixXd& J, const std::vector<int>& ids) {
 // decision is clear: σ_r ≥ 1/‖R11⁻¹‖_F lies above, and σ_{r+1} ≤ ‖X22‖_F below,
 // the ill-conditioned band by a factor 2, with σ_max between the largest column
 // norm and ‖J_ip‖_F. False otherwise.
-bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, FastAnalyzer::Basis* W) {
+bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, PassiveBasis* W) {
   if (J_p.cols() == 0) {
     *rank = 0;
-    *W = FastAnalyzer::Basis::Identity(6, 6);
+    *W = PassiveBasis::Identity(6, 6);
     return true;
   }
   small::SixRows X = J_p;
@@ -57,7 +59,7 @@ bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, FastAna
 
 }  // namespace
 
-FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
+FastAnalyzer::Impl::Impl(const Mechanism& mechanism, const Options& options)
     : mechanism_(mechanism), options_(options), cache_(mechanism.chains.size()),
       last_key_(mechanism.chains.size()),
       last_variant_(mechanism.chains.size(), nullptr) {
@@ -79,13 +81,13 @@ FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
   slots_.reserve(slots.size());
 }
 
-void FastAnalyzer::Refresh() {
+void FastAnalyzer::Impl::Refresh() {
   for (size_t c = 0; c < mechanism_.chains.size(); ++c)
     ChainJacobian(mechanism_.chains[c], mechanism_.p_BO_B, mechanism_.characteristic_length, J_[c]);
   ++generation_;
 }
 
-FastAnalyzer::Variant FastAnalyzer::MakeVariant(int chain, const std::vector<bool>& stuck,
+FastAnalyzer::Impl::Variant FastAnalyzer::Impl::MakeVariant(int chain, const std::vector<bool>& stuck,
                                                 const std::vector<bool>& active) const {
   Variant v;
   const auto n_active = std::count(active.begin(), active.end(), true);
@@ -95,7 +97,7 @@ FastAnalyzer::Variant FastAnalyzer::MakeVariant(int chain, const std::vector<boo
   return v;
 }
 
-void FastAnalyzer::FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active,
+void FastAnalyzer::Impl::FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active,
                                Variant& v) const {
   const MatrixXd& J_i = J_[chain];
   const int n = static_cast<int>(J_i.cols());
@@ -134,7 +136,7 @@ void FastAnalyzer::FillVariant(int chain, const std::vector<bool>& stuck, const 
   }
 }
 
-void FastAnalyzer::Complete(int chain, Variant& v) const {
+void FastAnalyzer::Impl::Complete(int chain, Variant& v) const {
   if (v.complete) return;
   const MatrixXd& J_i = J_[chain];
   const double tol = options_.rank_tol;
@@ -157,7 +159,7 @@ void FastAnalyzer::Complete(int chain, Variant& v) const {
   v.complete = true;
 }
 
-FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<bool>& stuck,
+FastAnalyzer::Impl::Variant& FastAnalyzer::Impl::ChainVariant(int chain, const std::vector<bool>& stuck,
                                                   const std::vector<bool>& active) {
   // Key: stuck bits, then active bits; chains of more than 32 axes are not cached.
   const size_t n = stuck.size();
@@ -181,7 +183,7 @@ FastAnalyzer::Variant& FastAnalyzer::ChainVariant(int chain, const std::vector<b
   return *v;
 }
 
-Kinematics FastAnalyzer::Solve(const FaultedState& state) {
+Kinematics FastAnalyzer::Impl::Solve(const FaultedState& state) {
   const Mechanism& m = mechanism_;
   const double tol = options_.rank_tol;
   Kinematics k;
@@ -275,7 +277,7 @@ Kinematics FastAnalyzer::Solve(const FaultedState& state) {
   return k;
 }
 
-bool FastAnalyzer::Assemble(const FaultedState& state) {
+bool FastAnalyzer::Impl::Assemble(const FaultedState& state) {
   variants_.clear();
   stuck_actives_.clear();
   slots_.clear();
@@ -308,5 +310,22 @@ bool FastAnalyzer::Assemble(const FaultedState& state) {
   }
   return true;
 }
+
+// The public face: every call goes to the implementation.
+FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
+    : impl_(std::make_unique<Impl>(mechanism, options)) {}
+FastAnalyzer::~FastAnalyzer() = default;
+FastAnalyzer::FastAnalyzer(FastAnalyzer&&) noexcept = default;
+FastAnalyzer& FastAnalyzer::operator=(FastAnalyzer&&) noexcept = default;
+Kinematics FastAnalyzer::Solve(const FaultedState& state) { return impl_->Solve(state); }
+FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const TaskReference& reference, Route route,
+                                             Maps* maps) {
+  return impl_->Evaluate(state, reference, route, maps);
+}
+TaskReference FastAnalyzer::Reference() { return impl_->Reference(); }
+void FastAnalyzer::Refresh() { impl_->Refresh(); }
+std::uint64_t FastAnalyzer::clear_evaluations() const { return impl_->clear_evaluations_; }
+std::uint64_t FastAnalyzer::svd_evaluations() const { return impl_->svd_evaluations_; }
+const Mechanism& FastAnalyzer::mechanism() const { return impl_->mechanism_; }
 
 }  // namespace ocmb

@@ -17,7 +17,7 @@
 #include <cmath>
 
 #include "ocmb/error.hpp"
-#include "ocmb/fast.hpp"
+#include "fast_impl.hpp"
 #include "small_qr.hpp"
 
 namespace ocmb {
@@ -60,7 +60,7 @@ int ClearRank(const M& X, double keep, double drop, double* product = nullptr) {
 
 }  // namespace
 
-FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const TaskReference& reference,
+FastAnalyzer::Figures FastAnalyzer::Impl::Evaluate(const FaultedState& state, const TaskReference& reference,
                                              Route route, Maps* maps) {
   if (!Assemble(state)) {
     ++svd_evaluations_;
@@ -88,7 +88,7 @@ FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const Ta
   return EvaluateBySvd(reference, maps);
 }
 
-TaskReference FastAnalyzer::Reference() {
+TaskReference FastAnalyzer::Impl::Reference() {
   const Mechanism& m = mechanism_;
   const FaultedState nominal = ApplyFaults(m, {});
   TaskReference ref;
@@ -109,7 +109,7 @@ TaskReference FastAnalyzer::Reference() {
   return ref;
 }
 
-bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f, Maps* maps) const {
+bool FastAnalyzer::Impl::EvaluateClear(const TaskReference& reference, Figures& f, Maps* maps) const {
   const double tol = options_.rank_tol;
   const double keep = 2e3 * tol, drop = tol / 2e3;  // the ill-conditioned band's edges, with a factor 2
   const Index p = rows_, n_a = actives_;
@@ -202,7 +202,7 @@ bool FastAnalyzer::EvaluateClear(const TaskReference& reference, Figures& f, Map
   return true;
 }
 
-FastAnalyzer::Figures FastAnalyzer::EvaluateLarge(const FaultedState& state, const TaskReference& reference,
+FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateLarge(const FaultedState& state, const TaskReference& reference,
                                                   Maps* maps) {
   // Large mechanisms: the general path (same decisions, heap allocated).
   const Kinematics k = Solve(state);
@@ -233,7 +233,7 @@ FastAnalyzer::Figures FastAnalyzer::EvaluateLarge(const FaultedState& state, con
 
 using Small = small::Matrix;
 
-FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference, Maps* maps) const {
+FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateBySvd(const TaskReference& reference, Maps* maps) const {
   const double tol = options_.rank_tol;
   Figures f;
   const Index rows = rows_, n_a = actives_;
@@ -295,7 +295,7 @@ FastAnalyzer::Figures FastAnalyzer::EvaluateBySvd(const TaskReference& reference
   return f;
 }
 
-void FastAnalyzer::Finish(Figures& f, double manipulability, const TaskReference& reference,
+void FastAnalyzer::Impl::Finish(Figures& f, double manipulability, const TaskReference& reference,
                           const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
                           const Eigen::Ref<const MatrixXd>& unactuated, Maps* maps) const {
   f.manipulability_ratio =

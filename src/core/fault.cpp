@@ -1,5 +1,7 @@
 #include "ocmb/fault.hpp"
 
+#include "names.hpp"
+
 #include <algorithm>
 
 #include "ocmb/error.hpp"

@@ -1,5 +1,7 @@
 #include "ocmb/kinematics.hpp"
 
+#include "kinematics_internal.hpp"
+
 #include "ocmb/error.hpp"
 
 namespace ocmb {

@@ -1,5 +1,7 @@
 #include "ocmb/track.hpp"
 
+#include "names.hpp"
+
 #include "ocmb/controller.hpp"
 
 #include <algorithm>
@@ -36,7 +38,7 @@ std::string Format(double value) {
 // --- task rows and units -----------------------------------------------------
 
 TaskRows SelectTaskRows(const Analysis& analysis, const std::vector<int>& coordinates) {
-  const Kinematics& k = analysis.kinematics;
+  const Kinematics& k = analysis.dimensionless;
   TaskRows t;
   t.coordinates = coordinates;
   const MatrixXd SJbar_dimensionless = Rows(k.Jbar, coordinates);

@@ -1,5 +1,7 @@
 #include "ocmb/io/load.hpp"
 
+#include "names.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>

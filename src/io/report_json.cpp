@@ -68,8 +68,8 @@ ordered_json ReportTree(const Analysis& a) {
   r["counts"] = {{"joints", a.joints}, {"active", a.active}, {"passive", a.passive},
                  {"constraints", a.constraints}};
   r["stable"] = a.stable;
-  r["unactuated_task_motion"] = Directions(a.kinematics.unactuated_task_motion);
-  r["unactuated_screws"] = Screws(a, a.kinematics.unactuated_task_motion);
+  r["unactuated_task_motion"] = Directions(a.dimensionless.unactuated_task_motion);
+  r["unactuated_screws"] = Screws(a, a.dimensionless.unactuated_task_motion);
   r["lost_motion"] = Directions(a.lost_motion);
   r["lost_screws"] = Screws(a, a.lost_motion);
   r["dof"] = a.dof;

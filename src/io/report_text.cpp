@@ -151,11 +151,11 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   out << "Stable: " << (a.stable ? "yes" : "no");
   if (!a.stable) {
     out << "; unactuated task motion along";
-    for (Eigen::Index c = 0; c < a.kinematics.unactuated_task_motion.cols(); ++c)
-      out << " [" << Direction(a.kinematics.unactuated_task_motion.col(c)) << "]";
+    for (Eigen::Index c = 0; c < a.dimensionless.unactuated_task_motion.cols(); ++c)
+      out << " [" << Direction(a.dimensionless.unactuated_task_motion.col(c)) << "]";
     out << "\n";
-    for (Eigen::Index c = 0; c < a.kinematics.unactuated_task_motion.cols(); ++c)
-      out << "  unactuated: " << ScrewText(a, a.kinematics.unactuated_task_motion.col(c)) << "\n";
+    for (Eigen::Index c = 0; c < a.dimensionless.unactuated_task_motion.cols(); ++c)
+      out << "  unactuated: " << ScrewText(a, a.dimensionless.unactuated_task_motion.col(c)) << "\n";
   } else {
     out << "\n";
   }

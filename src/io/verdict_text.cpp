@@ -42,7 +42,7 @@ std::string Sentence(const Analysis& a, Reason reason) {
       return "stable: no task motion is possible with the actuators locked";
     case Reason::kUnstable:
       return "unstable: with every actuator locked the payload can still move, along " +
-             std::to_string(a.kinematics.unactuated_task_motion.cols()) + " direction(s) (see unactuated_task_motion)";
+             std::to_string(a.dimensionless.unactuated_task_motion.cols()) + " direction(s) (see unactuated_task_motion)";
     case Reason::kTaskAvailable:
       return "required task coordinates " + CoordinateList(t.required) + " remain available (rank S·J̄ = " +
              std::to_string(t.rank.rank) + ")";

@@ -1,5 +1,7 @@
 #include "yaml_node.hpp"
 
+#include "names.hpp"
+
 #include <cmath>
 #include <set>
 
