@@ -183,17 +183,71 @@ FastAnalyzer::Impl::Variant& FastAnalyzer::Impl::ChainVariant(int chain, const s
   return *v;
 }
 
-Kinematics FastAnalyzer::Impl::Solve(const FaultedState& state) {
-  const Mechanism& m = mechanism_;
-  const double tol = options_.rank_tol;
-  Kinematics k;
+namespace {
+
+// Stability (the fast path's eq. 6 and 13): N(W) is the payload motion with every actuator locked.
+void Stability(const StackedChains& s, const Svd& svd_W, double tol, Kinematics& k) {
+  k.rank_unactuated = DecideRank("unactuated_motion", "W", svd_W.s, SpectralNorm(s.W), tol);
+  k.unactuated_task_motion = RightAnnihilator(svd_W, k.rank_unactuated.rank);
+  if (s.W.rows() == 0) k.unactuated_task_motion = MatrixXd::Identity(6, 6);
+  FixSigns(k.unactuated_task_motion);
+  k.rank_unactuated.rank = static_cast<int>(k.unactuated_task_motion.cols());
+  k.stable = k.unactuated_task_motion.cols() == 0;
+}
+
+// Constrained active joints (eq. 7, 9, 25 with ᴸJ̃_Cp J_Ca replaced by [ᴸW̃ B; E]):
+// B θ̇_a must lie in range(W), and the stuck actuators stay at rest.
+void ConstrainedActuators(const StackedChains& s, const Svd& svd_W, int rank_W, double tol, Kinematics& k) {
+  const Eigen::Index n_a = s.B.cols(), stuck = static_cast<Eigen::Index>(s.stuck_actives.size());
+  const MatrixXd L_W = LeftAnnihilator(svd_W, rank_W);
+  MatrixXd A(L_W.rows() + stuck, n_a);
+  A.topRows(L_W.rows()) = L_W * s.B;
+  A.bottomRows(stuck).setZero();
+  for (Eigen::Index i = 0; i < stuck; ++i) A(L_W.rows() + i, s.stuck_actives[static_cast<size_t>(i)]) = 1.0;
+  const Svd svd_A = FullSvd(A);
+  const double scale_A = A.rows() == 0 ? 0 : std::max(s.active_norm, stuck == 0 ? 0.0 : 1.0);
+  k.rank_constrained = DecideRank("constrained_actuators", "[L(W)*B; E]", svd_A.s, scale_A, tol);
+  k.redundant_constraints = k.rank_constrained.rank;
+  k.case_number = k.redundant_constraints == 0 ? 1 : 2;
+  k.T = k.redundant_constraints == 0 ? MatrixXd::Identity(n_a, n_a) : RightAnnihilator(svd_A, k.redundant_constraints);
+  k.tau_eta_directions = svd_A.V.leftCols(k.redundant_constraints);  // range(ᴸT̃ᵀ), eq. (18)
+  FixSigns(k.tau_eta_directions);
+}
+
+// Eq. (10): J̄ = J T with J = W⁺ B, the minimum-norm twist, orthogonal to any unactuated motion.
+void Jbar(const StackedChains& s, const Svd& svd_W, int rank_W, double tol, Kinematics& k) {
+  k.J = PseudoInverse(svd_W, rank_W) * s.B;
+  k.Jbar = k.J * k.T;
+  CanonicalBasis(k.T, k.Jbar);
+  // Product rule: J = W⁺ B is scaled by ‖W⁺‖ ‖B‖, not by its own (possibly noise) norm.
+  k.scale_J = rank_W > 0 ? s.active_norm / svd_W.s[rank_W - 1] : 0.0;
+  k.rank_Jbar = DecideRank("dof", "Jbar", FullSvd(k.Jbar).s, k.scale_J, tol);
+  k.dof = k.rank_Jbar.rank;
+}
+
+// Eq. (11), (20): internal force is resolvable iff N(J_Cᵀ) = {0}. dim N(J_C) =
+// dim ∩ range(J_i') + Σ dim N(J_i'); N(J_Cᵀ) follows from J_C's row count.
+void Resolvability(const StackedChains& s, int stuck_rows, double tol, Kinematics& k) {
+  k.rank_J_C = DecideRank("resolvability", "W_all", FullSvd(s.W_all).s, SpectralNorm(s.W_all), tol);
+  const int intersection = 6 - k.rank_J_C.rank;
+  const int theta = static_cast<int>(k.joint_names.size());
+  const int constraints = 6 * std::max(s.chains - 1, 0) + stuck_rows;
+  const int rank_J_C = theta - (intersection + s.free_dims);
+  k.dependent_constraints = s.chains == 0 ? 0 : constraints - rank_J_C;
+  k.constraint_rows = constraints;
+}
+
+}  // namespace
+
+StackedChains FastAnalyzer::Impl::Stack(const FaultedState& state) {
+  StackedChains s;
   std::vector<const Variant*> variants;
   std::vector<int> first_active;  // per present chain: its first column in θ̇_a
-  int rows = 0, n_a = 0, free_dims = 0, all_rows = 0;
-  double worst_kept = std::numeric_limits<double>::infinity(), worst_dropped = 0;
-  bool passive_ill = false;
-  double active_norm = 0;  // max ‖J_ia‖: the scale of B = W J_a
-  for (size_t c = 0; c < m.chains.size(); ++c) {
+  int rows = 0, n_a = 0, all_rows = 0;
+  s.passive.what = "passive_mobility";
+  s.passive.matrix = "J_ip (worst chain)";
+  s.passive.smallest_kept = std::numeric_limits<double>::infinity();
+  for (size_t c = 0; c < mechanism_.chains.size(); ++c) {
     if (state.chain_lost[c]) continue;
     Variant& v = ChainVariant(static_cast<int>(c), state.stuck[c], state.active[c]);
     Complete(static_cast<int>(c), v);
@@ -202,78 +256,41 @@ Kinematics FastAnalyzer::Impl::Solve(const FaultedState& state) {
     rows += static_cast<int>(v.W.rows());
     all_rows += static_cast<int>(v.W_all.rows());
     n_a += static_cast<int>(v.active_axes.size());
-    free_dims += v.free_axes - v.free_rank;
-    worst_kept = std::min(worst_kept, v.rank_passive.smallest_kept);
-    worst_dropped = std::max(worst_dropped, v.rank_passive.largest_dropped);
-    passive_ill = passive_ill || v.rank_passive.ill_conditioned;
-    active_norm = std::max(active_norm, v.active_norm);
+    s.free_dims += v.free_axes - v.free_rank;
+    s.passive.smallest_kept = std::min(s.passive.smallest_kept, v.rank_passive.smallest_kept);
+    s.passive.largest_dropped = std::max(s.passive.largest_dropped, v.rank_passive.largest_dropped);
+    s.passive.ill_conditioned = s.passive.ill_conditioned || v.rank_passive.ill_conditioned;
+    s.active_norm = std::max(s.active_norm, v.active_norm);
   }
-  const int stuck_rows = static_cast<int>(ListAxes(m, state, k).size());
-  const int theta = static_cast<int>(k.joint_names.size());
-  k.rank_J_Cp.what = "passive_mobility";
-  k.rank_J_Cp.matrix = "J_ip (worst chain)";
-  k.rank_J_Cp.rank = static_cast<int>(k.passive_ids.size());
-  k.rank_J_Cp.smallest_kept = worst_kept;
-  k.rank_J_Cp.largest_dropped = worst_dropped;
-  k.rank_J_Cp.ill_conditioned = passive_ill;
-
-  // W V = B θ̇_a, and E θ̇_a = 0 for stuck actuators.
-  MatrixXd W(rows, 6), B = MatrixXd::Zero(rows, n_a), W_all(all_rows, 6);
-  std::vector<int> stuck_actives;
+  s.chains = static_cast<int>(variants.size());
+  s.W.resize(rows, 6);
+  s.B = MatrixXd::Zero(rows, n_a);
+  s.W_all.resize(all_rows, 6);
   for (size_t i = 0, r = 0, ra = 0; i < variants.size(); ++i) {
     const Variant& v = *variants[i];
-    W.middleRows(r, v.W.rows()) = v.W;
-    B.block(r, first_active[i], v.B.rows(), v.B.cols()) = v.B;
-    W_all.middleRows(ra, v.W_all.rows()) = v.W_all;
-    for (int j : v.stuck_slots) stuck_actives.push_back(first_active[i] + j);
+    s.W.middleRows(r, v.W.rows()) = v.W;
+    s.B.block(r, first_active[i], v.B.rows(), v.B.cols()) = v.B;
+    s.W_all.middleRows(ra, v.W_all.rows()) = v.W_all;
+    for (int j : v.stuck_slots) s.stuck_actives.push_back(first_active[i] + j);
     r += v.W.rows();
     ra += v.W_all.rows();
   }
+  return s;
+}
 
-  // Stability: N(W) is the payload motion with every actuator locked.
-  const Svd svd_W = FullSvd(W);
-  k.rank_unactuated = DecideRank("unactuated_motion", "W", svd_W.s, SpectralNorm(W), tol);
-  const int rank_W = k.rank_unactuated.rank;
-  k.unactuated_task_motion = RightAnnihilator(svd_W, rank_W);
-  if (W.rows() == 0) k.unactuated_task_motion = MatrixXd::Identity(6, 6);
-  FixSigns(k.unactuated_task_motion);
-  k.rank_unactuated.rank = static_cast<int>(k.unactuated_task_motion.cols());
-  k.stable = k.unactuated_task_motion.cols() == 0;
-
-  // Feasible actuator rates: B θ̇_a ∈ range(W) and stuck actuators at rest.
-  const MatrixXd L_W = LeftAnnihilator(svd_W, rank_W);
-  MatrixXd A(L_W.rows() + static_cast<Eigen::Index>(stuck_actives.size()), n_a);
-  A.topRows(L_W.rows()) = L_W * B;
-  A.bottomRows(stuck_actives.size()).setZero();
-  for (size_t s = 0; s < stuck_actives.size(); ++s) A(L_W.rows() + s, stuck_actives[s]) = 1.0;
-  const Svd svd_A = FullSvd(A);
-  const double scale_A = A.rows() == 0 ? 0 : std::max(active_norm, stuck_actives.empty() ? 0.0 : 1.0);
-  k.rank_constrained = DecideRank("constrained_actuators", "[L(W)*B; E]", svd_A.s, scale_A, tol);
-  k.redundant_constraints = k.rank_constrained.rank;
-  k.case_number = k.redundant_constraints == 0 ? 1 : 2;
-  k.T = k.redundant_constraints == 0 ? MatrixXd::Identity(n_a, n_a)
-                                     : RightAnnihilator(svd_A, k.redundant_constraints);
-  k.tau_eta_directions = svd_A.V.leftCols(k.redundant_constraints);
-  FixSigns(k.tau_eta_directions);
-
-  // J̄ = W⁺ B T: the minimum-norm twist, orthogonal to any unactuated motion.
-  k.J = PseudoInverse(svd_W, rank_W) * B;
-  k.Jbar = k.J * k.T;
-  CanonicalBasis(k.T, k.Jbar);
-  const Svd svd_Jbar = FullSvd(k.Jbar);
-  // Product rule: J = W⁺ B is scaled by ‖W⁺‖ ‖B‖, not by its own (possibly noise) norm.
-  k.scale_J = rank_W > 0 ? active_norm / svd_W.s[rank_W - 1] : 0.0;
-  k.rank_Jbar = DecideRank("dof", "Jbar", svd_Jbar.s, k.scale_J, tol);
-  k.dof = k.rank_Jbar.rank;
-
-  // dim N(J_C) = dim ∩ range(J_i') + Σ dim N(J_i'); N(J_Cᵀ) follows from the row count.
-  const Svd svd_all = FullSvd(W_all);
-  k.rank_J_C = DecideRank("resolvability", "W_all", svd_all.s, SpectralNorm(W_all), tol);
-  const int intersection = 6 - k.rank_J_C.rank;
-  const int constraints = 6 * std::max(static_cast<int>(variants.size()) - 1, 0) + stuck_rows;
-  const int rank_J_C = theta - (intersection + free_dims);
-  k.dependent_constraints = variants.empty() ? 0 : constraints - rank_J_C;
-  k.constraint_rows = constraints;
+Kinematics FastAnalyzer::Impl::Solve(const FaultedState& state) {
+  const double tol = options_.rank_tol;
+  Kinematics k;
+  const StackedChains s = Stack(state);
+  const int stuck_rows = static_cast<int>(ListAxes(mechanism_, state, k).size());
+  k.rank_J_Cp = s.passive;
+  k.rank_J_Cp.rank = static_cast<int>(k.passive_ids.size());
+  const Svd svd_W = FullSvd(s.W);
+  Stability(s, svd_W, tol, k);
+  const int rank_W = 6 - k.rank_unactuated.rank;
+  ConstrainedActuators(s, svd_W, rank_W, tol, k);
+  Jbar(s, svd_W, rank_W, tol, k);
+  Resolvability(s, stuck_rows, tol, k);
   return k;
 }
 

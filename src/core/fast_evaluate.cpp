@@ -109,96 +109,123 @@ TaskReference FastAnalyzer::Impl::Reference() {
   return ref;
 }
 
+namespace {
+
+// What the clear route carries from one step to the next, on the stack.
+struct ClearSteps {
+  small::Vector tau;
+  small::SixRows J;                 // eq. (6): J = W⁺ B (dimensionless)
+  small::Matrix A;                  // [ᴸW̃ B; E]: the constraints on θ̇_a (eq. 7)
+  small::SixCols unactuated = small::SixCols(6, 0);  // N(W), orthonormal
+  double sigma_W = 0, sigma_W_upper = 0;  // σ_min(W) bounded below and above
+  small::Matrix T;                  // eq. (9), (25)
+  small::SixRows Jbar;              // eq. (10)
+};
+
+// Stability and J = W⁺ B (paper eq. 6, 13 on the stacked W V = B θ̇_a): W of full
+// column rank (stable; its left null space adds rows to A) or of full row rank
+// (p < 6: unstable, N(W) the unactuated motion). False when not clear.
+bool ClearW(const small::Matrix& WB, Index p, Index n_a, Index stuck, double keep, ClearSteps& c) {
+  const double norm_W = WB.leftCols(6).norm();  // Frobenius ≥ spectral
+  small::SixCols R_inverse;
+  c.J.resize(6, n_a);
+  if (p >= 6) {
+    small::Matrix X = WB;  // [W B] → [R Q₁ᵀB; 0 Q₂ᵀB]
+    small::FactorColumns(X, 6, c.tau);
+    c.sigma_W = small::InvertTriangle(X, 6, R_inverse);
+    if (!(c.sigma_W > keep * norm_W)) return false;
+    c.sigma_W_upper = X.diagonal().head(6).cwiseAbs().minCoeff();
+    c.J.noalias() = R_inverse.lazyProduct(X.block(0, 6, 6, n_a));
+    c.A.resize(p - 6 + stuck, n_a);
+    c.A.topRows(p - 6) = X.bottomRightCorner(p - 6, n_a);  // ᴸW̃ B, rows in the basis Q₂
+  } else {
+    small::SixRows X = WB.leftCols(6).transpose();  // Wᵀ = Q R, so W⁺ = Q R⁻ᵀ
+    small::FactorColumns(X, p, c.tau);
+    c.sigma_W = small::InvertTriangle(X, p, R_inverse);
+    if (!(c.sigma_W > keep * norm_W)) return false;
+    c.sigma_W_upper = X.diagonal().head(p).cwiseAbs().minCoeff();
+    c.J.setZero();
+    c.J.topRows(p).noalias() = R_inverse.transpose().lazyProduct(WB.rightCols(n_a));
+    small::MultiplyQ(X, p, c.tau, c.J);
+    c.unactuated.setZero(6, 6 - p);  // the last 6 − p columns of Q
+    c.unactuated.bottomRows(6 - p).setIdentity();
+    small::MultiplyQ(X, p, c.tau, c.unactuated);
+    c.A.resize(stuck, n_a);
+  }
+  return true;
+}
+
+// T = ᴿ[ᴸW̃ B; E] and J̄ = J T (eq. 9, 10, 25): a pivoted QR of Aᵀ spans A's row
+// space with Q's first r columns, so T is the rest of Q. T itself only when
+// `want_T` (capacity, maps); J̄ always. False when the rank of A is not clear.
+bool ClearT(const std::vector<int>& stuck_actives, double scale_A, double keep, double drop, bool want_T,
+            ClearSteps& c, int* redundant) {
+  const Index n_a = c.J.cols(), stuck = static_cast<Index>(stuck_actives.size());
+  c.A.bottomRows(stuck).setZero();
+  for (Index s = 0; s < stuck; ++s) c.A(c.A.rows() - stuck + s, stuck_actives[static_cast<size_t>(s)]) = 1.0;
+  if (c.A.rows() == 0) {
+    c.Jbar = c.J;
+    c.T.setIdentity(n_a, n_a);
+    return true;
+  }
+  small::Matrix Y = c.A.transpose(), A_R_inverse;
+  Order order;
+  double rest = 0;
+  const Index r = small::FactorPivoted(Y, drop * scale_A, c.tau, order, &rest);
+  if (!(rest < drop * scale_A)) return false;
+  if (r > 0 && !(small::InvertTriangle(Y, r, A_R_inverse) > keep * scale_A)) return false;
+  small::MultiplyByQ(Y, r, c.tau, c.J);  // J Q
+  c.Jbar = c.J.rightCols(n_a - r);
+  *redundant = static_cast<int>(r);
+  if (want_T) {  // the last n_a − r columns of Q
+    c.T.setZero(n_a, n_a - r);
+    c.T.bottomRows(n_a - r).setIdentity();
+    small::MultiplyQ(Y, r, c.tau, c.T);
+  }
+  return true;
+}
+
+// DOF = rank J̄ (eq. 10) and rank S J̄ with the task manipulability, against the
+// product rule's scale ‖J_a‖ ‖W⁺‖ bounded both ways. False when not clear.
+bool ClearTask(const ClearSteps& c, const TaskReference& reference, double active_norm, double keep, double drop,
+               FastAnalyzer::Figures& f, double* manipulability) {
+  const Index n_bar = c.Jbar.cols(), task_rows = static_cast<Index>(reference.rows.size());
+  const double scale_J = active_norm / c.sigma_W, scale_J_lower = active_norm / c.sigma_W_upper;
+  *manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
+  if (n_bar == 0) return true;
+  f.dof = ClearRank<small::SixCols>(c.Jbar, keep * scale_J, drop * scale_J_lower);
+  if (f.dof < 0) return false;
+  small::SixRows SJbar(task_rows, n_bar);
+  for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = c.Jbar.row(reference.rows[static_cast<size_t>(i)]);
+  double product = 0;
+  f.task_rank = ClearRank<small::SixCols>(SJbar, keep * scale_J, drop * scale_J_lower, &product);
+  if (f.task_rank < 0) return false;
+  const bool full = f.task_rank == std::min(task_rows, n_bar);
+  if (f.task_rank == reference.nominal_rank && full) {
+    *manipulability = product;
+  } else if (f.task_rank >= reference.nominal_rank) {  // the first nominal_rank semi-axes only
+    const Eigen::JacobiSVD<small::SixRows> svd(SJbar);
+    *manipulability = svd.singularValues().head(reference.nominal_rank).prod();
+  }
+  return true;
+}
+
+}  // namespace
+
 bool FastAnalyzer::Impl::EvaluateClear(const TaskReference& reference, Figures& f, Maps* maps) const {
   const double tol = options_.rank_tol;
   const double keep = 2e3 * tol, drop = tol / 2e3;  // the ill-conditioned band's edges, with a factor 2
-  const Index p = rows_, n_a = actives_;
   const Index stuck = static_cast<Index>(stuck_actives_.size());
-  const double norm_W = WB_.leftCols(6).norm();  // Frobenius ≥ spectral
-
-  // W: full column rank (stable; its left null space adds rows to A) or full
-  // row rank (p < 6: unstable, N(W) is the unactuated motion). J = W⁺ B.
-  // σ_min(W) lies between 1/‖R⁻¹‖_F and the smallest |R_ii|.
-  small::Vector tau;
-  small::SixCols R_inverse;
-  small::SixRows J(6, n_a);
-  small::Matrix A;
-  small::SixCols unactuated(6, 0);  // N(W), orthonormal
-  double sigma_W = 0, sigma_W_upper = 0;
-  if (p >= 6) {
-    small::Matrix X = WB_;  // [W B] → [R Q₁ᵀB; 0 Q₂ᵀB]
-    small::FactorColumns(X, 6, tau);
-    sigma_W = small::InvertTriangle(X, 6, R_inverse);
-    if (!(sigma_W > keep * norm_W)) return false;
-    sigma_W_upper = X.diagonal().head(6).cwiseAbs().minCoeff();
-    J.noalias() = R_inverse.lazyProduct(X.block(0, 6, 6, n_a));
-    A.resize(p - 6 + stuck, n_a);
-    A.topRows(p - 6) = X.bottomRightCorner(p - 6, n_a);  // ᴸW̃ B, rows in the basis Q₂
-  } else {
-    small::SixRows X = WB_.leftCols(6).transpose();  // Wᵀ = Q R, so W⁺ = Q R⁻ᵀ
-    small::FactorColumns(X, p, tau);
-    sigma_W = small::InvertTriangle(X, p, R_inverse);
-    if (!(sigma_W > keep * norm_W)) return false;
-    sigma_W_upper = X.diagonal().head(p).cwiseAbs().minCoeff();
-    J.setZero();
-    J.topRows(p).noalias() = R_inverse.transpose().lazyProduct(WB_.rightCols(n_a));
-    small::MultiplyQ(X, p, tau, J);
-    unactuated.setZero(6, 6 - p);  // the last 6 − p columns of Q
-    unactuated.bottomRows(6 - p).setIdentity();
-    small::MultiplyQ(X, p, tau, unactuated);
-    A.resize(stuck, n_a);
-  }
-  f.stable = p >= 6;
-  A.bottomRows(stuck).setZero();
-  for (Index s = 0; s < stuck; ++s) A(A.rows() - stuck + s, stuck_actives_[s]) = 1.0;
-
-  // [ᴸW̃ B; E] of rank r: a pivoted QR of its transpose spans its row space
-  // with Q's first r columns, so T is the rest of Q.
+  ClearSteps c;
+  if (!ClearW(WB_, rows_, actives_, stuck, keep, c)) return false;
+  f.stable = rows_ >= 6;
   const double scale_A = std::max(active_norm_, stuck > 0 ? 1.0 : 0.0);
-  small::SixRows Jbar;
-  small::Matrix T;
-  if (A.rows() == 0) {
-    Jbar = J;
-    T.setIdentity(n_a, n_a);
-  } else {
-    small::Matrix Y = A.transpose(), A_R_inverse;
-    Order order;
-    double rest = 0;
-    const Index r = small::FactorPivoted(Y, drop * scale_A, tau, order, &rest);
-    if (!(rest < drop * scale_A)) return false;
-    if (r > 0 && !(small::InvertTriangle(Y, r, A_R_inverse) > keep * scale_A)) return false;
-    small::MultiplyByQ(Y, r, tau, J);  // J Q
-    Jbar = J.rightCols(n_a - r);
-    f.redundant_constraints = static_cast<int>(r);
-    if (maps || reference.capacity.load || reference.capacity.rates) {  // T = the last n_a − r columns of Q
-      T.setZero(n_a, n_a - r);
-      T.bottomRows(n_a - r).setIdentity();
-      small::MultiplyQ(Y, r, tau, T);
-    }
-  }
-
-  // J̄ and S J̄, against the product rule's scale ‖J_a‖ ‖W⁺‖, bounded both ways.
-  const Index n_bar = Jbar.cols(), task_rows = static_cast<Index>(reference.rows.size());
-  const double scale_J = active_norm_ / sigma_W, scale_J_lower = active_norm_ / sigma_W_upper;
-  double manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
-  if (n_bar > 0) {
-    f.dof = ClearRank<small::SixCols>(Jbar, keep * scale_J, drop * scale_J_lower);
-    if (f.dof < 0) return false;
-    small::SixRows SJbar(task_rows, n_bar);
-    for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = Jbar.row(reference.rows[i]);
-    double product = 0;
-    f.task_rank = ClearRank<small::SixCols>(SJbar, keep * scale_J, drop * scale_J_lower, &product);
-    if (f.task_rank < 0) return false;
-    const bool full = f.task_rank == std::min(task_rows, n_bar);
-    if (f.task_rank == reference.nominal_rank && full) {
-      manipulability = product;
-    } else if (f.task_rank >= reference.nominal_rank) {  // the first nominal_rank semi-axes only
-      const Eigen::JacobiSVD<small::SixRows> svd(SJbar);
-      manipulability = svd.singularValues().head(reference.nominal_rank).prod();
-    }
-  }
+  const bool want_T = maps || reference.capacity.load || reference.capacity.rates;
+  if (!ClearT(stuck_actives_, scale_A, keep, drop, want_T, c, &f.redundant_constraints)) return false;
+  double manipulability = 0;
+  if (!ClearTask(c, reference, active_norm_, keep, drop, f, &manipulability)) return false;
   f.ill_conditioned = passive_ill_;
-  Finish(f, manipulability, reference, T, Jbar, unactuated, maps);
+  Finish(f, manipulability, reference, c.T, c.Jbar, c.unactuated, maps);
   return true;
 }
 

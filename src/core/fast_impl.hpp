@@ -10,6 +10,17 @@
 
 namespace ocmb {
 
+/// The present chains stacked for Solve: W V = B θ̇_a (each chain's W_i (V − J_ia θ̇_ia) = 0),
+/// the stuck actuators' columns, and W_all (rows spanning N(J_i'ᵀ)) for resolvability.
+struct StackedChains {
+  MatrixXd W, B, W_all;
+  std::vector<int> stuck_actives;
+  RankDecision passive;   ///< the worst chain's J_ip margins
+  int free_dims = 0;      ///< Σ dim N(J_i')
+  int chains = 0;
+  double active_norm = 0; ///< max ‖J_ia‖: the scale of B = W J_a
+};
+
 /// At most six orthonormal rows of R⁶, without a heap allocation: a chain's W_i.
 using PassiveBasis = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
 
@@ -53,6 +64,7 @@ class FastAnalyzer::Impl {
   Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
   Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
   void FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active, Variant& v) const;
+  StackedChains Stack(const FaultedState& state);
   /// Fills what only Solve reports: the SVD's passive margins and J_i'.
   void Complete(int chain, Variant& variant) const;
 

@@ -241,113 +241,145 @@ void OfferExtreme(double value, bool largest, const std::vector<int>& set, std::
 
 }  // namespace
 
-ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, const ProgressSink& progress) {
-  OCMB_DEMAND(o.shard_count >= 1 && o.shard_index >= 0 && o.shard_index < o.shard_count);
-  const std::vector<Fault> universe = FaultUniverse(m, o);
-  if (universe.empty()) throw InputError("the fault universe is empty: no fault matches --kinds and --only");
-  const int n = static_cast<int>(universe.size());
-  const int K = std::min(o.max_faults, n);
+namespace {
 
-  ScanSummary summary;
+// The summary's header and what every set is judged against: the nominal
+// mechanism's task reference and verdict (README "Fault scans").
+struct Setup {
+  std::vector<Fault> universe;
+  TaskReference reference;
+  bool pose_ok = true;  // every strut within its stroke at the pose
+};
+Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
+  Setup s;
+  s.universe = FaultUniverse(m, o);
+  if (s.universe.empty()) throw InputError("the fault universe is empty: no fault matches --kinds and --only");
   summary.mechanism = m.name;
   summary.shard_index = o.shard_index;
   summary.shard_count = o.shard_count;
-  for (const Fault& f : universe) summary.universe.push_back(FaultName(m, f));
-
+  for (const Fault& f : s.universe) summary.universe.push_back(FaultName(m, f));
   const Kinematics nominal = Solve(m, ApplyFaults(m, {}), o.analysis);
-  const TaskReference reference = MakeTaskReference(m, nominal, o.analysis.rank_tol);
+  s.reference = MakeTaskReference(m, nominal, o.analysis.rank_tol);
   const Analysis nominal_analysis = Analyze(m, {}, o.analysis);
   summary.nominal_tolerated = nominal_analysis.verdict.tolerated;
-  summary.load = reference.capacity.load;
-  summary.rates = reference.capacity.rates;
+  summary.load = s.reference.capacity.load;
+  summary.rates = s.reference.capacity.rates;
   if (nominal_analysis.capacity) {
     summary.nominal_load_utilization = nominal_analysis.capacity->nominal_load_utilization;
     summary.nominal_rate_utilization = nominal_analysis.capacity->nominal_rate_utilization;
   }
-  const bool pose_ok = !nominal_analysis.hexapod || nominal_analysis.hexapod->within_stroke;
+  s.pose_ok = !nominal_analysis.hexapod || nominal_analysis.hexapod->within_stroke;
+  return s;
+}
 
-  const int threads = std::max(1, o.threads);
+// One round: the sets [start, end) of size k (enumeration indices from
+// `index_base`), in chunks that the threads take in turn (load balance).
+struct Round {
+  int n = 0, k = 0;
+  std::uint64_t start = 0, end = 0, index_base = 0;
+  bool evaluate_all = false;  // evaluate sets other shards own too: minimality needs them
+};
+constexpr std::uint64_t kChunk = 256, kRound = 16384;
+
+std::vector<Chunk> EvaluateRound(std::vector<Worker>& workers, const Round& round, const ScanOptions& o,
+                                 const SetOfSets& minimal) {
+  const std::uint64_t chunks = (round.end - round.start + kChunk - 1) / kChunk;
+  std::vector<Chunk> results(chunks);
+  std::atomic<std::uint64_t> next_chunk{0};
+  auto run = [&](size_t t) {
+    for (std::uint64_t chunk; (chunk = next_chunk++) < chunks;) {
+      const std::uint64_t begin = round.start + chunk * kChunk, end = std::min(round.end, begin + kChunk);
+      std::vector<int> c = Unrank(begin, round.n, round.k), subset;
+      for (std::uint64_t i = begin; i < end; ++i, NextCombination(c, round.n)) {
+        const std::uint64_t index = round.index_base + i;
+        const bool owned =
+            index % static_cast<std::uint64_t>(o.shard_count) == static_cast<std::uint64_t>(o.shard_index);
+        if (!owned && !round.evaluate_all) continue;
+        Evaluated e;
+        e.owned = owned;
+        e.result.index = index;
+        workers[t].Evaluate(c, e.result);
+        const bool failing = !e.result.skipped && !e.result.tolerated;  // indeterminate too
+        // `minimal` holds sizes < k only: read-only while size k runs.
+        e.newly_minimal = failing && !ContainsKnownFailure(c, minimal, subset);
+        if (owned || e.newly_minimal) {
+          results[chunk].sets.push_back(e);
+          results[chunk].faults.insert(results[chunk].faults.end(), c.begin(), c.end());
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < workers.size(); ++t) pool.emplace_back(run, t);
+  run(0);
+  for (std::thread& th : pool) th.join();
+  return results;
+}
+
+// One analysed set into its size's counts and extremes.
+void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size, Extreme& worst_ratio) {
+  ++size.sets;
+  if (r.skipped) {
+    ++size.skipped;
+    return;
+  }
+  ++(r.status == VerdictStatus::kTolerated       ? size.tolerated
+     : r.status == VerdictStatus::kIndeterminate ? size.indeterminate
+                                                 : size.failing);
+  size.ill_conditioned += r.ill_conditioned ? 1 : 0;
+  OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, worst_ratio);
+  if (summary.load) OfferExtreme(r.load_utilization, true, r.faults, r.index, size.worst_load);
+  if (summary.rates) OfferExtreme(r.rate_utilization, true, r.faults, r.index, size.worst_rate);
+}
+
+// A round's sets in enumeration order: rows streamed, minimal failing sets kept.
+void MergeRound(const std::vector<Chunk>& results, int k, const RowSink& rows, ScanSummary& summary,
+                SizeSummary& size, Extreme& worst_ratio, std::vector<std::vector<int>>& found) {
+  SetResult r;  // one row at a time, its faults copied back from the chunk
+  for (const Chunk& chunk : results) {
+    for (size_t j = 0; j < chunk.sets.size(); ++j) {
+      const Evaluated& e = chunk.sets[j];
+      r = e.result;  // keeps r.faults' storage
+      r.faults.assign(chunk.faults.begin() + j * k, chunk.faults.begin() + (j + 1) * k);
+      if (e.newly_minimal) {
+        found.push_back(r.faults);
+        if (e.owned) summary.minimal_failing_sets.push_back(r.faults);
+      }
+      if (!e.owned) continue;
+      Count(r, summary, size, worst_ratio);
+      if (rows) rows(r);
+    }
+  }
+}
+
+}  // namespace
+
+ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, const ProgressSink& progress) {
+  OCMB_DEMAND(o.shard_count >= 1 && o.shard_index >= 0 && o.shard_index < o.shard_count);
+  ScanSummary summary;
+  const Setup setup = Prepare(m, o, summary);
+  const int n = static_cast<int>(setup.universe.size());
+  const int K = std::min(o.max_faults, n);
+
   std::vector<Worker> workers;
-  for (int t = 0; t < threads; ++t)
-    workers.push_back(Worker{m, universe, reference, o, pose_ok, FastAnalyzer(m, o.analysis)});
+  for (int t = 0; t < std::max(1, o.threads); ++t)
+    workers.push_back(Worker{m, setup.universe, setup.reference, o, setup.pose_ok, FastAnalyzer(m, o.analysis)});
   for (Worker& w : workers) w.state = w.nominal = ApplyFaults(m, {});
 
   std::uint64_t total = 0, done = 0, index_base = 0;
   for (int k = 1; k <= K; ++k) total += Binomial(n, k);
-
   SetOfSets minimal;  // minimal failing sets of sizes < k (all shards compute them)
-  // Each round evaluates kRound sets in chunks that the threads take in turn
-  // (load balance), then merges them in enumeration order (memory stays flat).
-  constexpr std::uint64_t kChunk = 256, kRound = 16384;
   for (int k = 1; k <= K; ++k) {
     SizeSummary size;
     size.k = k;
     Extreme worst_ratio;
-    const std::uint64_t count = Binomial(n, k);
-    // Smaller sizes are evaluated in full by every shard: minimality needs them.
-    const bool evaluate_all = k < K && o.shard_count > 1;
     std::vector<std::vector<int>> found;  // this size's minimal failing sets, in order
+    const std::uint64_t count = Binomial(n, k);
+    // Rounds of kRound sets, merged in enumeration order: memory stays flat.
     for (std::uint64_t start = 0; start < count; start += kRound) {
-      const std::uint64_t round_end = std::min(count, start + kRound);
-      const std::uint64_t chunks = (round_end - start + kChunk - 1) / kChunk;
-      std::vector<Chunk> results(chunks);
-      std::atomic<std::uint64_t> next_chunk{0};
-      auto run = [&](int t) {
-        for (std::uint64_t chunk; (chunk = next_chunk++) < chunks;) {
-          const std::uint64_t begin = start + chunk * kChunk, end = std::min(round_end, begin + kChunk);
-          std::vector<int> c = Unrank(begin, n, k), subset;
-          for (std::uint64_t i = begin; i < end; ++i) {
-            const std::uint64_t index = index_base + i;
-            const bool owned = index % static_cast<std::uint64_t>(o.shard_count) ==
-                               static_cast<std::uint64_t>(o.shard_index);
-            if (owned || evaluate_all) {
-              Evaluated e;
-              e.owned = owned;
-              e.result.index = index;
-              workers[t].Evaluate(c, e.result);
-              const bool failing = !e.result.skipped && !e.result.tolerated;  // indeterminate too
-              // `minimal` holds sizes < k only: read-only while size k runs.
-              e.newly_minimal = failing && !ContainsKnownFailure(c, minimal, subset);
-              if (owned || e.newly_minimal) {
-                results[chunk].sets.push_back(e);
-                results[chunk].faults.insert(results[chunk].faults.end(), c.begin(), c.end());
-              }
-            }
-            NextCombination(c, n);
-          }
-        }
-      };
-      std::vector<std::thread> pool;
-      for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
-      run(0);
-      for (std::thread& th : pool) th.join();
-      SetResult r;  // one row at a time, its faults copied back from the chunk
-      for (const Chunk& chunk : results) {
-        for (size_t j = 0; j < chunk.sets.size(); ++j) {
-          const Evaluated& e = chunk.sets[j];
-          r = e.result;  // keeps r.faults' storage
-          r.faults.assign(chunk.faults.begin() + j * k, chunk.faults.begin() + (j + 1) * k);
-          if (e.newly_minimal) {
-            found.push_back(r.faults);
-            if (e.owned) summary.minimal_failing_sets.push_back(r.faults);
-          }
-          if (!e.owned) continue;
-          ++size.sets;
-          if (r.skipped) {
-            ++size.skipped;
-          } else {
-            ++(r.status == VerdictStatus::kTolerated       ? size.tolerated
-               : r.status == VerdictStatus::kIndeterminate ? size.indeterminate
-                                                           : size.failing);
-            size.ill_conditioned += r.ill_conditioned ? 1 : 0;
-            OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, worst_ratio);
-            if (summary.load) OfferExtreme(r.load_utilization, true, r.faults, r.index, size.worst_load);
-            if (summary.rates) OfferExtreme(r.rate_utilization, true, r.faults, r.index, size.worst_rate);
-          }
-          if (rows) rows(r);
-        }
-      }
-      done += round_end - start;
+      const Round round{n, k, start, std::min(count, start + kRound), index_base, k < K && o.shard_count > 1};
+      MergeRound(EvaluateRound(workers, round, o, minimal), k, rows, summary, size, worst_ratio, found);
+      done += round.end - round.start;
       if (progress) progress(done, total);
     }
     for (auto& f : found) minimal.insert(std::move(f));
