@@ -69,7 +69,9 @@ add_library(ocmb_io
   src/io/track_report.cpp
   src/io/verdict_text.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
+set_target_properties(ocmb_io PROPERTIES EXPORT_NAME io OUTPUT_NAME ocmb_io)
 target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers shared with the core (names.hpp)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
@@ -91,11 +93,10 @@ target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 # --- install: core library + headers + exported config ------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS ocmb_core EXPORT ocmbTargets
+install(TARGETS ocmb_core ocmb_io EXPORT ocmbTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ocmb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  PATTERN "io" EXCLUDE)
+install(DIRECTORY include/ocmb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS ocmb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT ocmbTargets NAMESPACE ocmb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
 configure_package_config_file(cmake/ocmbConfig.cmake.in
@@ -110,6 +111,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake
 if(OCMB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(examples)
   if(OCMB_SANITIZE AND TARGET ocmb_bench)
     # Google Benchmark is not part of the sanitized test run.
     set_target_properties(ocmb_bench PROPERTIES EXCLUDE_FROM_ALL ON)

@@ -37,19 +37,23 @@ foreach(t cli_test invalid_input_test scan_cli_test report_cli_test)
 endforeach()
 target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
 
+# The public headers include only public headers, without cycles.
+add_test(NAME public_headers_include_graph
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/include_graph.py ${PROJECT_SOURCE_DIR})
+
 # Every shipped mechanism file validates against the JSON Schema of the format.
 add_test(NAME schema_validates_mechanisms
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/validate_schema.py
           ${PROJECT_SOURCE_DIR}/schema/ocmb-mechanism.schema.json ${PROJECT_SOURCE_DIR})
 
-# SPEC §0: an outside project can find_package(ocmb) and link ocmb::core.
+# README "The library": an outside project can find_package(ocmb), link ocmb::core and ocmb::io, load a file.
 # Not in the sanitized build: the outside project is not instrumented, and
 # mixing instrumented and plain Eigen code is not what this test is about.
 if(NOT OCMB_SANITIZE)
   add_test(NAME install_find_package
     COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/install_check)
-  set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2")
+  set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2 cycle dof 4")
 endif()
 
 # ocmb diff (the library and the command) and the golden reports' independent figures.
