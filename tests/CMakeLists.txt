@@ -37,6 +37,11 @@ foreach(t cli_test invalid_input_test scan_cli_test report_cli_test)
 endforeach()
 target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
 
+# Every sample output in the README is what the tool prints (tests/readme_samples.py;
+# `tests/readme_samples.py build/ocmb . --update` rewrites them for review).
+add_test(NAME readme_samples_are_current
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
+
 # The public headers include only public headers, without cycles.
 add_test(NAME public_headers_include_graph
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/include_graph.py ${PROJECT_SOURCE_DIR})

@@ -18,9 +18,11 @@ std::string G(double x, int digits = 4) {
   return b;
 }
 
-// Small numbers as they are (residuals, margins): no snapping to zero.
+// Small numbers (residuals, margins) in exponent form; below 1e-13 rounding
+// noise, written 0 as in the JSON report.
 std::string E(double x) {
   if (!std::isfinite(x)) return "-";
+  if (std::abs(x) < 1e-13) return "0";
   char b[40];
   std::snprintf(b, sizeof b, "%.2e", x);
   return b;
