@@ -8,12 +8,22 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(OCMB_BUILD_TESTS "Build the tests" ON)
+option(OCMB_BUILD_TESTS "Build the tests (needs Catch2 and Google Benchmark: scripts/setup --tests)" ON)
+option(OCMB_CCACHE "Compile through ccache when it is installed (cache in the user's cache folder)" ON)
 option(OCMB_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(OCMB_FUZZ "Build the libFuzzer targets in tests/fuzz (needs CMAKE_CXX_COMPILER=clang++)" OFF)
 if(OCMB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+endif()
+
+# A second build of the same sources (another tree, a clean clone, CI) is then
+# mostly cache hits. Set before any target, whose launcher property it initialises.
+if(OCMB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(OCMB_CCACHE_PROGRAM ccache)
+  if(OCMB_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${OCMB_CCACHE_PROGRAM})
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -101,6 +111,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
 
 if(OCMB_BUILD_TESTS)
+  # Test-only packages: scripts/ocmb configures with the tests off and does not install them.
+  find_package(Catch2 2 QUIET)
+  find_package(benchmark QUIET)
+  if(NOT Catch2_FOUND OR NOT benchmark_FOUND)
+    message(FATAL_ERROR "the tests need Catch2 2 and Google Benchmark (Debian catch2, libbenchmark-dev): "
+                        "run scripts/setup --tests, or configure with -DOCMB_BUILD_TESTS=OFF")
+  endif()
   enable_testing()
   add_subdirectory(tests)
   if(OCMB_SANITIZE AND TARGET ocmb_bench)
