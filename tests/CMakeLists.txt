@@ -1,5 +1,8 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
+# Every test below is one Catch2 test case run by name (catch_discover_tests,
+# each with EXTRA_ARGS --warn NoTests): a name that CMake cuts (at a ';') then
+# matches nothing and fails instead of passing without running.
 add_library(ocmb_test_main OBJECT test_main.cpp)
 target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
@@ -9,7 +12,7 @@ foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  catch_discover_tests(${t})
+  catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
 target_include_directories(small_qr_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
 target_link_libraries(edge_test PRIVATE ocmb_io)  # ReportTree: no NaN/inf in a report
@@ -25,7 +28,7 @@ foreach(t cli_test invalid_input_test scan_cli_test)
   target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
     OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
   add_dependencies(${t} ocmb)
-  catch_discover_tests(${t})
+  catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
 
 # Every shipped mechanism file validates against the JSON Schema of the format.
@@ -51,7 +54,7 @@ foreach(t diff_test golden_test)
   target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
     OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
   add_dependencies(${t} ocmb)
-  catch_discover_tests(${t})
+  catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
 
 # Golden reports: one test per line of tests/golden/goldens.txt, each running the
@@ -74,18 +77,28 @@ target_link_libraries(track_test PRIVATE ocmb_io Catch2::Catch2)
 target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(track_test PRIVATE ${OCMB_WARNINGS})
 target_compile_definitions(track_test PRIVATE OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(track_test)
+catch_discover_tests(track_test EXTRA_ARGS --warn NoTests)
 add_executable(plot_test plot_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
 target_link_libraries(plot_test PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_options(plot_test PRIVATE ${OCMB_WARNINGS})
 target_compile_definitions(plot_test PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
   OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
 add_dependencies(plot_test ocmb)
-catch_discover_tests(plot_test)
+catch_discover_tests(plot_test EXTRA_ARGS --warn NoTests)
 file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/*.svg)
 if(ocmb_doc_svgs)
   add_test(NAME svg_docs_render COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
 endif()
+add_test(NAME docs_pictures_current
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_pictures_current.sh $<TARGET_FILE:ocmb> ${OCMB_TEST_TMP}/docs
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The scan chart's panels and title, from reports with and without the tolerated sets' worst ratio.
+add_executable(scan_svg_test scan_svg_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+target_link_libraries(scan_svg_test PRIVATE ocmb_io Catch2::Catch2)
+target_compile_options(scan_svg_test PRIVATE ${OCMB_WARNINGS})
+target_compile_definitions(scan_svg_test PRIVATE OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(scan_svg_test EXTRA_ARGS --warn NoTests)
 
 # ocmb scan --plot writes an SVG that parses and renders.
 add_test(NAME scan_plot_renders

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "cli_util.hpp"
@@ -18,19 +19,33 @@ using ocmb::test::TempPath;
 namespace {
 
 // Writes the SVG of `args` (an ocmb command line ending in the output option)
-// to TempPath(name), checks that it parses and renders, and returns its text.
-std::string Svg(const std::string& args, const std::string& name) {
+// to TempPath(name), checks that it parses, renders and keeps every label
+// inside the picture, and returns its text; `err` gets the command's stderr.
+std::string Svg(const std::string& args, const std::string& name, std::string* err = nullptr) {
   const std::string path = TempPath(name);
   std::remove(path.c_str());
   const auto r = Run(args + " '" + path + "'");
   INFO(args << "\n" << r.err);
   REQUIRE(r.code == 0);
+  if (err) *err = r.err;
   const std::string check = "/usr/bin/python3 '" OCMB_SOURCE_DIR "/tests/svg_check.py' '" + path +
                             "' --png-dir '" OCMB_TEST_TMP "' > '" + path + ".check' 2>&1";
   const int status = std::system(check.c_str());
   INFO(Slurp(path + ".check"));
   REQUIRE(status == 0);
   return Slurp(path);
+}
+
+// A copy of a shipped mechanism with `from` replaced by `to`, in the test folder.
+std::string Variant(const std::string& mechanism, const std::string& from, const std::string& to,
+                    const std::string& name) {
+  std::string text = Slurp(OCMB_SOURCE_DIR "/mechanisms/" + mechanism);
+  const size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const std::string path = TempPath(name);
+  std::ofstream(path) << text;
+  return path;
 }
 
 bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -198,4 +213,60 @@ TEST_CASE("analyze --export-controller: T, J̄, S, T (S J̄)⁺ and T·N(S J̄)"
   const auto bad = Run("analyze mechanisms/uw_hexapod.yaml --export-controller /nonexistent/dir/c.json");
   CHECK(bad.code == 2);
   CHECK(Has(bad.err, "cannot write"));
+}
+
+TEST_CASE("plot: defaults to the file's first two task rows, and says when the rows are degenerate", "[plot]") {
+  std::string err;
+  const std::string xy = Svg("plot mechanisms/planar_five_bar.yaml -o", "five_bar_default.svg", &err);
+  CHECK(err.empty());
+  CHECK(Has(xy, "v_x (x) [m/rad]"));
+  CHECK(Has(xy, "v_y (y) [m/rad]"));
+  // A planar task of three rows, in the file's order: the first two, said.
+  const std::string three = Variant("planar_five_bar.yaml", "task: {required: [x, y]}",
+                                    "task: {required: [x, y, rz]}", "five_bar_xyrz.yaml");
+  const std::string first_two = Svg("plot " + three + " -o", "five_bar_xyrz.svg", &err);
+  CHECK(err == "plot: the task has 3 coordinates (x, y, rz); plotting the first two, x, y (choose others with "
+               "--coords)\n");
+  CHECK(Has(first_two, "v_x (x)"));
+  CHECK(!Has(first_two, "(rx)"));
+  Svg("plot mechanisms/general_6_6_hexapod.yaml -o", "general_default.svg", &err);
+  CHECK(err == "plot: the task has 6 coordinates (rx, ry, rz, x, y, z); plotting the first two, rx, ry (choose "
+               "others with --coords)\n");
+  // Rows the mechanism cannot move in: drawn, and said on stderr (exit 0).
+  Svg("plot mechanisms/planar_five_bar.yaml --coords rx,ry -o", "five_bar_rxry.svg", &err);
+  CHECK(err == "plot: warning: the rows rx, ry have rank 0 in the nominal mechanism, so every ellipse is a "
+               "point; choose coordinates the mechanism moves in with --coords\n");
+  Svg("plot mechanisms/planar_five_bar.yaml --coords x,rx -o", "five_bar_xrx.svg", &err);
+  CHECK(Has(err, "have rank 1 in the nominal mechanism, so every ellipse is a segment"));
+}
+
+TEST_CASE("pictures: units per axis, unstable sets titled so", "[plot]") {
+  // Force per unit strut force along x, y: a ratio, not in/in.
+  const std::string force = Svg("plot mechanisms/uw_hexapod.yaml --coords x,y --kind force -o", "uw_xy_force.svg");
+  CHECK(Has(force, "force f_x (x) [dimensionless]"));
+  CHECK(!Has(force, "in/in"));
+  const std::string unstable = Svg("plot mechanisms/uw_hexapod.yaml --fail strut4:lost -o", "uw_lost4.svg");
+  CHECK(Has(unstable, "With faults: 5 DOF, NOT tolerated, unstable"));
+  CHECK(!Has(Svg("plot mechanisms/uw_hexapod.yaml --fail strut4-top -o", "uw_top4.svg"), "unstable"));
+  // A rotation with a translation: each axis in its own unit.
+  const std::string mixed =
+      Svg("track mechanisms/uw_hexapod.yaml --coords rx,x --fail strut4-top --spiral samples=16 --svg",
+          "uw_track_mixed.svg");
+  CHECK(Has(mixed, ">rx [×10⁻³ rad]<"));
+  CHECK(Has(mixed, ">x / L [×10⁻³, L = 4.062 in]<"));
+}
+
+TEST_CASE("pictures keep every label inside the picture, whatever the names", "[plot]") {
+  // tests/svg_check.py measures every <text> with the font's advance widths.
+  std::string name = "A mechanism named at length";
+  while (name.size() < 240) name += ", the platform, its joints, its purpose and its history";
+  const std::string file =
+      Variant("uw_hexapod.yaml", "name: UW mutually orthogonal hexapod (representative dimensions)", "name: " + name,
+              "long_name.yaml");
+  const std::string faults = " --fail strut1-top.1,strut2-top.2,strut3-base.3,strut5-top.1,strut6-base.2";
+  for (const char* layout : {"", " --overlay"})
+    for (const char* kind : {"velocity", "force"})
+      CHECK(!Has(Svg("plot " + file + faults + " --kind " + kind + layout + " -o", "long_plot.svg"), name));
+  CHECK(!Has(Svg("track " + file + faults + " --spiral samples=16 --svg", "long_track.svg"), name));
+  CHECK(!Has(Svg("scan " + file + " --max-faults 1 --plot", "long_scan.svg"), name));
 }

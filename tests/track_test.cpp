@@ -102,7 +102,7 @@ TEST_CASE("option parsing: coordinates and spiral", "[track]") {
   CHECK_THROWS_WITH(Track(Uw().mechanism, {}, o), Catch::Contains("samples"));
 }
 
-TEST_CASE("2-D ellipses: the velocity ellipse is {S J̄ q}, the force ellipse its polar; degenerate cases", "[track]") {
+TEST_CASE("2-D ellipses: the velocity ellipse is {S J̄ q}, the force ellipse its polar, degenerate cases", "[track]") {
   const io::LoadedMechanism uw = Uw();
   const Analysis a = Analyze(uw.mechanism, ParseFaultList(uw.mechanism, "strut4-top"));
   const TaskRows rows = SelectTaskRows(a, {0, 1});
@@ -224,7 +224,7 @@ TEST_CASE("uw_hexapod strut4-top: corrected tracking matches nominal, uncorrecte
   CHECK(drift_nominal > 1e-4);
 }
 
-TEST_CASE("track: RKMK4 converges at fourth order; mixed coordinates are scaled by L", "[track]") {
+TEST_CASE("track: RKMK4 converges at fourth order, mixed coordinates are scaled by L", "[track]") {
   const io::LoadedMechanism uw = Uw();
   const FaultSet faults = ParseFaultList(uw.mechanism, "strut4-top");
   TrackOptions o = Quick(16, 1);

@@ -1,6 +1,8 @@
 // ocmb plot FILE [--fail F]… [--scenario NAME]… [--coords rx,ry] [--kind velocity|force]
 //           [--overlay] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
 // The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism.
+#include <iostream>
+
 #include "common.hpp"
 #include "ocmb/analysis.hpp"
 #include "ocmb/error.hpp"
@@ -10,6 +12,22 @@
 namespace ocmb::cli {
 
 namespace {
+
+// The file's first two task coordinates, in its order, when it lists two or
+// more (said on stderr when it lists more), else rx, ry.
+std::array<int, 2> PlotCoordinates(const io::LoadedMechanism& loaded) {
+  const std::vector<int>& task = loaded.task_in_file_order;
+  if (task.size() < 2) return {0, 1};
+  if (task.size() > 2) {
+    std::string all;
+    for (int c : task) all += std::string(all.empty() ? "" : ", ") + kTaskCoordinateNames[c];
+    std::cerr << "plot: the task has " << task.size() << " coordinates (" << all << "); plotting the first two, "
+              << kTaskCoordinateNames[task[0]] << ", " << kTaskCoordinateNames[task[1]]
+              << " (choose others with --coords)\n";
+  }
+  return {task[0], task[1]};
+}
+
 struct PlotArgs {
   std::string file, output, coords, kind = "velocity";
   std::vector<std::string> fails, scenarios;
@@ -25,8 +43,8 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
       ->required();
   AddFaultOptions(cmd, args->fails, args->scenarios);
   cmd->add_option("--coords", args->coords,
-                  "the two task coordinates of the plane, e.g. rx,ry (default: the file's task when it "
-                  "requires exactly two, else rx,ry)");
+                  "the two task coordinates of the plane, e.g. rx,ry (default: the first two of the file's "
+                  "task, else rx,ry)");
   cmd->add_option("--kind", args->kind, "velocity ellipse {S Jbar q : |q| = 1} or force ellipse "
                                         "{f : (S Jbar)^T f = tau, |tau| = 1}")
       ->check(CLI::IsMember({"velocity", "force"}));
@@ -37,8 +55,10 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(args->file);
     PrintWarnings(loaded);
     const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
-    std::array<int, 2> coordinates = DefaultCoordinatePair(loaded.mechanism);
-    if (!args->coords.empty()) {
+    std::array<int, 2> coordinates{0, 1};
+    if (args->coords.empty()) {
+      coordinates = PlotCoordinates(loaded);
+    } else {
       try {
         coordinates = ParseCoordinatePair(args->coords);
       } catch (const InputError& e) {
@@ -50,6 +70,11 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
     const Options options = args->analysis.ToOptions();
     const Analysis nominal = Analyze(loaded.mechanism, {}, options);
     const Analysis faulted = Analyze(loaded.mechanism, faults, options);
+    if (const TaskRows rows = SelectTaskRows(nominal, {coordinates[0], coordinates[1]}); rows.rank < 2)
+      std::cerr << "plot: warning: the rows " << kTaskCoordinateNames[coordinates[0]] << ", "
+                << kTaskCoordinateNames[coordinates[1]] << " have rank " << rows.rank
+                << " in the nominal mechanism, so every ellipse is " << (rows.rank == 1 ? "a segment" : "a point")
+                << "; choose coordinates the mechanism moves in with --coords\n";
     Output out(args->output);
     io::WriteEllipseSvg(nominal, faulted, coordinates, kind,
                         args->overlay ? io::EllipseLayout::kOverlay : io::EllipseLayout::kSideBySide, out.stream());

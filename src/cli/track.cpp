@@ -2,6 +2,10 @@
 //            [--spiral turns=…,amplitude=…,samples=…] [--format text|csv|json] [-o OUT] [--svg OUT.svg]
 //            [--rank-tol TOL] [--method fast|dense]
 // The paper's Fig. 3: a spiral tracked nominal, faulted uncorrected and faulted corrected.
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
 #include "common.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/svg.hpp"
@@ -11,6 +15,26 @@
 namespace ocmb::cli {
 
 namespace {
+
+// A case whose struts leave their stroke: the simulation goes on (it is
+// kinematic), the real platform would not.
+void WarnAboutStroke(const TrackResult& r) {
+  double worst = 0;
+  for (const TrackCase& c : r.cases) {
+    if (!(c.stroke_use > 1)) continue;  // NaN: no strokes in the file
+    worst = std::max(worst, c.stroke_use);
+    std::cerr << "track: warning: the " << ToString(c.kind) << " case uses " << std::lround(100 * c.stroke_use)
+              << " % of a strut's stroke, beyond its limit\n";
+  }
+  if (worst > 0) {
+    std::ostringstream amplitude;
+    amplitude.precision(2);
+    amplitude << r.spiral.amplitude / worst;
+    std::cerr << "  a smaller spiral stays within it, e.g. --spiral amplitude=" << amplitude.str()
+              << " (this one: " << r.spiral.amplitude << "; the default keeps every strut within half its stroke)\n";
+  }
+}
+
 struct TrackArgs {
   std::string file, output, svg, coords, spiral, format = "text";
   std::vector<std::string> fails, scenarios;
@@ -61,6 +85,7 @@ void RegisterTrack(CLI::App& app, int& exit_code) {
     } catch (const InputError& e) {
       throw InputError(e.message(), e.file().empty() ? args->file : e.file(), e.line(), e.column());
     }
+    WarnAboutStroke(result);
     Output out(args->output);
     if (args->format == "json") io::WriteTrackJson(result, loaded.mechanism, out.stream());
     else if (args->format == "csv") io::WriteTrackCsv(result, out.stream());
@@ -68,7 +93,7 @@ void RegisterTrack(CLI::App& app, int& exit_code) {
     out.Close();
     if (!args->svg.empty()) {
       Output svg(args->svg);
-      io::WriteTrackSvg(result, loaded.mechanism.name, svg.stream());
+      io::WriteTrackSvg(result, loaded.mechanism, svg.stream());
       svg.Close();
     }
     exit_code = kOk;

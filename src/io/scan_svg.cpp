@@ -1,9 +1,11 @@
 // `ocmb scan --plot`: per fault count k, the tolerated fraction of the analysed
-// sets and the worst-case relative task manipulability, as two bar charts.
+// sets and the worst-case relative task manipulability of the tolerated sets,
+// as two bar charts.
 #include <cstdio>
 #include <string>
 
 #include "ocmb/io/scan_report.hpp"
+#include "svg_text.hpp"
 #include "xml_escape.hpp"
 
 namespace ocmb::io {
@@ -48,9 +50,33 @@ void Panel(std::ostream& out, double x0, double y0, double w, double h, const st
       << "\" text-anchor=\"middle\" font-size=\"12\">faults per set (k)</text>\n";
 }
 
+std::string Join(const nlohmann::ordered_json& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
+  return out;
+}
+
+// "fault kinds stuck, torque (axis), only *-actuator; every set of 1 to K = 5 faults"
+std::string WhatWasScanned(const nlohmann::ordered_json& report) {
+  const nlohmann::ordered_json options = report.value("options", nlohmann::ordered_json::object());
+  std::string s = "fault kinds " + (options.contains("kinds") ? Join(options["kinds"]) : "?");
+  if (options.contains("granularity")) s += " (" + options["granularity"].get<std::string>() + ")";
+  if (options.contains("only") && !options["only"].empty()) s += ", only " + Join(options["only"]);
+  const std::string K = options.contains("max_faults") ? std::to_string(options["max_faults"].get<int>())
+                                                       : std::to_string(report["by_size"].size());
+  return s + "; every set of 1 to K = " + K + " faults";
+}
+
 }  // namespace
 
 void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
+  // The worst ratio over the tolerated sets: a failing set's 0 says nothing
+  // about how much a tolerable fault costs. Reports that predate the key give
+  // the worst over every analysed set, and the panel says so.
+  const char* const kTolerated = "worst_tolerated_manipulability_ratio";
+  bool tolerated_only = true;
+  for (const auto& z : report["by_size"]) tolerated_only = tolerated_only && z.contains(kTolerated);
+  const char* const worst_key = tolerated_only ? kTolerated : "worst_manipulability_ratio";
   std::vector<double> fraction, worst;
   std::vector<bool> analysed, has_worst;
   double top_worst = 1;
@@ -58,8 +84,8 @@ void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
     const double n = static_cast<double>(z["sets"].get<std::uint64_t>() - z["skipped"].get<std::uint64_t>());
     analysed.push_back(n > 0);
     fraction.push_back(n > 0 ? static_cast<double>(z["tolerated"].get<std::uint64_t>()) / n : 0);
-    has_worst.push_back(!z["worst_manipulability_ratio"].is_null());
-    worst.push_back(has_worst.back() ? z["worst_manipulability_ratio"].get<double>() : 0);
+    has_worst.push_back(z.contains(worst_key) && !z[worst_key].is_null());
+    worst.push_back(has_worst.back() ? z[worst_key].get<double>() : 0);
     top_worst = std::max(top_worst, worst.back());
   }
   const double width = 880, height = 420;
@@ -69,10 +95,16 @@ void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
   const std::string order = report["fault_tolerance_order"].is_null()
                                 ? "none (nominal not tolerated)"
                                 : std::to_string(report["fault_tolerance_order"].get<int>());
+  const double room = width - 20;
   out << "<text x=\"" << F(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">"
-      << XmlEscape(report["mechanism"].get<std::string>()) << ": fault-tolerance order " << order << "</text>\n";
-  Panel(out, 70, 80, 330, 270, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
-  Panel(out, 520, 80, 330, 270, "worst-case manipulability ratio (vs nominal)", worst, has_worst, top_worst);
+      << XmlEscape(FitText(report["mechanism"].get<std::string>(), 16, false, room)) << "</text>\n";
+  out << "<text x=\"" << F(width / 2) << "\" y=\"46\" text-anchor=\"middle\" font-size=\"13\">"
+      << XmlEscape(FitText("fault-tolerance order " + order + "; " + WhatWasScanned(report), 13, false, room))
+      << "</text>\n";
+  Panel(out, 70, 104, 330, 250, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
+  Panel(out, 520, 104, 330, 250,
+        tolerated_only ? "worst manipulability ratio of tolerated sets" : "worst manipulability ratio (all sets)",
+        worst, has_worst, top_worst);
   out << "</svg>\n";
 }
 

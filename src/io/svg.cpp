@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "svg_text.hpp"
 #include "xml_escape.hpp"
 
 namespace ocmb::io {
@@ -52,10 +53,19 @@ class Svg {
 
   void Raw(const std::string& s) { body_ << s << "\n"; }
   void GrowTo(double height) { height_ = std::max(height_, height); }
+  // Horizontal text is shortened with "…" where it would run out of the picture.
   void Text(double x, double y, const std::string& text, double size, const std::string& anchor = "start",
             const std::string& extra = "") {
+    std::string shown = text;
+    if (extra.find("transform") == std::string::npos) {
+      const double margin = 4;
+      const double room = anchor == "middle" ? 2 * std::min(x, width_ - x) - 2 * margin
+                          : anchor == "end"  ? x - margin
+                                             : width_ - x - margin;
+      shown = FitText(text, size, extra.find("bold") != std::string::npos, room);
+    }
     body_ << "<text x=\"" << Px(x) << "\" y=\"" << Px(y) << "\" font-size=\"" << Px(size)
-          << "\" text-anchor=\"" << anchor << "\"" << (extra.empty() ? "" : " " + extra) << ">" << XmlEscape(text)
+          << "\" text-anchor=\"" << anchor << "\"" << (extra.empty() ? "" : " " + extra) << ">" << XmlEscape(shown)
           << "</text>\n";
   }
   void Line(double x1, double y1, double x2, double y2, const std::string& style) {
@@ -326,12 +336,17 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
   const std::vector<int> rows(coordinates.begin(), coordinates.end());
   const TaskRows nominal_rows = SelectTaskRows(nominal, rows);
   const TaskRows faulted_rows = SelectTaskRows(faulted, rows);
-  const std::string unit = kind == EllipseKind::kVelocity ? nominal_rows.unit : ForceUnit(nominal_rows.unit);
+  std::string unit = kind == EllipseKind::kVelocity ? nominal_rows.unit : ForceUnit(nominal_rows.unit);
+  // A rate per unit actuator rate, or a force per unit actuator force, of the
+  // same kind (in per in, N per N) has no unit.
+  if (const size_t slash = unit.find('/');
+      slash != std::string::npos && unit.compare(0, slash, unit, slash + 1, std::string::npos) == 0)
+    unit = "1";
   const bool has_faults = !faulted.faults.empty();
 
   std::vector<EllipseCase> cases;
   EllipseCase n;
-  n.title = "Nominal: " + std::to_string(nominal.dof) + " DOF";
+  n.title = "Nominal: " + std::to_string(nominal.dof) + " DOF" + (nominal.stable ? "" : ", unstable");
   n.faults = "no faults";
   n.ellipse = TaskPlaneEllipse(nominal_rows, kind);
   n.summary = SemiAxesText(n.ellipse, unit);
@@ -339,7 +354,7 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
   if (has_faults) {
     EllipseCase f;
     f.title = "With faults: " + std::to_string(faulted.dof) + " DOF, " +
-              (faulted.verdict.tolerated ? "tolerated" : "NOT tolerated");
+              (faulted.verdict.tolerated ? "tolerated" : "NOT tolerated") + (faulted.stable ? "" : ", unstable");
     f.faults = Clip(FaultList(faulted), 56);
     f.ellipse = TaskPlaneEllipse(faulted_rows, kind);
     f.summary = SemiAxesText(f.ellipse, unit);
@@ -438,7 +453,8 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
 
 // --- Fig. 3: tracking --------------------------------------------------------------
 
-void WriteTrackSvg(const TrackResult& r, const std::string& mechanism_name, std::ostream& out) {
+void WriteTrackSvg(const TrackResult& r, const Mechanism& mechanism, std::ostream& out) {
+  const std::string& mechanism_name = mechanism.name;
   double extent = 0;
   for (const Vector2d& d : r.desired) extent = std::max(extent, d.cwiseAbs().maxCoeff());
   for (const TrackCase& c : r.cases)
@@ -463,7 +479,17 @@ void WriteTrackSvg(const TrackResult& r, const std::string& mechanism_name, std:
            12, "middle");
   svg.Text(width / 2, 66, "faults: " + Clip(faults, 100), 12, "middle");
 
-  const std::string unit_label = "[" + scale.prefix + r.unit + "]";
+  // Each axis in its own unit: with a rotation and a translation, the
+  // translation is shown divided by L (TrackResult::length_scale).
+  auto axis_label = [&](int c) {
+    const std::string name = kTaskCoordinateNames[c];
+    if (c < 3) return name + " [" + scale.prefix + "rad]";
+    if (r.length_scale != 1) {
+      const std::string factor = scale.prefix.empty() ? "" : scale.prefix.substr(0, scale.prefix.size() - 1) + ", ";
+      return name + " / L [" + factor + "L = " + Short(r.length_scale) + " " + mechanism.length_unit + "]";
+    }
+    return name + " [" + scale.prefix + mechanism.length_unit + "]";
+  };
   const char* colours[3] = {kNominalColour, kFaultedColour, kCorrectedColour};
   const std::string titles[3] = {"Nominal (no faults)", "Faulted, uncorrected", "Faulted, corrected"};
   const std::string subtitles[3] = {"θ̇ = M Sᵀ ẋ_d", "θ̇_cmd = M Sᵀ ẋ_d, realised as θ̇ = T Tᵀ θ̇_cmd",
@@ -482,7 +508,7 @@ void WriteTrackSvg(const TrackResult& r, const std::string& mechanism_name, std:
     svg.Text(centre, 107, subtitles[k], 12, "middle");
     svg.Text(centre, 124, "RMS error " + Short(c.rms_error, 3) + ", max " + Short(c.max_error, 3) + " " + r.unit,
              12, "middle");
-    DrawAxes(svg, p, scale.step, c0 + " " + unit_label, c1 + " " + unit_label);
+    DrawAxes(svg, p, scale.step, axis_label(r.coordinates[0]), axis_label(r.coordinates[1]));
     std::vector<Vector2d> desired, traced;
     for (const Vector2d& d : r.desired) desired.push_back(p.P(d));
     for (const Vector2d& q : c.path)

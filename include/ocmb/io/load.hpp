@@ -16,6 +16,7 @@ struct LoadedMechanism {
   std::vector<std::pair<std::string, FaultSet>> scenarios;  ///< in file order
   std::vector<std::string> warnings;  ///< `file:line:column: warning: …`
   std::string angle_unit;             ///< as written in the file
+  std::vector<int> task_in_file_order;  ///< task.required as written (Mechanism::task_required is sorted)
   bool is_hexapod = false;
   std::optional<HexapodSpec> hexapod_spec;  ///< to rebuild the platform at other poses
   Pose pose;                                ///< the analysed pose (hexapods)

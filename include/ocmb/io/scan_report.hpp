@@ -24,7 +24,11 @@ void WriteScanCsv(const nlohmann::ordered_json& report, std::ostream& out);
 void WriteRowHeader(std::ostream& out);
 void WriteRow(const SetResult& row, const std::vector<std::string>& universe, std::ostream& out);
 
-/// `scan --plot`: tolerated fraction and worst-case manipulability per k (SVG).
+/// `scan --plot`: per k, the tolerated fraction of the analysed sets and the
+/// worst-case manipulability ratio of the tolerated ones
+/// (`by_size[].worst_tolerated_manipulability_ratio`; reports without that key
+/// show `worst_manipulability_ratio` over every set, and say so). The title
+/// names the fault kinds, granularity, globs and K (SVG).
 void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out);
 
 /// Combines the JSON reports of shards 0..N−1 of one scan into the report the

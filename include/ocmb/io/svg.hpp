@@ -23,7 +23,8 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
                      EllipseKind kind, EllipseLayout layout, std::ostream& out);
 
 /// Three panels (nominal, uncorrected, corrected): the traced path against
-/// the desired spiral, on one scale, with each case's RMS error.
-void WriteTrackSvg(const TrackResult& result, const std::string& mechanism_name, std::ostream& out);
+/// the desired spiral, on one scale, with each case's RMS error; each axis
+/// labelled in its coordinate's unit (`mechanism`: name and length unit).
+void WriteTrackSvg(const TrackResult& result, const Mechanism& mechanism, std::ostream& out);
 
 }  // namespace ocmb::io

@@ -1,0 +1,65 @@
+// `ocmb scan --plot` (io::WriteScanSvg): the worst-ratio panel shows the
+// tolerated sets only, when the report carries their worst ratio, and the
+// title says what was scanned.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "ocmb/io/scan_report.hpp"
+
+using nlohmann::ordered_json;
+
+namespace {
+
+ordered_json Golden(const std::string& name) {
+  std::ifstream in(OCMB_SOURCE_DIR "/tests/golden/" + name + ".json");
+  return ordered_json::parse(in);
+}
+
+std::string Svg(const ordered_json& report) {
+  std::ostringstream out;
+  ocmb::io::WriteScanSvg(report, out);
+  return out.str();
+}
+
+bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+int Count(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+// The bar labels of the second (worst-ratio) panel, which starts at x = 520.
+std::string SecondPanel(const std::string& svg) { return svg.substr(svg.find("worst manipulability ratio")); }
+
+}  // namespace
+
+TEST_CASE("scan chart: the title says the kinds, the globs and K", "[scan_svg]") {
+  const std::string svg = Svg(Golden("uw_hexapod.actuator-scan"));
+  CHECK(Has(svg, ">UW mutually orthogonal hexapod (representative dimensions)<"));
+  CHECK(Has(svg, ">fault-tolerance order 3; fault kinds stuck (joint), only *-actuator; every set of 1 to K = 5 "
+                 "faults<"));
+  CHECK(Has(Svg(Golden("uw_hexapod.scan")), "fault kinds stuck, torque, lost (joint); every set of 1 to K = 1 "
+                                             "faults"));
+}
+
+TEST_CASE("scan chart: the worst ratio of the tolerated sets, not a failing set's 0", "[scan_svg]") {
+  ordered_json report = Golden("uw_hexapod.actuator-scan");
+  // Without the key (reports of older ocmb): every set, and said so; k = 4 shows a failing set's 0.
+  const std::string old = SecondPanel(Svg(report));
+  CHECK(Has(old, "worst manipulability ratio (all sets)"));
+  CHECK(Count(old, ">0.00<") == 3);  // the axis' 0 and the bars of k = 4 and 5
+  // With it: k = 4 has 12 tolerated sets, k = 5 none.
+  const double tolerated[5] = {0.8165, 0.5774, 0.4082, 0.3333, -1};
+  for (size_t k = 0; k < 5; ++k)
+    report["by_size"][k]["worst_tolerated_manipulability_ratio"] =
+        tolerated[k] < 0 ? ordered_json() : ordered_json(tolerated[k]);
+  const std::string now = SecondPanel(Svg(report));
+  CHECK(Has(now, "worst manipulability ratio of tolerated sets"));
+  CHECK(Has(now, ">0.33<"));
+  CHECK(Has(now, ">n/a<"));
+  CHECK(Count(now, ">0.00<") == 1);  // the axis' 0 only
+}
