@@ -49,7 +49,7 @@ double MaxDifference(const json& a, const json& b) {
 }
 }  // namespace
 
-TEST_CASE("uw_hexapod: nominal 6 DOF; strut4-top gives the paper's figures", "[cli]") {
+TEST_CASE("uw_hexapod: nominal 6 DOF, strut4-top gives the paper's figures", "[cli]") {
   const json nominal = AnalyzeJson("mechanisms/uw_hexapod.yaml");
   CHECK(nominal["dof"] == 6);
   CHECK(nominal["verdict"]["tolerated"] == true);
@@ -188,4 +188,83 @@ TEST_CASE("bad faults on the command line list the valid names", "[cli]") {
   CHECK(c.code == 2);
   CHECK_THAT(c.err, Catch::Contains("contradict each other"));
   CHECK(Run("analyze mechanisms/nonexistent.yaml").code == 2);
+}
+
+TEST_CASE("an unknown option names the nearest option of its command", "[cli]") {
+  const auto r = Run("analyze mechanisms/uw_hexapod.yaml --faults strut4-top");
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err ==
+        "command line: error: 'ocmb analyze' has no option '--faults'; did you mean '--fail'? valid options: "
+        "--fail, --format, --output, --rank-tol, --method, -o, --scenario, --require-tolerated, "
+        "--export-controller\n"
+        "       run 'ocmb --help' or 'ocmb COMMAND --help'\n");
+  const auto scan = Run("scan mechanisms/uw_hexapod.yaml --max-fault=2");
+  CHECK(scan.code == 2);
+  CHECK_THAT(scan.err, Catch::StartsWith("command line: error: 'ocmb scan' has no option '--max-fault'; did you "
+                                         "mean '--max-faults'?"));
+  // Nothing close: the valid options, nearest first, without a guess.
+  const auto far = Run("diff a.json b.json --zzzzzzzzzz");
+  CHECK(far.code == 2);
+  CHECK_THAT(far.err, Catch::StartsWith("command line: error: 'ocmb diff' has no option '--zzzzzzzzzz'; valid "
+                                        "options: "));
+  // An extra word that is not an option keeps CLI11's message.
+  CHECK_THAT(Run("analyze mechanisms/uw_hexapod.yaml extra").err,
+             Catch::StartsWith("command line: error: The following argument was not expected: extra"));
+}
+
+TEST_CASE("a directory given as a file is refused with exit 2", "[cli]") {
+  const std::string message = "mechanisms: error: 'mechanisms' is a directory; give a file\n";
+  for (const char* command : {"analyze mechanisms", "validate mechanisms", "plot mechanisms", "track mechanisms",
+                              "scan mechanisms", "scan mechanisms/uw_hexapod.yaml --poses mechanisms",
+                              "diff mechanisms tests/golden/uw_hexapod.nominal.json",
+                              "diff tests/golden/uw_hexapod.nominal.json mechanisms", "merge mechanisms"}) {
+    INFO(command);
+    const auto r = Run(command);
+    CHECK(r.code == 2);
+    CHECK(r.err == message);
+  }
+}
+
+TEST_CASE("plausibility warnings go to stderr and leave the exit code", "[cli]") {
+  // A pose in degrees in a file that says (or defaults to) radians.
+  std::string text = ocmb::test::Slurp(OCMB_SOURCE_DIR "/mechanisms/uw_hexapod.yaml");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  };
+  replace("angle: deg", "angle: rad");
+  replace("pose: {position: [0, 0, 1.443376], rpy: [0, 0, 0]}", "pose: {position: [0, 0, 1.443376], rpy: [0, 10, -3]}");
+  const std::string path = ocmb::test::TempPath("degrees_in_rad.yaml");
+  std::ofstream(path) << text;
+  const size_t line_start = text.rfind('\n', text.find("rpy: [0, 10, -3]")) + 1;
+  const size_t column = text.find("10, -3]") - line_start + 1;
+  int line = 1;
+  for (size_t i = 0; i < line_start; ++i) line += text[i] == '\n';
+  const auto r = Run("analyze " + path + " --format json");
+  CHECK(r.code == 0);
+  CHECK(r.err == path + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                     ": warning: pose.rpy[1] is 10 rad, more than a full turn; probably degrees: set "
+                     "units.angle: deg\n");
+  CHECK(Run("validate mechanisms/uw_hexapod.yaml").err.empty());  // 0 deg is no warning
+
+  // A spiral too large for the strokes: every case beyond 100 % is named.
+  const auto track = Run("track mechanisms/uw_hexapod.yaml --fail strut4-top --spiral amplitude=0.01");
+  CHECK(track.code == 0);
+  CHECK(track.err ==
+        "track: warning: the corrected case uses 143 % of a strut's stroke, beyond its limit\n"
+        "  a smaller spiral stays within it, e.g. --spiral amplitude=0.007 (this one: 0.01; the default keeps "
+        "every strut within half its stroke)\n");
+  CHECK(Run("track mechanisms/uw_hexapod.yaml --fail strut4-top").err.empty());
+
+  // A controller exported for an unstable fault set.
+  const std::string controller = ocmb::test::TempPath("unstable_controller.json");
+  const auto unstable = Run("analyze mechanisms/uw_hexapod.yaml --fail strut4:lost --export-controller " + controller);
+  CHECK(unstable.code == 0);
+  CHECK(unstable.err ==
+        "analyze: warning: the fault set is unstable (the payload moves with every actuator locked): the exported "
+        "maps command the actuated motion only and cannot hold or steer the unactuated one (see "
+        "unactuated_task_motion in the report)\n");
+  CHECK(Run("analyze mechanisms/uw_hexapod.yaml --fail strut4-top --export-controller " + controller).err.empty());
 }

@@ -1,5 +1,7 @@
 // ocmb analyze FILE [--fail F]… [--scenario NAME] [--format text|json|yaml] [-o OUT]
 //              [--require-tolerated] [--rank-tol TOL]
+#include <iostream>
+
 #include "common.hpp"
 #include "ocmb/analysis.hpp"
 #include "ocmb/io/report.hpp"
@@ -42,6 +44,10 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
     else io::WriteTextReport(analysis, out.stream());
     out.Close();
     if (!args->export_controller.empty()) {
+      if (!analysis.stable)
+        std::cerr << "analyze: warning: the fault set is unstable (the payload moves with every actuator "
+                     "locked): the exported maps command the actuated motion only and cannot hold or steer "
+                     "the unactuated one (see unactuated_task_motion in the report)\n";
       Output controller(args->export_controller);
       io::WriteControllerJson(analysis, controller.stream());
       controller.Close();

@@ -46,6 +46,24 @@ void Output::Close() {
   if (!*file_) throw InputError("writing '" + path_ + "' failed (disk full?)", "command line");
 }
 
+std::string UnknownOptionMessage(const CLI::App& app) {
+  const auto used = app.get_subcommands();
+  const CLI::App& cmd = used.empty() ? app : *used.back();
+  for (const std::string& arg : cmd.remaining()) {
+    if (arg.size() < 2 || arg[0] != '-' || (arg[1] >= '0' && arg[1] <= '9') || arg[1] == '.') continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    std::vector<std::string> options;
+    for (const CLI::Option* o : cmd.get_options()) {
+      if (o == cmd.get_help_ptr()) continue;
+      for (const std::string& l : o->get_lnames()) options.push_back("--" + l);
+      for (const std::string& s : o->get_snames()) options.push_back("-" + s);
+    }
+    const std::string command = used.empty() ? "'ocmb'" : "'ocmb " + cmd.get_name() + "'";
+    return command + " has no option '" + name + "'" + Suggest(name, NearestNames(name, options), "options");
+  }
+  return "";
+}
+
 void PrintWarnings(const io::LoadedMechanism& loaded) {
   for (const std::string& w : loaded.warnings) std::cerr << w << "\n";
 }

@@ -29,6 +29,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    const std::string unknown = cli::UnknownOptionMessage(app);
+    std::cerr << "command line: error: " << (unknown.empty() ? e.what() : unknown)
+              << "\n       run 'ocmb --help' or 'ocmb COMMAND --help'\n";
+    return cli::kBadInput;
   } catch (const CLI::ParseError& e) {
     std::cerr << "command line: error: " << e.what() << "\n       run 'ocmb --help' or 'ocmb COMMAND --help'\n";
     return cli::kBadInput;

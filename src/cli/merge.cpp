@@ -1,5 +1,6 @@
 // ocmb merge SHARD.json… [--format json|text|csv] [-o OUT]: shard outputs of one
 // scan combined into exactly the report of the unsharded scan.
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -20,6 +21,8 @@ void RegisterMerge(CLI::App& app, int& exit_code) {
   cmd->callback([files, format, output, &exit_code] {
     std::vector<nlohmann::ordered_json> shards;
     for (const std::string& f : *files) {
+      std::error_code ignored;
+      if (std::filesystem::is_directory(f, ignored)) throw InputError("'" + f + "' is a directory; give a file", f);
       std::ifstream in(f, std::ios::binary);
       if (!in) throw InputError("cannot open '" + f + "': no such file or not readable", f);
       std::stringstream text;

@@ -2,11 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "ocmb/hexapod.hpp"
 #include "yaml_node.hpp"
@@ -45,11 +48,22 @@ Units ReadUnits(const Node& root) {
   return u;
 }
 
-Pose ReadPose(const Node& n, const Units& units) {
+// `warnings` (when given) gets one for each angle of a `rad` file beyond 2π in
+// magnitude: a pose written in degrees without `units.angle: deg`.
+Pose ReadPose(const Node& n, const Units& units, std::vector<std::string>* warnings) {
   n.ExpectMap({"position", "rpy"});
   Pose p;
   p.p_BP_B = n.Get("position", "give the payload origin as position: [x, y, z]").Vector3();
-  if (n.Has("rpy")) p.rpy = n.Child("rpy").Vector3() * units.to_rad;
+  if (!n.Has("rpy")) return p;
+  const Node rpy = n.Child("rpy");
+  p.rpy = rpy.Vector3() * units.to_rad;
+  if (warnings && units.angle == "rad") {
+    constexpr double kTwoPi = 2 * 3.14159265358979323846;
+    for (const Node& angle : rpy.Items())
+      if (std::abs(angle.Number()) > kTwoPi)
+        warnings->push_back(angle.Warning(angle.path() + " is " + angle.String() +
+                                          " rad, more than a full turn; probably degrees: set units.angle: deg"));
+  }
   return p;
 }
 
@@ -68,14 +82,10 @@ Vector3d ReadAxis(const Node& n, std::vector<std::string>& warnings) {
     throw n.Error(n.path() + " has norm " + shown.str() + "; axes must be unit vectors, e.g. " + fix.str());
   }
   if (std::abs(norm - 1) > 1e-9) {
-    const InputError w = n.Error("");
-    std::string where = w.Formatted();
-    where = where.substr(0, where.size() - std::string("error: ").size());
     std::ostringstream shown;
     shown.precision(10);
     shown << norm;
-    warnings.push_back(where + "warning: " + n.path() + " has norm " + shown.str() +
-                       "; normalised to a unit vector");
+    warnings.push_back(n.Warning(n.path() + " has norm " + shown.str() + "; normalised to a unit vector"));
   }
   return a / norm;
 }
@@ -150,8 +160,10 @@ void ReadHexapod(const Node& root, const Units& units, LoadedMechanism& out) {
   if (!has_pose && !has_home)
     throw hex.Error("a hexapod needs 'pose: {position: [x, y, z], rpy: [r, p, y]}' at the top level "
                     "(or hexapod.home)");
-  const Pose pose = has_pose ? ReadPose(root.Child("pose"), units) : ReadPose(hex.Child("home"), units);
-  spec.home = has_home ? ReadPose(hex.Child("home"), units) : pose;
+  std::optional<Pose> home;
+  if (has_home) home = ReadPose(hex.Child("home"), units, &out.warnings);
+  const Pose pose = has_pose ? ReadPose(root.Child("pose"), units, &out.warnings) : *home;
+  spec.home = home ? *home : pose;
   try {
     out.mechanism = BuildHexapod(spec, pose);
   } catch (const InputError& e) {
@@ -250,7 +262,8 @@ void ReadChains(const Node& root, LoadedMechanism& out) {
   if (m.chains.empty()) throw chains.Error("'chains' is empty; a mechanism needs at least one chain");
 }
 
-void ReadTask(const Node& root, Mechanism& m) {
+void ReadTask(const Node& root, LoadedMechanism& out) {
+  Mechanism& m = out.mechanism;
   if (!root.Has("task")) return;
   const Node task = root.Child("task");
   task.ExpectMap({"required", "min_manipulability_ratio"});
@@ -265,6 +278,7 @@ void ReadTask(const Node& root, Mechanism& m) {
     m.task_required.push_back(index);
   }
   if (m.task_required.empty()) throw required.Error("task.required is empty; list at least one of " + JoinNames(valid) + " or drop 'task'");
+  out.task_in_file_order = m.task_required;
   std::sort(m.task_required.begin(), m.task_required.end());
   if (task.Has("min_manipulability_ratio")) {
     const Node r = task.Child("min_manipulability_ratio");
@@ -332,7 +346,7 @@ LoadedMechanism Read(const YAML::Node& yaml, const std::string& file) {
   } else {
     m.characteristic_length = DefaultCharacteristicLength(m);
   }
-  ReadTask(root, m);
+  ReadTask(root, out);
   ReadScenarios(root, out);
   return out;
 }
@@ -361,6 +375,9 @@ Source ReadSource(const std::string& path) {
   if (path == "-") {
     buffer << std::cin.rdbuf();
   } else {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(path, ignored))
+      throw InputError("'" + path + "' is a directory; give a file", path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("cannot open '" + path + "': no such file or not readable", path);
     buffer << in.rdbuf();
@@ -403,6 +420,65 @@ void CheckNesting(const std::string& text, const std::string& display_name) {
   }
 }
 
+// The first tab in the indentation of a block-context line (1-based line and
+// column), or {0, 0}. YAML indents with spaces only; yaml-cpp says "illegal map
+// value" somewhere after such a tab. Lines inside flow brackets, inside a quoted
+// scalar spanning lines or in a block scalar's body (`|`, `>`), and comment
+// lines, may start with tabs and are skipped.
+std::pair<int, int> IndentationTab(const std::string& text) {
+  int depth = 0, line = 0;
+  char quote = 0;
+  int block_indent = -1;  // indentation of the line that opened a block scalar
+  size_t start = 0;
+  while (start < text.size()) {
+    ++line;
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view row(text.data() + start, end - start);
+    const size_t spaces = std::min(row.find_first_not_of(' '), row.size());
+    const size_t content = std::min(row.find_first_not_of(" \t\r"), row.size());
+    const size_t tab = row.substr(0, content).find('\t');
+    start = end + 1;
+    if (block_indent >= 0) {
+      const bool blank = content == row.size() && tab == std::string_view::npos;
+      if (blank || static_cast<int>(spaces) > block_indent) continue;
+      block_indent = -1;
+    }
+    const bool block_context = depth == 0 && quote == 0;
+    const bool comment = content < row.size() && row[content] == '#';
+    if (block_context && tab != std::string_view::npos && !comment) return {line, static_cast<int>(tab) + 1};
+    // The rest of the line: quotes, brackets, comments, a block scalar indicator at its end.
+    char previous = ' ';
+    size_t last = std::string_view::npos;  // last character outside a comment
+    for (size_t i = content; i < row.size(); ++i) {
+      const char c = row[i];
+      if (quote) {
+        if (c == '\\' && quote == '"') ++i;
+        else if (c == quote) quote = 0;
+        last = i;
+        continue;
+      }
+      if (c == '#' && (previous == ' ' || previous == '\t' || i == content)) break;
+      if ((c == '"' || c == '\'') && (i == content || std::string_view(" \t[{,:-?").find(previous) != std::string_view::npos))
+        quote = c;
+      else if (c == '[' || c == '{') ++depth;
+      else if ((c == ']' || c == '}') && depth > 0) --depth;
+      if (c != ' ' && c != '\t' && c != '\r') last = i;
+      previous = c;
+    }
+    if (depth == 0 && quote == 0 && last != std::string_view::npos) {
+      size_t indicator = last;
+      while (indicator > content && (std::isdigit(static_cast<unsigned char>(row[indicator])) ||
+                                     row[indicator] == '+' || row[indicator] == '-'))
+        --indicator;
+      const bool opens = (row[indicator] == '|' || row[indicator] == '>') &&
+                         (indicator == content || row[indicator - 1] == ' ' || row[indicator - 1] == '\t');
+      if (opens) block_indent = static_cast<int>(spaces);
+    }
+  }
+  return {0, 0};
+}
+
 YAML::Node ParseTree(const std::string& text, const std::string& display_name, bool json) {
   constexpr size_t kMaxBytes = 64 << 20;
   if (text.size() > kMaxBytes)
@@ -437,6 +513,10 @@ YAML::Node ParseTree(const std::string& text, const std::string& display_name, b
   try {
     return YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
+    // A tab in the indentation at or before the place yaml-cpp gave up is the cause.
+    if (const auto [line, column] = IndentationTab(text); line > 0 && line <= e.mark.line + 1)
+      throw InputError("a tab in the indentation here; YAML indents with spaces only (replace the tab with spaces)",
+                       display_name, line, column);
     throw InputError("invalid YAML: " + e.msg + " (check the brackets, quotes and indentation here)",
                      display_name, e.mark.line + 1, e.mark.column + 1);
   }
@@ -464,7 +544,7 @@ std::vector<Pose> LoadPoses(const std::string& path, const std::string& angle_un
   units.angle = angle_unit;
   units.to_rad = angle_unit == "deg" ? 3.14159265358979323846 / 180 : 1.0;
   std::vector<Pose> poses;
-  for (const Node& p : root.Items()) poses.push_back(ReadPose(p, units));
+  for (const Node& p : root.Items()) poses.push_back(ReadPose(p, units, nullptr));
   if (poses.empty()) throw root.Error("the pose list is empty; give at least one {position: [x, y, z], rpy: [r, p, y]}");
   return poses;
 }

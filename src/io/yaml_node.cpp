@@ -13,6 +13,14 @@ InputError Node::Error(const std::string& message) const {
   return InputError(message, file_, known ? mark.line + 1 : 0, known ? mark.column + 1 : 0);
 }
 
+std::string Node::Warning(const std::string& message) const {
+  const InputError located = Error(message);
+  std::string where = located.file();
+  if (located.line() > 0) where += ":" + std::to_string(located.line());
+  if (located.column() > 0) where += ":" + std::to_string(located.column());
+  return (where.empty() ? "" : where + ": ") + "warning: " + message;
+}
+
 std::string Node::Describe() const {
   if (!node_.IsDefined() || node_.IsNull()) return "nothing";
   if (node_.IsMap()) return "a mapping";

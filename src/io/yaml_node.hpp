@@ -24,6 +24,8 @@ class Node {
 
   /// An error located at this node.
   InputError Error(const std::string& message) const;
+  /// `file:line:column: warning: message`, located at this node.
+  std::string Warning(const std::string& message) const;
 
   /// Requires a mapping whose keys are all in `allowed` (and none repeated).
   void ExpectMap(const std::vector<std::string>& allowed) const;
