@@ -5,9 +5,11 @@
 #include "ocmb/io/diff.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -373,7 +375,10 @@ TEST_CASE("diff: unreadable input exits 2 with file:line:column", "[diff]") {
 
 TEST_CASE("diff: the fast and the dense method agree on everything but method and rank margins", "[diff]") {
   // Two independent computations of the same analysis (SPEC §2: the fast path
-  // must agree with the paper's dense form): diff finds only what names them.
+  // must agree with the paper's dense form): with --strict-margins diff finds
+  // only what names them and their matrices' margins.
+  DiffOptions strict;
+  strict.strict_margins = true;
   for (const char* args : {"mechanisms/uw_hexapod.yaml --scenario top4-stuck",
                            "mechanisms/uw_hexapod.yaml --scenario strut4-lost",
                            "mechanisms/redundant_octopod.yaml --scenario s2-stuck-s5-torque",
@@ -381,9 +386,55 @@ TEST_CASE("diff: the fast and the dense method agree on everything but method an
                            "mechanisms/planar_five_bar.yaml --scenario a-torque"}) {
     INFO(args);
     const ordered_json fast = Report(args), dense = Report(std::string(args) + " --method dense");
-    for (const std::string& path : Paths(fast, dense)) {
+    const std::vector<std::string> paths = Paths(fast, dense, strict);
+    CHECK(std::find(paths.begin(), paths.end(), "method") != paths.end());
+    for (const std::string& path : paths) {
       INFO(path);
       CHECK((path == "method" || path.rfind("rank_margins.", 0) == 0));
     }
+    CHECK(Paths(fast, dense).empty());
   }
+}
+
+TEST_CASE("diff: a dense report of every golden case is the same as its approved (fast) one", "[diff]") {
+  // Switching method must not fail a golden check: across methods only the
+  // rank of a decision made on a matrix of the same name is compared.
+  std::ifstream manifest(OCMB_SOURCE_DIR "/tests/golden/goldens.txt");
+  std::string line;
+  int cases = 0;
+  while (std::getline(manifest, line)) {
+    std::istringstream words(line);
+    std::string name, program, command;
+    if (!(words >> name >> program >> command) || program != "ocmb" || command != "analyze") continue;
+    std::string args;
+    std::getline(words, args);
+    INFO(name << ":" << args);
+    const std::string dense = TempPath("diff_test.dense." + name + ".json");
+    REQUIRE(Run("analyze" + args + " --method dense -o " + dense).code == 0);
+    const auto r = Run("diff tests/golden/" + name + ".json " + dense);
+    INFO(r.out << r.err);
+    CHECK(r.code == 0);
+    CHECK(Run("diff --strict-margins tests/golden/" + name + ".json " + dense).code == 1);
+    ++cases;
+  }
+  CHECK(cases >= 24);
+  // Within one method the margins are compared in full.
+  ordered_json a = Report("mechanisms/uw_hexapod.yaml --method dense"), b = a;
+  b["rank_margins"]["passive_mobility"]["smallest_kept"] = 0.5;
+  CHECK(Paths(a, b) == std::vector<std::string>{"rank_margins.passive_mobility.smallest_kept"});
+  // Across methods a changed rank of a decision on the same matrix still counts.
+  ordered_json fast = Report("mechanisms/uw_hexapod.yaml");
+  REQUIRE(fast["rank_margins"]["dof"]["matrix"] == a["rank_margins"]["dof"]["matrix"]);
+  fast["rank_margins"]["dof"]["rank"] = 5;
+  CHECK(Paths(fast, a) == std::vector<std::string>{"rank_margins.dof.rank"});
+}
+
+TEST_CASE("diff: reports of different kinds are refused, not compared key by key", "[diff]") {
+  const auto r = Run("diff tests/golden/uw_hexapod.nominal.json tests/golden/uw_hexapod.scan.json");
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err == "command line: error: different report kinds: A is ocmb-report, B is ocmb-scan; diff compares "
+                 "two reports of one kind (two of 'ocmb analyze --format json', or two of 'ocmb scan --format "
+                 "json')\n");
+  CHECK(Run("diff tests/golden/uw_hexapod.scan.json tests/golden/uw_hexapod.scan.json").code == 0);
 }

@@ -1,5 +1,6 @@
-// ocmb diff A.json B.json [--rtol R] [--atol A]: compares two analysis reports by
-// what the mathematics fixes (include/ocmb/io/diff.hpp). Exit 0 same, 1 different.
+// ocmb diff A.json B.json [--rtol R] [--atol A] [--strict-margins]: compares two
+// reports of one kind by what the mathematics fixes (include/ocmb/io/diff.hpp).
+// Exit 0 same, 1 different, 2 unreadable or of different kinds.
 #include "ocmb/io/diff.hpp"
 
 #include <iostream>
@@ -36,10 +37,19 @@ void RegisterDiff(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--atol", args->options.atol, "absolute tolerance of numbers, report units (default 1e-10)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--strict-margins", args->options.strict_margins,
+                "also compare 'method' and the rank margins of decisions made on different matrices "
+                "(by default a fast and a dense report of one case are the same)");
   cmd->callback([args, &exit_code] {
     if (args->a == "-" && args->b == "-")
       throw InputError("only one of A and B can be '-' (standard input)", "command line");
     const nlohmann::ordered_json a = io::ReadReportFile(args->a), b = io::ReadReportFile(args->b);
+    if (a["format"] != b["format"])
+      throw InputError("different report kinds: A is " + a["format"].get<std::string>() + ", B is " +
+                           b["format"].get<std::string>() +
+                           "; diff compares two reports of one kind (two of 'ocmb analyze --format json', or "
+                           "two of 'ocmb scan --format json')",
+                       "command line");
     const std::vector<io::Difference> differences = io::DiffReports(a, b, args->options);
     for (const io::Difference& d : differences) std::cout << d.ToString() << "\n";
     if (differences.empty())

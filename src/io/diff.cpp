@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -224,6 +225,8 @@ class Differ {
     if (path == "force_ellipsoid.axes") return EllipsoidAxes("force_ellipsoid", a, b, false);
     if (path == "task.axes") return EllipsoidAxes("task", a, b, false);
     if (path == "hexapod.residual_M_Jbar_minus_T") return Residual(path, a, b);
+    if (!o_.strict_margins && path == "method") return;
+    if (!o_.strict_margins && path == "rank_margins") return RankMargins(path, a, b);
     Generic(path, a, b);
   }
 
@@ -459,6 +462,29 @@ class Differ {
     Generic(path, a, b);
   }
 
+  // A decision's margins are singular values of the `matrix` it names,
+  // relative to the norms of that method's factors: the fast and the dense
+  // method decide on different matrices (and scale even J̄ by different
+  // factors), so across methods only the rank of a decision made on a matrix
+  // of the same name is compared.
+  void RankMargins(const std::string& path, const ordered_json& a, const ordered_json& b) {
+    if (!a.is_object() || !b.is_object() || Find(root_a_, "", "method") == Find(root_b_, "", "method"))
+      return Generic(path, a, b);
+    for (const auto& [what, da] : a.items()) {
+      const auto db = b.find(what);
+      if (db == b.end()) {
+        Add(Join(path, what), Show(da), kAbsent);
+        continue;
+      }
+      if (!da.is_object() || !db->is_object() || !da.contains("matrix") || da["matrix"] != (*db)["matrix"])
+        continue;
+      const std::string rank_path = Join(Join(path, what), "rank");
+      if (da.contains("rank") && db->contains("rank")) Generic(rank_path, da["rank"], (*db)["rank"]);
+    }
+    for (const auto& [what, db] : b.items())
+      if (a.find(what) == a.end()) Add(Join(path, what), kAbsent, Show(db));
+  }
+
   // A list of names whose order carries no meaning.
   void Set(const std::string& path, const ordered_json& a, const ordered_json& b) {
     if (!a.is_array() || !b.is_array()) return Generic(path, a, b);
@@ -527,6 +553,8 @@ ordered_json ReadReportFile(const std::string& path) {
     s << std::cin.rdbuf();
     return ReadReportText(s.str(), "<stdin>");
   }
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw InputError("'" + path + "' is a directory; give a file", path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open '" + path + "': no such file or not readable", path);
   std::ostringstream s;
