@@ -66,10 +66,13 @@ std::vector<std::string> JointNames(const Chain& chain) {
 }  // namespace
 
 std::vector<std::string> NearestNames(const std::string& wanted, std::vector<std::string> names) {
-  std::stable_sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
-    return EditDistance(wanted, a) < EditDistance(wanted, b);
-  });
-  return names;
+  // One distance per name: a comparator computing them sorts in O(n log n) of them.
+  std::vector<std::pair<size_t, size_t>> order;  // (distance, position): ties keep the given order
+  for (size_t i = 0; i < names.size(); ++i) order.emplace_back(EditDistance(wanted, names[i]), i);
+  std::sort(order.begin(), order.end());
+  std::vector<std::string> sorted;
+  for (const auto& [distance, i] : order) sorted.push_back(std::move(names[i]));
+  return sorted;
 }
 
 std::string Suggest(const std::string& wanted, const std::vector<std::string>& names,
