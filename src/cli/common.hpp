@@ -43,9 +43,9 @@ struct AnalysisArgs {
 };
 void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args);
 
-/// After CLI11 found arguments it did not expect: "'ocmb analyze' has no option
-/// '--faults'; did you mean --fail?" for the first that looks like an option
-/// (with the subcommand's valid options when none is close), else "".
+/// After CLI11 found arguments it did not expect, for the first that looks like
+/// an option: "'ocmb analyze' has no option '--faults'; did you mean '--fail'?
+/// valid options: …" (the question only when one is close); else "".
 std::string UnknownOptionMessage(const CLI::App& app);
 
 /// Prints the loader's warnings to stderr.
