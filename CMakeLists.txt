@@ -17,12 +17,16 @@ if(OCMB_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 endif()
 
-# A second build of the same sources (another tree, a clean clone, CI) is then
-# mostly cache hits. Set before any target, whose launcher property it initialises.
+# A second build of the same sources (a clean clone in another folder, CI) is
+# then mostly cache hits: paths under the source folder are hashed relative to
+# it (CCACHE_BASEDIR) and the working directory is left out of the hash
+# (CCACHE_NOHASHDIR; it only names the folder in debug information). Set before
+# any target, whose launcher property it initialises.
 if(OCMB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(OCMB_CCACHE_PROGRAM ccache)
   if(OCMB_CCACHE_PROGRAM)
-    set(CMAKE_CXX_COMPILER_LAUNCHER ${OCMB_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+        ${OCMB_CCACHE_PROGRAM})
   endif()
 endif()
 

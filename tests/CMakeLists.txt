@@ -3,7 +3,21 @@ include(Catch)
 # Every test below is one Catch2 test case run by name (catch_discover_tests,
 # each with EXTRA_ARGS --warn NoTests): a name that CMake cuts (at a ';') then
 # matches nothing and fails instead of passing without running.
-add_library(ocmb_test_main OBJECT test_main.cpp)
+# test_main.cpp, and the paths the tests need (tests/test_paths.hpp) in one
+# generated file: no test source carries the tree's location, so ccache serves
+# another clone's objects (CI in a fresh folder).
+set(OCMB_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${OCMB_TEST_TMP})
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp CONTENT
+"#include \"test_paths.hpp\"
+namespace ocmb::test {
+const char* const kSourceDir = \"${PROJECT_SOURCE_DIR}\";
+const char* const kExe = \"$<TARGET_FILE:ocmb>\";
+const char* const kTestTmp = \"${OCMB_TEST_TMP}\";
+}  // namespace ocmb::test
+")
+add_library(ocmb_test_main OBJECT test_main.cpp ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
+target_include_directories(ocmb_test_main PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
@@ -20,13 +34,10 @@ target_compile_options(edge_test PRIVATE ${OCMB_WARNINGS})
 
 # CLI tests: the real executable on the shipped files.
 find_package(nlohmann_json 3 REQUIRED)
-set(OCMB_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-file(MAKE_DIRECTORY ${OCMB_TEST_TMP})
 foreach(t cli_test invalid_input_test scan_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
-  target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
-    OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(${t} ocmb)
   catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
@@ -51,8 +62,7 @@ foreach(t diff_test golden_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_io Catch2::Catch2)
   target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})
-  target_compile_definitions(${t} PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
-    OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(${t} ocmb)
   catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
@@ -76,13 +86,11 @@ add_executable(track_test track_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
 target_link_libraries(track_test PRIVATE ocmb_io Catch2::Catch2)
 target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(track_test PRIVATE ${OCMB_WARNINGS})
-target_compile_definitions(track_test PRIVATE OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(track_test EXTRA_ARGS --warn NoTests)
 add_executable(plot_test plot_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
 target_link_libraries(plot_test PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_options(plot_test PRIVATE ${OCMB_WARNINGS})
-target_compile_definitions(plot_test PRIVATE OCMB_EXE="$<TARGET_FILE:ocmb>"
-  OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCMB_TEST_TMP="${OCMB_TEST_TMP}")
+target_include_directories(plot_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(plot_test ocmb)
 catch_discover_tests(plot_test EXTRA_ARGS --warn NoTests)
 file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/*.svg)
@@ -97,7 +105,7 @@ add_test(NAME docs_pictures_current
 add_executable(scan_svg_test scan_svg_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
 target_link_libraries(scan_svg_test PRIVATE ocmb_io Catch2::Catch2)
 target_compile_options(scan_svg_test PRIVATE ${OCMB_WARNINGS})
-target_compile_definitions(scan_svg_test PRIVATE OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(scan_svg_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(scan_svg_test EXTRA_ARGS --warn NoTests)
 
 # ocmb scan --plot writes an SVG that parses and renders.

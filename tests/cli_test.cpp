@@ -228,7 +228,7 @@ TEST_CASE("a directory given as a file is refused with exit 2", "[cli]") {
 
 TEST_CASE("plausibility warnings go to stderr and leave the exit code", "[cli]") {
   // A pose in degrees in a file that says (or defaults to) radians.
-  std::string text = ocmb::test::Slurp(OCMB_SOURCE_DIR "/mechanisms/uw_hexapod.yaml");
+  std::string text = ocmb::test::Slurp(std::string(ocmb::test::kSourceDir) + "/mechanisms/uw_hexapod.yaml");
   const auto replace = [&](const std::string& from, const std::string& to) {
     const size_t at = text.find(from);
     REQUIRE(at != std::string::npos);

@@ -8,6 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "test_paths.hpp"
+
 namespace ocmb::test {
 
 struct RunResult {
@@ -16,7 +18,7 @@ struct RunResult {
 };
 
 inline std::string TempPath(const std::string& name) {
-  return std::string(OCMB_TEST_TMP) + "/" + name;
+  return std::string(kTestTmp) + "/" + name;
 }
 
 inline std::string Slurp(const std::string& path) {
@@ -30,7 +32,7 @@ inline std::string Slurp(const std::string& path) {
 inline RunResult Run(const std::string& args) {
   static int counter = 0;
   const std::string err = TempPath("stderr." + std::to_string(getpid()) + "." + std::to_string(counter++));
-  const std::string command = "cd '" OCMB_SOURCE_DIR "' && '" OCMB_EXE "' " + args + " 2>'" + err + "'";
+  const std::string command = "cd '" + std::string(kSourceDir) + "' && '" + kExe + "' " + args + " 2>'" + err + "'";
   RunResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;

@@ -399,7 +399,7 @@ TEST_CASE("diff: the fast and the dense method agree on everything but method an
 TEST_CASE("diff: a dense report of every golden case is the same as its approved (fast) one", "[diff]") {
   // Switching method must not fail a golden check: across methods only the
   // rank of a decision made on a matrix of the same name is compared.
-  std::ifstream manifest(OCMB_SOURCE_DIR "/tests/golden/goldens.txt");
+  std::ifstream manifest(std::string(ocmb::test::kSourceDir) + "/tests/golden/goldens.txt");
   std::string line;
   int cases = 0;
   while (std::getline(manifest, line)) {

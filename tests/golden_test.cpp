@@ -48,6 +48,7 @@
 
 #include "ocmb/io/diff.hpp"
 #include "ocmb/io/load.hpp"
+#include "test_paths.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::Vector3d;
@@ -57,7 +58,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = OCMB_SOURCE_DIR;
+const std::string kSource = ocmb::test::kSourceDir;
 const std::string kGoldenDir = kSource + "/tests/golden";
 
 // NAME → command, from tests/golden/goldens.txt.

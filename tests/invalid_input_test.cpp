@@ -15,7 +15,7 @@ using ocmb::test::Run;
 using ocmb::test::Slurp;
 
 TEST_CASE("every file in mechanisms/invalid is rejected with its expected message", "[invalid]") {
-  const fs::path folder = fs::path(OCMB_SOURCE_DIR) / "mechanisms" / "invalid";
+  const fs::path folder = fs::path(ocmb::test::kSourceDir) / "mechanisms" / "invalid";
   int count = 0;
   for (const auto& entry : fs::directory_iterator(folder)) {
     const fs::path p = entry.path();

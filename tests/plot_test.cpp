@@ -28,8 +28,8 @@ std::string Svg(const std::string& args, const std::string& name, std::string* e
   INFO(args << "\n" << r.err);
   REQUIRE(r.code == 0);
   if (err) *err = r.err;
-  const std::string check = "/usr/bin/python3 '" OCMB_SOURCE_DIR "/tests/svg_check.py' '" + path +
-                            "' --png-dir '" OCMB_TEST_TMP "' > '" + path + ".check' 2>&1";
+  const std::string check = "/usr/bin/python3 '" + std::string(ocmb::test::kSourceDir) + "/tests/svg_check.py' '" + path +
+                            "' --png-dir '" + ocmb::test::kTestTmp + "' > '" + path + ".check' 2>&1";
   const int status = std::system(check.c_str());
   INFO(Slurp(path + ".check"));
   REQUIRE(status == 0);
@@ -39,7 +39,7 @@ std::string Svg(const std::string& args, const std::string& name, std::string* e
 // A copy of a shipped mechanism with `from` replaced by `to`, in the test folder.
 std::string Variant(const std::string& mechanism, const std::string& from, const std::string& to,
                     const std::string& name) {
-  std::string text = Slurp(OCMB_SOURCE_DIR "/mechanisms/" + mechanism);
+  std::string text = Slurp(std::string(ocmb::test::kSourceDir) + "/mechanisms/" + mechanism);
   const size_t at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
@@ -141,8 +141,8 @@ TEST_CASE("track: uw_hexapod strut4-top, corrected matches nominal, uncorrected 
   CHECK(t["desired"].size() == 49);
 
   // The SVG written beside the report.
-  const std::string check = "/usr/bin/python3 '" OCMB_SOURCE_DIR "/tests/svg_check.py' '" + svg_path +
-                            "' --png-dir '" OCMB_TEST_TMP "' > '" + svg_path + ".check' 2>&1";
+  const std::string check = "/usr/bin/python3 '" + std::string(ocmb::test::kSourceDir) + "/tests/svg_check.py' '" + svg_path +
+                            "' --png-dir '" + ocmb::test::kTestTmp + "' > '" + svg_path + ".check' 2>&1";
   INFO(Slurp(svg_path + ".check"));
   REQUIRE(std::system(check.c_str()) == 0);
   const std::string svg = Slurp(svg_path);

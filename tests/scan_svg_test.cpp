@@ -8,13 +8,14 @@
 #include <string>
 
 #include "ocmb/io/scan_report.hpp"
+#include "test_paths.hpp"
 
 using nlohmann::ordered_json;
 
 namespace {
 
 ordered_json Golden(const std::string& name) {
-  std::ifstream in(OCMB_SOURCE_DIR "/tests/golden/" + name + ".json");
+  std::ifstream in(std::string(ocmb::test::kSourceDir) + "/tests/golden/" + name + ".json");
   return ordered_json::parse(in);
 }
 

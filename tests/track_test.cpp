@@ -11,6 +11,7 @@
 #include "ocmb/error.hpp"
 #include "ocmb/io/load.hpp"
 #include "ocmb/track.hpp"
+#include "test_paths.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;
@@ -19,7 +20,7 @@ namespace {
 
 constexpr double kRound = 1e-12;  // exact up to rounding
 
-io::LoadedMechanism Uw() { return io::LoadMechanismFile(OCMB_SOURCE_DIR "/mechanisms/uw_hexapod.yaml"); }
+io::LoadedMechanism Uw() { return io::LoadMechanismFile(std::string(ocmb::test::kSourceDir) + "/mechanisms/uw_hexapod.yaml"); }
 
 TrackOptions Quick(int samples = 48, double turns = 2) {
   TrackOptions o;
@@ -76,7 +77,7 @@ TEST_CASE("a hexapod rebuilt from its Mechanism at its pose is the same mechanis
 }
 
 TEST_CASE("track and the controller export need a hexapod where they need one", "[track]") {
-  const Mechanism grasp = io::LoadMechanismFile(OCMB_SOURCE_DIR "/mechanisms/planar_five_bar.yaml").mechanism;
+  const Mechanism grasp = io::LoadMechanismFile(std::string(ocmb::test::kSourceDir) + "/mechanisms/planar_five_bar.yaml").mechanism;
   CHECK_THROWS_AS(Track(grasp, {}, Quick()), InputError);
   CHECK_THROWS_WITH(HexapodSpecOf(grasp), Catch::Contains("hexapod"));
   // The controller maps work for any mechanism.
@@ -132,7 +133,7 @@ TEST_CASE("2-D ellipses: the velocity ellipse is {S J̄ q}, the force ellipse it
     CHECK((rows.SJbar.transpose() * (f.semi_axes[i] * f.axes.col(i))).norm() == Approx(1).epsilon(1e-12));
 
   // The planar five-bar cannot rotate about x or y: rank 0, a point and an unbounded force ellipse.
-  const Mechanism five_bar = io::LoadMechanismFile(OCMB_SOURCE_DIR "/mechanisms/planar_five_bar.yaml").mechanism;
+  const Mechanism five_bar = io::LoadMechanismFile(std::string(ocmb::test::kSourceDir) + "/mechanisms/planar_five_bar.yaml").mechanism;
   const Analysis p = Analyze(five_bar, {});
   const TaskRows flat = SelectTaskRows(p, {0, 1});
   CHECK(flat.rank == 0);
@@ -249,7 +250,7 @@ TEST_CASE("track: an unstable fault set is refused", "[track]") {
 }
 
 TEST_CASE("track: the default amplitude keeps every case of the 8-strut octopod within stroke", "[track]") {
-  const io::LoadedMechanism octopod = io::LoadMechanismFile(OCMB_SOURCE_DIR "/mechanisms/redundant_octopod.yaml");
+  const io::LoadedMechanism octopod = io::LoadMechanismFile(std::string(ocmb::test::kSourceDir) + "/mechanisms/redundant_octopod.yaml");
   const FaultSet faults = io::FindScenario(octopod, "s2-stuck-s5-torque");
   const TrackResult r = Track(octopod.mechanism, faults, Quick(16, 1));
   for (const TrackCase& c : r.cases) {

@@ -18,8 +18,7 @@ target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_options(ocmb_fuzz_lib PUBLIC -fsanitize=fuzzer-no-link,address,undefined
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-target_compile_definitions(ocmb_fuzz_lib PUBLIC OCMB_VERSION="${PROJECT_VERSION}"
-    OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(ocmb_fuzz_lib PUBLIC OCMB_VERSION="${PROJECT_VERSION}")
 
 foreach(f fuzz_load_yaml fuzz_load_json fuzz_fault_list)
   add_executable(${f} ${f}.cpp $<TARGET_OBJECTS:ocmb_fuzz_lib>)
@@ -27,3 +26,5 @@ foreach(f fuzz_load_yaml fuzz_load_json fuzz_fault_list)
   target_compile_options(${f} PRIVATE ${OCMB_FUZZ_FLAGS} ${OCMB_WARNINGS})
   target_link_options(${f} PRIVATE ${OCMB_FUZZ_FLAGS})
 endforeach()
+# Only the fault-grammar fuzzer reads a file of the tree; the library stays path-free (ccache).
+target_compile_definitions(fuzz_fault_list PRIVATE OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
