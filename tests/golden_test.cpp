@@ -49,6 +49,7 @@
 
 #include "ocmb/io/diff.hpp"
 #include "ocmb/io/load.hpp"
+#include "test_paths.hpp"
 
 using Eigen::MatrixXd;
 using Eigen::Vector3d;
@@ -58,7 +59,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = OCMB_SOURCE_DIR;
+const std::string kSource = ocmb::test::kSourceDir;
 const std::string kGoldenDir = kSource + "/tests/golden";
 
 // NAME → command, from tests/golden/goldens.txt.

@@ -132,7 +132,7 @@ TEST_CASE("scans judge the load and the rates: the mirror platform", "[scan-cli]
 
 TEST_CASE("workspace: the failure-tolerant fraction counts the load and the rates", "[scan-cli]") {
   // The mirror platform with 5.5 mm/s actuators: its rates need about 100 % of that at home.
-  std::string text = ocmb::test::Slurp(std::string(OCMB_SOURCE_DIR) + "/mechanisms/mirror_octopod.yaml");
+  std::string text = ocmb::test::Slurp(std::string(ocmb::test::kSourceDir) + "/mechanisms/mirror_octopod.yaml");
   const std::string from = "velocity: 0.01}", to = "velocity: 0.0055}";
   REQUIRE(text.find(from) != std::string::npos);
   text.replace(text.find(from), from.size(), to);
