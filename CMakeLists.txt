@@ -88,6 +88,24 @@ add_executable(ocmb
 target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 
+# --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
+option(OCMB_PYTHON "Build the Python module ocmb when pybind11 (Debian pybind11-dev, python3-dev) is found" ON)
+if(OCMB_PYTHON AND NOT OCMB_SANITIZE)  # an instrumented module would need an instrumented Python
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, where python3-numpy and python3-pytest live
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 or the Python headers not found: the Python module is not built "
+                   "(apt-get install pybind11-dev python3-dev)")
+  endif()
+endif()
+
 # --- install: core library + headers + exported config ------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

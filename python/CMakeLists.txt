@@ -1,0 +1,9 @@
+# The Python module `ocmb`: one native module, built into <build>/python so that
+# scripts/python (PYTHONPATH=<build>/python) imports it without installing.
+pybind11_add_module(ocmb_python MODULE NO_EXTRAS ocmb_python.cpp)  # no LTO: the libraries are not LTO objects
+set_target_properties(ocmb_python PROPERTIES OUTPUT_NAME ocmb
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_link_libraries(ocmb_python PRIVATE ocmb_io)
+target_compile_options(ocmb_python PRIVATE ${OCMB_WARNINGS})
+# The static libraries go into a shared object.
+set_target_properties(ocmb_core ocmb_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
