@@ -334,7 +334,7 @@ class PyController {
     for (const Fault& f : set) faults_.push_back(FaultName(mechanism, f));
   }
 
-  void SetPose(const py::handle& position, const py::handle& rpy) {
+  void SetPose(const py::object& position, const py::object& rpy) {
     pose_.p_BP_B = ReadVector3(position, "position", "ocmb.Controller.set_pose");
     pose_.rpy = ReadVector3(rpy, "rpy", "ocmb.Controller.set_pose") * to_rad_;
     controller_->SetPose(pose_);
@@ -343,14 +343,14 @@ class PyController {
   CycleMaps Evaluate() { return controller_->Evaluate(); }
 
   // One cycle, lean: set_pose + evaluate, the command map into a new array.
-  py::array_t<double> Cycle(const py::handle& position, const py::handle& rpy) {
+  py::array_t<double> Cycle(const py::object& position, const py::object& rpy) {
     SetPose(position, rpy);
     return NewArray(controller_->Evaluate().command_map);
   }
 
   // The same cycles in C++, for the overhead figure (scripts/bench-python): `count`
   // cycles through the poses (rows of positions and rpys, file units), mean µs.
-  double TimeCycles(const py::handle& positions, const py::handle& rpys, int count) {
+  double TimeCycles(const py::object& positions, const py::object& rpys, int count) {
     const auto p = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(positions);
     const auto r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(rpys);
     if (!p || !r || p.ndim() != 2 || p.shape(1) != 3 || r.ndim() != 2 || r.shape(1) != 3 || p.shape(0) != r.shape(0) ||

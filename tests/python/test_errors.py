@@ -107,3 +107,11 @@ def test_everything_public_has_a_docstring(ocmb):
         elif not _described(obj.__doc__, True):
             missing.append(name)
     assert missing == []
+
+
+def test_loader_warnings_are_user_warnings_and_kept(ocmb):
+    with open("mechanisms/planar_five_bar.yaml") as f:
+        text = f.read().replace("{name: a, type: revolute, axis: [0, 0, 1]", "{name: a, type: revolute, axis: [0, 0, 1.0000001]")
+    with pytest.warns(UserWarning, match=r"^five_bar\.yaml:\d+:\d+: warning: .* has norm 1\.0000001; normalised"):
+        m = ocmb.loads(text, name="five_bar.yaml")
+    assert len(m.warnings) == 1 and m.warnings[0].startswith("five_bar.yaml:")
