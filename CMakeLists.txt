@@ -102,6 +102,7 @@ add_executable(ocmb
   src/cli/plot.cpp
   src/cli/track.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
+target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 
 # --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
@@ -116,6 +117,9 @@ if(OCMB_PYTHON AND NOT OCMB_SANITIZE)  # an instrumented module would need an in
   endif()
   if(pybind11_FOUND)
     add_subdirectory(python)
+  elseif(OCMB_BUILD_TESTS)
+    message(FATAL_ERROR "the tests need the Python module: pybind11 or the Python headers are missing "
+                        "(scripts/setup --tests installs pybind11-dev python3-dev), or configure with -DOCMB_PYTHON=OFF")
   else()
     message(STATUS "pybind11 or the Python headers not found: the Python module is not built "
                    "(apt-get install pybind11-dev python3-dev)")

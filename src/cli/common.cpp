@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "names.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb::cli {
