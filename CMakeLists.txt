@@ -100,7 +100,8 @@ add_executable(ocmb
   src/cli/scan.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp
-  src/cli/track.cpp)
+  src/cli/track.cpp
+  src/cli/track_args.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})

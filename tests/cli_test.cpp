@@ -1,5 +1,5 @@
 // Runs the ocmb executable on the shipped files, as a user would, and checks the
-// paper's figures, formats, options and exit codes (SPEC §5).
+// paper's figures, formats, options and exit codes (README "Commands", "Exit codes").
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 

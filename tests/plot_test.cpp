@@ -95,6 +95,11 @@ TEST_CASE("plot: degenerate and unbounded ellipses are drawn and said, never NaN
   const std::string lost = Svg("plot mechanisms/uw_hexapod.yaml --fail strut1-top,strut2-top,strut4-top --kind force -o",
                                "uw_lost.svg");
   CHECK(Has(lost, "NOT tolerated"));
+  // An ill-conditioned set that no physical criterion rejects: its title says
+  // what analyze's verdict says (README "Capacity after faults").
+  const std::string unsure = Svg("plot mechanisms/uw_hexapod.yaml --fail strut4-top,strut5-top -o", "uw_unsure.svg");
+  CHECK(Has(unsure, "With faults: 2 DOF, indeterminate"));
+  CHECK_FALSE(Has(unsure, "tolerated"));
 }
 
 TEST_CASE("plot: bad coordinates and options exit 2 with the reason", "[plot]") {

@@ -12,9 +12,12 @@
 #include "ocmb/io/load.hpp"
 #include "ocmb/track.hpp"
 #include "test_paths.hpp"
+#include "track_args.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;
+using ocmb::cli::ParseCoordinatePair;
+using ocmb::cli::ParseSpiral;
 
 namespace {
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Analyze(): everything SPEC §2 and §4 ask of one mechanism and fault set:
+/// Analyze(): everything the paper (eqs. 1-21) and README "Faults" ask of one mechanism and fault set:
 /// DOF, T, J̄, ellipsoids, internal force, task availability, the Stewart
 /// relation M J̄ = T, rank margins and the fault-tolerance verdict.
 #include <optional>

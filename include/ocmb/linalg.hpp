@@ -1,6 +1,6 @@
 #pragma once
 /// Linear algebra of the paper's notation: annihilators with orthonormal bases,
-/// pseudo-inverse, numeric rank with margins (SPEC §2 "Numerical rank").
+/// pseudo-inverse, numeric rank with margins (README "Conventions and choices").
 #include <Eigen/Dense>
 #include <string>
 
@@ -18,7 +18,7 @@ struct Svd {
 Svd FullSvd(const MatrixXd& A);
 
 /// One rank decision and its margin. Singular values are divided by `scale`
-/// (the product of the norms of the factors, SPEC §2), so both margins are
+/// (the product of the norms of the factors, README "Conventions and choices"), so both margins are
 /// relative: `smallest_kept` (+inf when nothing is kept) and
 /// `largest_dropped` (0 when nothing is dropped).
 struct RankDecision {

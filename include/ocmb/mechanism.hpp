@@ -1,6 +1,6 @@
 #pragma once
 /// The immutable model: a ground, one payload body and k serial chains from
-/// ground to payload, at the analysed configuration (SPEC §2, §3). Points and
+/// ground to payload, at the analysed configuration (paper Sec. 2; README "Mechanism files"). Points and
 /// axes are in base coordinates {B}, lengths in the model's length unit.
 #include <Eigen/Dense>
 #include <array>

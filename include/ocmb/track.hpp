@@ -36,9 +36,6 @@ TaskRows SelectTaskRows(const Analysis& analysis, const std::vector<int>& coordi
 /// "rad/rad" → "1", "in/rad" → "1/in", "1" → "1").
 std::string ForceUnit(const std::string& velocity_unit);
 
-/// Two task coordinates from "rx,ry" (any two different of rx ry rz x y z).
-/// Throws InputError naming the valid coordinates.
-std::array<int, 2> ParseCoordinatePair(const std::string& text);
 /// The file's task coordinates when it requires exactly two, else rx, ry.
 std::array<int, 2> DefaultCoordinatePair(const Mechanism& mechanism);
 
@@ -99,10 +96,6 @@ struct Spiral {
   double amplitude = 0;
   int samples = 200;  ///< integration steps; the path has samples + 1 points
 };
-
-/// Parses "turns=3,amplitude=0.002,samples=200" (any subset, any order) over
-/// `defaults`. Throws InputError for an unknown key or a bad number.
-Spiral ParseSpiral(const std::string& text, Spiral defaults = {});
 
 struct TrackOptions {
   std::array<int, 2> coordinates{0, 1};  ///< task coordinate indices, default rx, ry

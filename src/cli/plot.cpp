@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "track_args.hpp"
 #include "ocmb/analysis.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/svg.hpp"

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "track_args.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/svg.hpp"
 #include "ocmb/io/track_report.hpp"

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ocmb/verdict.hpp"
 #include "svg_text.hpp"
 #include "xml_escape.hpp"
 
@@ -331,51 +332,49 @@ void LegendItem(Svg& svg, double& x, double y, const char* colour, const std::st
 
 }  // namespace
 
-void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std::array<int, 2>& coordinates,
-                     EllipseKind kind, EllipseLayout layout, std::ostream& out) {
-  const std::vector<int> rows(coordinates.begin(), coordinates.end());
-  const TaskRows nominal_rows = SelectTaskRows(nominal, rows);
-  const TaskRows faulted_rows = SelectTaskRows(faulted, rows);
-  std::string unit = kind == EllipseKind::kVelocity ? nominal_rows.unit : ForceUnit(nominal_rows.unit);
-  // A rate per unit actuator rate, or a force per unit actuator force, of the
-  // same kind (in per in, N per N) has no unit.
+namespace {
+
+// The unit of the plotted quantity: a rate per unit actuator rate, or a force
+// per unit actuator force, of the same kind (in per in, N per N) has none ("1").
+std::string EllipseUnit(const TaskRows& rows, EllipseKind kind) {
+  std::string unit = kind == EllipseKind::kVelocity ? rows.unit : ForceUnit(rows.unit);
   if (const size_t slash = unit.find('/');
       slash != std::string::npos && unit.compare(0, slash, unit, slash + 1, std::string::npos) == 0)
     unit = "1";
-  const bool has_faults = !faulted.faults.empty();
+  return unit;
+}
 
+// "tolerated", "NOT tolerated" or "indeterminate": the verdict's status in a title.
+std::string StatusWords(VerdictStatus status) {
+  return status == VerdictStatus::kNotTolerated ? "NOT tolerated" : ToString(status);
+}
+
+// The nominal case, and the faulted one when there are faults (paper Fig. 2's two panels).
+std::vector<EllipseCase> EllipseCases(const Analysis& nominal, const Analysis& faulted,
+                                      const std::vector<int>& rows, EllipseKind kind, const std::string& unit) {
   std::vector<EllipseCase> cases;
   EllipseCase n;
   n.title = "Nominal: " + std::to_string(nominal.dof) + " DOF" + (nominal.stable ? "" : ", unstable");
   n.faults = "no faults";
-  n.ellipse = TaskPlaneEllipse(nominal_rows, kind);
+  n.ellipse = TaskPlaneEllipse(SelectTaskRows(nominal, rows), kind);
   n.summary = SemiAxesText(n.ellipse, unit);
   cases.push_back(n);
-  if (has_faults) {
+  if (!faulted.faults.empty()) {
     EllipseCase f;
-    f.title = "With faults: " + std::to_string(faulted.dof) + " DOF, " +
-              (faulted.verdict.tolerated ? "tolerated" : "NOT tolerated") + (faulted.stable ? "" : ", unstable");
+    f.title = "With faults: " + std::to_string(faulted.dof) + " DOF, " + StatusWords(faulted.verdict.status) +
+              (faulted.stable ? "" : ", unstable");
     f.faults = Clip(FaultList(faulted), 56);
-    f.ellipse = TaskPlaneEllipse(faulted_rows, kind);
+    f.ellipse = TaskPlaneEllipse(SelectTaskRows(faulted, rows), kind);
     f.summary = SemiAxesText(f.ellipse, unit);
     f.colour = kFaultedColour;
     cases.push_back(f);
   }
+  return cases;
+}
 
-  // One scale for every panel: the largest bounded semi-axis.
-  double extent = 0;
-  for (const EllipseCase& c : cases)
-    for (int i = 0; i < 2; ++i)
-      if (c.ellipse.Bounded(i)) extent = std::max(extent, c.ellipse.semi_axes[i]);
-  const Scale scale = ChooseScale(extent);
-
-  const bool overlay = layout == EllipseLayout::kOverlay && has_faults;
-  const int panels = overlay ? 1 : static_cast<int>(cases.size());
-  const double left = 95, right = 45, plot = 340, top = 140;
-  const double width = std::max(760.0, panels * (left + plot + right) + 20);
-  const double height = top + plot + 100;
-  Svg svg(width, height);
-
+// The picture's title, the ellipse's definition and, for a dimensionless plot, the scale L.
+void WriteEllipseHeading(Svg& svg, double width, const Analysis& nominal, const TaskRows& rows,
+                         const std::array<int, 2>& coordinates, EllipseKind kind) {
   const std::string c0 = kTaskCoordinateNames[coordinates[0]], c1 = kTaskCoordinateNames[coordinates[1]];
   svg.Text(width / 2, 26, Clip(nominal.mechanism, 90), 17, "middle", "font-weight=\"bold\"");
   const std::string definition =
@@ -384,18 +383,62 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
           : "Task force ellipse {f : (S·J̄)ᵀ f = τ̄, |τ̄| = 1}, S = rows " + c0 + ", " + c1 +
                 ": task forces (other components zero) per unit actuator force";
   svg.Text(width / 2, 48, definition, 12, "middle");
-  if (!nominal_rows.physical)
+  if (!rows.physical)
     svg.Text(width / 2, 66, "dimensionless: angles in rad, lengths divided by L = " +
                                 Short(nominal.characteristic_length) + " " + nominal.length_unit,
              12, "middle");
+}
+
+// The legend and, wrapped to the picture's width, the notes on degenerate or unbounded ellipses.
+void WriteEllipseLegend(Svg& svg, double width, double x, double legend_y, const Analysis& faulted, bool overlay,
+                        const std::vector<std::string>& notes) {
+  const double note_x = std::min(x, 30.0);
+  LegendItem(svg, x, legend_y, kNominalColour, "", "nominal");
+  if (!faulted.faults.empty()) {
+    LegendItem(svg, x, legend_y, kFaultedColour, "", "with faults: " + Clip(FaultList(faulted), 40));
+    if (!overlay) LegendItem(svg, x, legend_y, kNominalColour, "7,5", "nominal outline, for comparison");
+  }
+  double note_y = legend_y + 22;
+  const size_t note_width = static_cast<size_t>((width - note_x - 20) / 6.6);
+  for (const std::string& note : notes)
+    for (const std::string& line : Wrap(note, note_width)) {
+      svg.Text(note_x, note_y, line, 12, "start", "fill=\"#444444\"");
+      note_y += 16;
+    }
+  svg.GrowTo(note_y + 4);
+}
+
+}  // namespace
+
+void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std::array<int, 2>& coordinates,
+                     EllipseKind kind, EllipseLayout layout, std::ostream& out) {
+  const std::vector<int> rows(coordinates.begin(), coordinates.end());
+  const TaskRows nominal_rows = SelectTaskRows(nominal, rows);
+  const std::string unit = EllipseUnit(nominal_rows, kind);
+  const std::vector<EllipseCase> cases = EllipseCases(nominal, faulted, rows, kind, unit);
+
+  // One scale for every panel: the largest bounded semi-axis.
+  double extent = 0;
+  for (const EllipseCase& c : cases)
+    for (int i = 0; i < 2; ++i)
+      if (c.ellipse.Bounded(i)) extent = std::max(extent, c.ellipse.semi_axes[i]);
+  const Scale scale = ChooseScale(extent);
+
+  const bool overlay = layout == EllipseLayout::kOverlay && cases.size() == 2;
+  const int panels = overlay ? 1 : static_cast<int>(cases.size());
+  const double left = 95, right = 45, plot = 340, top = 140;
+  const double width = std::max(760.0, panels * (left + plot + right) + 20);
+  Svg svg(width, top + plot + 100);
+  WriteEllipseHeading(svg, width, nominal, nominal_rows, coordinates, kind);
 
   const std::string unit_label = unit == "1" ? "[" + scale.prefix + "dimensionless]"
                                              : "[" + scale.prefix + unit + "]";
-  const std::string x_label = RateSymbol(coordinates[0], kind) + " (" + c0 + ") " + unit_label;
-  const std::string y_label = RateSymbol(coordinates[1], kind) + " (" + c1 + ") " + unit_label;
+  const std::string x_label =
+      RateSymbol(coordinates[0], kind) + " (" + kTaskCoordinateNames[coordinates[0]] + ") " + unit_label;
+  const std::string y_label =
+      RateSymbol(coordinates[1], kind) + " (" + kTaskCoordinateNames[coordinates[1]] + ") " + unit_label;
 
-  const double panels_width = panels * (left + plot + right);
-  const double origin_x = (width - panels_width) / 2;
+  const double origin_x = (width - panels * (left + plot + right)) / 2;
   std::vector<std::string> notes;
   for (int k = 0; k < panels; ++k) {
     Panel p;
@@ -418,36 +461,16 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
       svg.Text(centre, 124, c.summary, 12, "middle");
     }
     DrawAxes(svg, p, scale.step, x_label, y_label);
-    if (overlay) {
-      for (const EllipseCase& c : cases) {
-        const std::string note = DrawEllipse(svg, p, c.ellipse, c.colour, false, coordinates);
-        if (!note.empty()) notes.push_back((&c == &cases[0] ? "nominal: " : "faulted: ") + note);
-      }
-    } else {
-      const EllipseCase& c = cases[k];
-      if (k == 1) DrawEllipse(svg, p, cases[0].ellipse, kNominalColour, true, coordinates);
-      const std::string note = DrawEllipse(svg, p, c.ellipse, c.colour, false, coordinates);
-      if (!note.empty()) notes.push_back((k == 0 ? "nominal: " : "faulted: ") + note);
+    // Overlay: both ellipses in one panel; side by side: the faulted panel also
+    // outlines the nominal ellipse for comparison.
+    if (!overlay && k == 1) DrawEllipse(svg, p, cases[0].ellipse, kNominalColour, true, coordinates);
+    const size_t first = overlay ? 0 : static_cast<size_t>(k), last = overlay ? cases.size() : first + 1;
+    for (size_t i = first; i < last; ++i) {
+      const std::string note = DrawEllipse(svg, p, cases[i].ellipse, cases[i].colour, false, coordinates);
+      if (!note.empty()) notes.push_back((i == 0 ? "nominal: " : "faulted: ") + note);
     }
   }
-
-  // Legend and notes under the panels.
-  double x = origin_x + left;
-  const double legend_y = top + plot + 72;
-  LegendItem(svg, x, legend_y, kNominalColour, "", "nominal");
-  if (has_faults) {
-    LegendItem(svg, x, legend_y, kFaultedColour, "", "with faults: " + Clip(FaultList(faulted), 40));
-    if (!overlay) LegendItem(svg, x, legend_y, kNominalColour, "7,5", "nominal outline, for comparison");
-  }
-  double note_y = legend_y + 22;
-  const double note_x = std::min(origin_x + left, 30.0);
-  const size_t note_width = static_cast<size_t>((width - note_x - 20) / 6.6);
-  for (const std::string& note : notes)
-    for (const std::string& line : Wrap(note, note_width)) {
-      svg.Text(note_x, note_y, line, 12, "start", "fill=\"#444444\"");
-      note_y += 16;
-    }
-  svg.GrowTo(note_y + 4);
+  WriteEllipseLegend(svg, width, origin_x + left, top + plot + 72, faulted, overlay, notes);
   svg.Write(out);
 }
 

@@ -1,4 +1,4 @@
-// ocmb benchmarks (SPEC §7, issue 5): prints one `name: value` line per figure.
+// ocmb benchmarks (README "Performance"): prints one `name: value` line per figure.
 // Run through scripts/bench; never a timed test.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>

@@ -1,5 +1,5 @@
 #pragma once
-/// Mechanism files (SPEC §3): YAML or JSON, one schema. Every error is an
+/// Mechanism files (README "Mechanism files"): YAML or JSON, one schema. Every error is an
 /// InputError with `file:line:column`, naming the key and the fix.
 #include <string>
 #include <utility>

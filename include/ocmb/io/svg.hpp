@@ -1,5 +1,5 @@
 #pragma once
-/// SVG pictures (SPEC §5 `ocmb plot`, `ocmb track`): the paper's Fig. 2 (task
+/// SVG pictures (README "Pictures and tracking": `ocmb plot`, `ocmb track`): the paper's Fig. 2 (task
 /// ellipses, nominal vs faulted) and Fig. 3 (tracking a spiral with and
 /// without the corrected Jacobian). Self-contained SVG 1.1, deterministic,
 /// every number finite (degenerate and unbounded cases are drawn and labelled).
