@@ -80,20 +80,11 @@ std::vector<std::string> StringList(const py::handle& value, const char* what) {
   return out;
 }
 
-// Comma-separated items of every string, blanks dropped (the CLI's --kinds and --only).
+// The comma-separated items of every string (SplitList: the CLI's --kinds and --only).
 std::vector<std::string> SplitItems(const std::vector<std::string>& values) {
   std::vector<std::string> out;
-  for (const std::string& text : values) {
-    std::string item;
-    for (char c : text + ",") {
-      if (c == ',') {
-        if (!item.empty()) out.push_back(item);
-        item.clear();
-      } else if (c != ' ') {
-        item += c;
-      }
-    }
-  }
+  for (const std::string& text : values)
+    for (std::string& item : SplitList(text)) out.push_back(std::move(item));
   return out;
 }
 
@@ -274,13 +265,7 @@ py::object ScanMechanism(const PyMechanism& m, const py::object& kinds, int max_
   if (max_faults < 1 || max_faults > 8)
     throw InputError("max_faults " + std::to_string(max_faults) + " is outside 1..8", where);
   o.max_faults = max_faults;
-  o.stuck = o.torque = o.lost = false;
-  for (const std::string& k : SplitItems(StringList(kinds, "kinds"))) {
-    if (k == "stuck") o.stuck = true;
-    else if (k == "torque") o.torque = true;
-    else if (k == "lost") o.lost = true;
-    else throw InputError("kinds: unknown kind '" + k + "'; valid kinds: stuck, torque, lost", where);
-  }
+  SelectKinds(o, SplitItems(StringList(kinds, "kinds")), "kinds", where);
   if (granularity != "joint" && granularity != "axis")
     throw InputError("granularity '" + granularity + "' is not one of: joint, axis", where);
   o.granularity = granularity == "axis" ? Granularity::kAxis : Granularity::kJoint;

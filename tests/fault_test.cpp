@@ -54,3 +54,12 @@ TEST_CASE("contradictory fault sets are rejected, duplicates are not", "[fault]"
   CHECK_FALSE(s.active[0][3]);
   CHECK(s.active[1][3]);
 }
+
+TEST_CASE("one list syntax for --fail, --kinds, --only and --coords", "[fault]") {
+  using V = std::vector<std::string>;
+  CHECK(SplitList("strut4-top, strut5-top ,strut6:lost") == V{"strut4-top", "strut5-top", "strut6:lost"});
+  CHECK(SplitList(" a,,\tb , ") == V{"a", "b"});
+  CHECK(SplitList("").empty());
+  CHECK(SplitList(" , ").empty());
+  CHECK(SplitList("one") == V{"one"});
+}

@@ -30,7 +30,11 @@ std::string FaultName(const Mechanism& mechanism, const Fault& fault);
 /// location: the caller knows it) naming the valid chains or joints, nearest first.
 Fault ParseFault(const Mechanism& mechanism, const std::string& text);
 
-/// Parses a comma-separated list; empty items are skipped.
+/// The items of a comma-separated list, blanks around each trimmed and empty
+/// items dropped: the list syntax of --fail, --kinds, --only and --coords.
+std::vector<std::string> SplitList(const std::string& text);
+
+/// Parses a comma-separated list (SplitList) of faults.
 FaultSet ParseFaultList(const Mechanism& mechanism, const std::string& text);
 
 /// Why a fault set contradicts itself ("" when it does not): torque and stuck on

@@ -24,6 +24,11 @@ struct ScanOptions {
   Options analysis;
 };
 
+/// Selects the fault kinds a scan combines by name (stuck, torque, lost; the
+/// others off). Throws InputError "WHAT: unknown kind 'x'; valid kinds: …" at `where`.
+void SelectKinds(ScanOptions& options, const std::vector<std::string>& kinds, const std::string& what,
+                 const std::string& where);
+
 /// The single faults a scan combines, in a fixed order (chain by chain: each
 /// joint's stuck fault(s) and torque failure, then the chain's loss).
 std::vector<Fault> FaultUniverse(const Mechanism& mechanism, const ScanOptions& options);

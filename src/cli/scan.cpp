@@ -24,32 +24,12 @@ struct ScanArgs {
   AnalysisArgs analysis;
 };
 
-std::vector<std::string> Split(const std::string& text) {
-  std::vector<std::string> out;
-  std::string item;
-  for (char c : text + ",") {
-    if (c == ',') {
-      if (!item.empty()) out.push_back(item);
-      item.clear();
-    } else if (c != ' ') {
-      item += c;
-    }
-  }
-  return out;
-}
-
 ScanOptions Options(const ScanArgs& a) {
   ScanOptions o;
   o.max_faults = a.max_faults;
-  o.stuck = o.torque = o.lost = false;
-  for (const std::string& k : Split(a.kinds)) {
-    if (k == "stuck") o.stuck = true;
-    else if (k == "torque") o.torque = true;
-    else if (k == "lost") o.lost = true;
-    else throw InputError("--kinds: unknown kind '" + k + "'; valid kinds: stuck, torque, lost", "command line");
-  }
+  SelectKinds(o, SplitList(a.kinds), "--kinds", "command line");
   o.granularity = a.granularity == "axis" ? Granularity::kAxis : Granularity::kJoint;
-  o.only = Split(a.only);
+  o.only = SplitList(a.only);
   o.threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   int index = -1, count = -1;
   char extra = 0;

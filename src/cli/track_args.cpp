@@ -8,30 +8,14 @@
 
 #include "names.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/fault.hpp"
 #include "ocmb/mechanism.hpp"
 
 namespace ocmb::cli {
 
-namespace {
-
-// "a, b ,c" → {"a", "b", "c"} (items trimmed; empty items kept).
-std::vector<std::string> Split(const std::string& text) {
-  std::vector<std::string> items;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = std::min(text.find(',', start), text.size());
-    std::string item = text.substr(start, comma - start);
-    const size_t b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-    items.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
-    start = comma + 1;
-  }
-  return items;
-}
-}  // namespace
-
 std::array<int, 2> ParseCoordinatePair(const std::string& text) {
   const std::vector<std::string> valid(kTaskCoordinateNames.begin(), kTaskCoordinateNames.end());
-  const std::vector<std::string> items = Split(text);
+  const std::vector<std::string> items = SplitList(text);
   if (items.size() != 2)
     throw InputError("'" + text + "' must name exactly two task coordinates, e.g. rx,ry (valid: " +
                      JoinNames(valid) + ")");
@@ -47,8 +31,7 @@ std::array<int, 2> ParseCoordinatePair(const std::string& text) {
 
 Spiral ParseSpiral(const std::string& text, Spiral spiral) {
   const std::vector<std::string> keys = {"turns", "amplitude", "samples"};
-  for (const std::string& item : Split(text)) {
-    if (item.empty()) continue;
+  for (const std::string& item : SplitList(text)) {
     const size_t eq = item.find('=');
     const std::string key = item.substr(0, std::min(eq, item.size()));
     if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())

@@ -157,18 +157,23 @@ Fault ParseFault(const Mechanism& mechanism, const std::string& text) {
   return fault;
 }
 
-FaultSet ParseFaultList(const Mechanism& mechanism, const std::string& text) {
-  FaultSet faults;
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> items;
   size_t start = 0;
   while (start <= text.size()) {
-    size_t comma = text.find(',', start);
-    if (comma == std::string::npos) comma = text.size();
+    const size_t comma = std::min(text.find(',', start), text.size());
     std::string item = text.substr(start, comma - start);
     item.erase(0, item.find_first_not_of(" \t"));
     item.erase(item.find_last_not_of(" \t") + 1);
-    if (!item.empty()) faults.push_back(ParseFault(mechanism, item));
+    if (!item.empty()) items.push_back(item);
     start = comma + 1;
   }
+  return items;
+}
+
+FaultSet ParseFaultList(const Mechanism& mechanism, const std::string& text) {
+  FaultSet faults;
+  for (const std::string& item : SplitList(text)) faults.push_back(ParseFault(mechanism, item));
   return faults;
 }
 

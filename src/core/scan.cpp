@@ -40,6 +40,17 @@ bool GlobMatch(const std::string& pattern, const std::string& text) {
   return p == pattern.size();
 }
 
+void SelectKinds(ScanOptions& o, const std::vector<std::string>& kinds, const std::string& what,
+                 const std::string& where) {
+  o.stuck = o.torque = o.lost = false;
+  for (const std::string& k : kinds) {
+    if (k == "stuck") o.stuck = true;
+    else if (k == "torque") o.torque = true;
+    else if (k == "lost") o.lost = true;
+    else throw InputError(what + ": unknown kind '" + k + "'; valid kinds: stuck, torque, lost", where);
+  }
+}
+
 std::vector<Fault> FaultUniverse(const Mechanism& m, const ScanOptions& o) {
   std::vector<Fault> universe;
   auto add = [&](const Fault& f) {
