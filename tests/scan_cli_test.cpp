@@ -64,6 +64,46 @@ TEST_CASE("scan JSON keys and the actuator-only figures", "[scan-cli]") {
   CHECK(csv.out.rfind("k,sets,tolerated,indeterminate,failing,skipped", 0) == 0);
 }
 
+TEST_CASE("the worst ratio of the tolerated sets is the smallest tolerated row's", "[scan-cli]") {
+  // The summary against the rows, set by set; merged shards keep it.
+  for (const char* file : {"uw_hexapod", "mirror_octopod", "three_finger_grasp"}) {
+    INFO(file);
+    const std::string scan = std::string("scan mechanisms/") + file + ".yaml --max-faults 2";
+    const auto rows = Run(scan + " --rows --format json"), summary = Run(scan + " --format json");
+    REQUIRE(rows.code == 0);
+    REQUIRE(summary.code == 0);
+    double smallest[3] = {-1, -1, -1};  // per k; -1: no tolerated set
+    std::istringstream lines(rows.out);
+    for (std::string line; std::getline(lines, line);) {
+      const json row = json::parse(line);
+      if (row["status"] != "tolerated") continue;
+      const int k = row["k"].get<int>();
+      const double ratio = row["manipulability_ratio"].get<double>();
+      if (smallest[k] < 0 || ratio < smallest[k]) smallest[k] = ratio;
+    }
+    const json j = json::parse(summary.out);
+    int with_tolerated = 0;
+    for (int k = 1; k <= 2; ++k) {
+      const json& z = j["by_size"][k - 1];
+      if (smallest[k] < 0) {
+        CHECK(z["worst_tolerated_manipulability_ratio"].is_null());
+        continue;
+      }
+      ++with_tolerated;
+      CHECK(z["worst_tolerated_manipulability_ratio"].get<double>() == Approx(smallest[k]).epsilon(1e-12));
+      CHECK(z["worst_tolerated_manipulability_ratio"].get<double>() >= z["worst_manipulability_ratio"].get<double>());
+    }
+    CHECK(with_tolerated >= 1);
+    const std::string a = TempPath(std::string(file) + ".tol0.json"), b = TempPath(std::string(file) + ".tol1.json");
+    REQUIRE(Run(scan + " --format json --shard 0/2 -o " + a).code == 0);
+    REQUIRE(Run(scan + " --format json --shard 1/2 -o " + b).code == 0);
+    const json merged = json::parse(Run("merge " + a + " " + b).out);
+    for (int k = 0; k < 2; ++k)
+      for (const char* key : {"worst_tolerated_manipulability_ratio", "worst_tolerated_set", "worst_tolerated_index"})
+        CHECK(merged["by_size"][k][key] == j["by_size"][k][key]);
+  }
+}
+
 // Three-state verdicts: the fast evaluation and the dense paper form must reach
 // the same status on every fault set of size ≤ 2 of every shipped mechanism.
 TEST_CASE("fast and dense reach the same status on every set of up to two faults", "[scan-cli]") {

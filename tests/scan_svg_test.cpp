@@ -50,17 +50,18 @@ TEST_CASE("scan chart: the title says the kinds, the globs and K", "[scan_svg]")
 TEST_CASE("scan chart: the worst ratio of the tolerated sets, not a failing set's 0", "[scan_svg]") {
   ordered_json report = Golden("uw_hexapod.actuator-scan");
   // Without the key (reports of older ocmb): every set, and said so; k = 4 shows a failing set's 0.
-  const std::string old = SecondPanel(Svg(report));
+  ordered_json older = report;
+  for (auto& z : older["by_size"]) z.erase("worst_tolerated_manipulability_ratio");
+  const std::string old = SecondPanel(Svg(older));
   CHECK(Has(old, "worst manipulability ratio (all sets)"));
   CHECK(Count(old, ">0.00<") == 3);  // the axis' 0 and the bars of k = 4 and 5
-  // With it: k = 4 has 12 tolerated sets, k = 5 none.
-  const double tolerated[5] = {0.8165, 0.5774, 0.4082, 0.3333, -1};
-  for (size_t k = 0; k < 5; ++k)
-    report["by_size"][k]["worst_tolerated_manipulability_ratio"] =
-        tolerated[k] < 0 ? ordered_json() : ordered_json(tolerated[k]);
+  // With it (checked against the scan's rows in scan_cli_test): k = 4 has 12
+  // tolerated sets, the worst at 0.2887; k = 5 none.
+  REQUIRE(report["by_size"][3]["worst_tolerated_manipulability_ratio"].get<double>() == Approx(0.288675).epsilon(1e-5));
+  REQUIRE(report["by_size"][4]["worst_tolerated_manipulability_ratio"].is_null());
   const std::string now = SecondPanel(Svg(report));
   CHECK(Has(now, "worst manipulability ratio of tolerated sets"));
-  CHECK(Has(now, ">0.33<"));
+  CHECK(Has(now, ">0.29<"));
   CHECK(Has(now, ">n/a<"));
   CHECK(Count(now, ">0.00<") == 1);  // the axis' 0 only
 }

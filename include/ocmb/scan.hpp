@@ -63,6 +63,7 @@ struct SizeSummary {
   double worst_manipulability_ratio = 1;   ///< over analysed sets; 1 when there is none
   std::vector<int> worst_set;              ///< the first set (in enumeration order) attaining it
   std::uint64_t worst_index = 0;
+  Extreme worst_tolerated;                 ///< the smallest ratio over the tolerated sets only
   Extreme worst_load, worst_rate;          ///< the largest load and rate utilization (capacity only)
 };
 

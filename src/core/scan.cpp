@@ -339,6 +339,9 @@ void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size, Ex
                                                  : size.failing);
   size.ill_conditioned += r.ill_conditioned ? 1 : 0;
   OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, worst_ratio);
+  // What a tolerable fault costs: a failing set's ratio (often 0) says nothing about it.
+  if (r.status == VerdictStatus::kTolerated)
+    OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, size.worst_tolerated);
   if (summary.load) OfferExtreme(r.load_utilization, true, r.faults, r.index, size.worst_load);
   if (summary.rates) OfferExtreme(r.rate_utilization, true, r.faults, r.index, size.worst_rate);
 }

@@ -53,7 +53,11 @@ ordered_json ScanSummaryTree(const ScanSummary& s) {
                          {"worst_manipulability_ratio", z.worst_set.empty() ? ordered_json(nullptr)
                                                                             : Ratio(z.worst_manipulability_ratio)},
                          {"worst_set", Names(z.worst_set, s.universe)},
-                         {"worst_index", z.worst_index}};
+                         {"worst_index", z.worst_index},
+                         {"worst_tolerated_manipulability_ratio",
+                          z.worst_tolerated.found() ? Ratio(z.worst_tolerated.value) : ordered_json(nullptr)},
+                         {"worst_tolerated_set", Names(z.worst_tolerated.set, s.universe)},
+                         {"worst_tolerated_index", z.worst_tolerated.index}};
     if (s.load) AddExtreme(size, "load", z.worst_load, s.universe);
     if (s.rates) AddExtreme(size, "rate", z.worst_rate, s.universe);
     sizes.push_back(size);
@@ -286,6 +290,18 @@ void MergeLargest(ordered_json& out, const ordered_json& in, const std::string& 
   for (const std::string& key : {value, set, index}) out[key] = in[key];
 }
 
+// The smaller worst tolerated ratio of two shards (ties: the earlier set), as the scan picks it.
+void MergeSmallestTolerated(ordered_json& out, const ordered_json& in) {
+  const char *value = "worst_tolerated_manipulability_ratio", *set = "worst_tolerated_set",
+             *index = "worst_tolerated_index";
+  if (!in.contains(set) || in[set].empty()) return;
+  const bool better = out[set].empty() || in[value].get<double>() < out[value].get<double>() ||
+                      (in[value].get<double>() == out[value].get<double>() &&
+                       in[index].get<std::uint64_t>() < out[index].get<std::uint64_t>());
+  if (!better) return;
+  for (const char* key : {value, set, index}) out[key] = in[key];
+}
+
 // Merges one pose's summaries (the same keys in every shard).
 ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const std::vector<std::string>& universe) {
   ordered_json merged = *parts[0];
@@ -309,6 +325,7 @@ ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const
         if (p != parts[0]) out[field] = out[field].get<std::uint64_t>() + in[field].get<std::uint64_t>();
       for (const char* name : {"load", "rate"})
         if (p != parts[0] && in.contains("worst_" + std::string(name) + "_set")) MergeLargest(out, in, name);
+      if (p != parts[0]) MergeSmallestTolerated(out, in);
       if (in["worst_manipulability_ratio"].is_null()) continue;
       const double w = in["worst_manipulability_ratio"].get<double>();
       const std::uint64_t wi = in["worst_index"].get<std::uint64_t>();
