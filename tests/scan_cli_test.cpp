@@ -76,7 +76,7 @@ TEST_CASE("the worst ratio of the tolerated sets is the smallest tolerated row's
     std::istringstream lines(rows.out);
     for (std::string line; std::getline(lines, line);) {
       const json row = json::parse(line);
-      if (row["status"] != "tolerated") continue;
+      if (row.value("status", std::string()) != "tolerated") continue;  // skipped rows have none
       const int k = row["k"].get<int>();
       const double ratio = row["manipulability_ratio"].get<double>();
       if (smallest[k] < 0 || ratio < smallest[k]) smallest[k] = ratio;
