@@ -290,16 +290,16 @@ void MergeLargest(ordered_json& out, const ordered_json& in, const std::string& 
   for (const std::string& key : {value, set, index}) out[key] = in[key];
 }
 
-// The smaller worst tolerated ratio of two shards (ties: the earlier set), as the scan picks it.
-void MergeSmallestTolerated(ordered_json& out, const ordered_json& in) {
-  const char *value = "worst_tolerated_manipulability_ratio", *set = "worst_tolerated_set",
-             *index = "worst_tolerated_index";
+// The smaller of two shards' worst ratios (ties: the earlier set), as the scan picks it;
+// The keys: worst_manipulability_ratio, worst_set, worst_index, or the worst_tolerated_* ones.
+void MergeSmallest(ordered_json& out, const ordered_json& in, const std::string& value, const std::string& set,
+                   const std::string& index) {
   if (!in.contains(set) || in[set].empty()) return;
   const bool better = out[set].empty() || in[value].get<double>() < out[value].get<double>() ||
                       (in[value].get<double>() == out[value].get<double>() &&
                        in[index].get<std::uint64_t>() < out[index].get<std::uint64_t>());
   if (!better) return;
-  for (const char* key : {value, set, index}) out[key] = in[key];
+  for (const std::string& key : {value, set, index}) out[key] = in[key];
 }
 
 // Merges one pose's summaries (the same keys in every shard).
@@ -318,24 +318,14 @@ ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const
     ordered_json& out = merged["by_size"][z];
     SizeSummary s;
     s.k = out["k"].get<int>();
-    bool have_worst = false;
-    for (const ordered_json* p : parts) {
-      const ordered_json& in = (*p)["by_size"][z];
+    for (size_t i = 1; i < parts.size(); ++i) {  // into the first shard's figures
+      const ordered_json& in = (*parts[i])["by_size"][z];
       for (const char* field : {"sets", "tolerated", "indeterminate", "failing", "skipped", "ill_conditioned"})
-        if (p != parts[0]) out[field] = out[field].get<std::uint64_t>() + in[field].get<std::uint64_t>();
+        out[field] = out[field].get<std::uint64_t>() + in[field].get<std::uint64_t>();
       for (const char* name : {"load", "rate"})
-        if (p != parts[0] && in.contains("worst_" + std::string(name) + "_set")) MergeLargest(out, in, name);
-      if (p != parts[0]) MergeSmallestTolerated(out, in);
-      if (in["worst_manipulability_ratio"].is_null()) continue;
-      const double w = in["worst_manipulability_ratio"].get<double>();
-      const std::uint64_t wi = in["worst_index"].get<std::uint64_t>();
-      const double best = have_worst ? out["worst_manipulability_ratio"].get<double>() : 0;
-      if (!have_worst || w < best || (w == best && wi < out["worst_index"].get<std::uint64_t>())) {
-        out["worst_manipulability_ratio"] = in["worst_manipulability_ratio"];
-        out["worst_set"] = in["worst_set"];
-        out["worst_index"] = in["worst_index"];
-        have_worst = true;
-      }
+        if (in.contains("worst_" + std::string(name) + "_set")) MergeLargest(out, in, name);
+      MergeSmallest(out, in, "worst_manipulability_ratio", "worst_set", "worst_index");
+      MergeSmallest(out, in, "worst_tolerated_manipulability_ratio", "worst_tolerated_set", "worst_tolerated_index");
     }
     s.failing = out["failing"].get<std::uint64_t>();
     s.indeterminate = out["indeterminate"].get<std::uint64_t>();
