@@ -48,6 +48,7 @@ add_library(ocmb_core
   src/core/kinematics.cpp
   src/core/fast.cpp
   src/core/fast_evaluate.cpp
+  src/core/strut_basis.cpp
   src/core/capacity.cpp
   src/core/controller.cpp
   src/core/statics.cpp

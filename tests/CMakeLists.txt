@@ -22,14 +22,17 @@ target_include_directories(ocmb_test_main PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
-    fast_test scan_test edge_test alloc_test small_qr_test statics_test capacity_test controller_test)
+    fast_test scan_test edge_test alloc_test small_qr_test statics_test capacity_test controller_test
+    strut_basis_test)
 foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
-target_include_directories(small_qr_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
+foreach(t small_qr_test strut_basis_test)  # internal headers
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+endforeach()
 target_link_libraries(edge_test PRIVATE ocmb_io)  # ReportTree: no NaN/inf in a report
 target_compile_options(edge_test PRIVATE ${OCMB_WARNINGS})
 

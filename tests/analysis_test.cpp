@@ -2,6 +2,7 @@
 // estimate, and that nothing non-finite reaches a result.
 #include "ocmb/analysis.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "test_util.hpp"
@@ -106,4 +107,26 @@ TEST_CASE("no chains left: unstable in every direction", "[analysis]") {
   CHECK(a.dimensionless.unactuated_task_motion.cols() == 6);
   CHECK(a.dof == 0);
   CHECK_FALSE(a.verdict.tolerated);
+}
+
+TEST_CASE("lost motion: one basis for the subspace, whichever method or chain order found it", "[analysis]") {
+  // The cubic hexapod's lost subspaces have equal singular values, so an SVD's
+  // vectors there are whatever rounding makes them; the report's are not.
+  const Mechanism m = test::CubicHexapod();
+  Mechanism reversed = m;
+  std::reverse(reversed.chains.begin(), reversed.chains.end());
+  for (const char* faults : {"strut4-top", "strut1-top,strut2-base", "strut3-actuator"}) {
+    Options fast, dense;
+    dense.method = Method::kDense;
+    const Analysis a = Analyze(m, ParseFaultList(m, faults), fast);
+    const Analysis b = Analyze(m, ParseFaultList(m, faults), dense);
+    const Analysis c = Analyze(reversed, ParseFaultList(reversed, faults), fast);
+    REQUIRE(a.lost_motion.cols() > 0);
+    REQUIRE(b.lost_motion.cols() == a.lost_motion.cols());
+    REQUIRE(c.lost_motion.cols() == a.lost_motion.cols());
+    CHECK((a.lost_motion - b.lost_motion).norm() < 1e-9);
+    CHECK((a.lost_motion - c.lost_motion).norm() < 1e-9);
+    CHECK((a.lost_motion.transpose() * a.lost_motion - MatrixXd::Identity(a.lost_motion.cols(), a.lost_motion.cols()))
+              .norm() < 1e-12);
+  }
 }

@@ -213,6 +213,25 @@ ScrewAxis ScrewOf(const VectorXd& twist, double L, const Vector3d& p_BO_B) {
 
 namespace {
 
+// An orthonormal basis of range(Q) that depends on the subspace only, not on Q
+// (a lost subspace often has equal singular values, whose vectors rounding
+// picks): Gram–Schmidt on the projector's columns in the order rx ry rz x y z,
+// skipping a column with less than 0.4 left (some column always has more:
+// the squared residuals sum to the dimension still to find, ≥ 1).
+MatrixXd SubspaceBasisByCoordinates(const MatrixXd& Q) {
+  const MatrixXd P = Q * Q.transpose();
+  MatrixXd out(Q.rows(), Q.cols());
+  Eigen::Index found = 0;
+  for (Eigen::Index i = 0; i < P.cols() && found < Q.cols(); ++i) {
+    VectorXd v = P.col(i);
+    for (int pass = 0; pass < 2; ++pass) v -= out.leftCols(found) * (out.leftCols(found).transpose() * v);
+    if (v.norm() < 0.4) continue;
+    out.col(found++) = v.normalized();
+  }
+  OCMB_DEMAND(found == Q.cols());
+  return out;
+}
+
 // range(J̄₀) ∩ range(J̄)^⊥: what the nominal mechanism could do and the faulted one cannot.
 MatrixXd LostMotion(const Kinematics& nominal, const Kinematics& k) {
   const MatrixXd U0 = FullSvd(nominal.Jbar).U.leftCols(nominal.dof), U = FullSvd(k.Jbar).U.leftCols(k.dof);
@@ -220,8 +239,8 @@ MatrixXd LostMotion(const Kinematics& nominal, const Kinematics& k) {
   const Svd svd = FullSvd(rest);
   int lost = 0;
   while (lost < svd.s.size() && svd.s[lost] > 1e-6) ++lost;
-  MatrixXd out = svd.U.leftCols(lost);
-  FixSigns(out);
+  MatrixXd out = SubspaceBasisByCoordinates(svd.U.leftCols(lost));
+  FixSigns(out);  // the sign convention of every direction in a report
   return out;
 }
 

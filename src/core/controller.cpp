@@ -76,20 +76,28 @@ const CycleMaps& Controller::Evaluate() {
   const double L = mechanism_->characteristic_length;
   const FastAnalyzer::Maps::Matrix& T = dimensionless_.T;
   const Index n_a = T.rows(), n_bar = T.cols();
-  small::Matrix X = T;
-  for (Index i = 0; i < n_a; ++i)
-    if (prismatic_[static_cast<size_t>(i)]) X.row(i) *= L;
-  small::Vector tau;
-  small::FactorColumns(X, n_bar, tau);
+  const bool all_prismatic = std::all_of(prismatic_.begin(), prismatic_.end(), [](bool p) { return p; });
+  const bool none_prismatic = std::none_of(prismatic_.begin(), prismatic_.end(), [](bool p) { return p; });
   small::Matrix T_file;
-  QColumns(X, n_bar, tau, T_file);
-  small::Matrix D_inverse_T = T_file;
-  for (Index i = 0; i < n_a; ++i)
-    if (prismatic_[static_cast<size_t>(i)]) D_inverse_T.row(i) /= L;
-  small::Matrix G(n_bar, n_bar);
-  G.noalias() = T.transpose().lazyProduct(D_inverse_T);
   small::SixRows Jbar(6, n_bar);
-  Jbar.noalias() = dimensionless_.Jbar.lazyProduct(G);
+  if (all_prismatic || none_prismatic) {  // D_a = s I: T' is orthonormal in file units too, G = I / s
+    T_file = T;
+    Jbar = dimensionless_.Jbar;
+    if (all_prismatic) Jbar /= L;
+  } else {
+    small::Matrix X = T;
+    for (Index i = 0; i < n_a; ++i)
+      if (prismatic_[static_cast<size_t>(i)]) X.row(i) *= L;
+    small::Vector tau;
+    small::FactorColumns(X, n_bar, tau);
+    QColumns(X, n_bar, tau, T_file);
+    small::Matrix D_inverse_T = T_file;
+    for (Index i = 0; i < n_a; ++i)
+      if (prismatic_[static_cast<size_t>(i)]) D_inverse_T.row(i) /= L;
+    small::Matrix G(n_bar, n_bar);
+    G.noalias() = T.transpose().lazyProduct(D_inverse_T);
+    Jbar.noalias() = dimensionless_.Jbar.lazyProduct(G);
+  }
   Jbar.bottomRows(3) *= L;
   maps_.T = T_file;
   maps_.Jbar = Jbar;
@@ -103,6 +111,7 @@ const CycleMaps& Controller::Evaluate() {
   if (n_bar > 0 && maps_.task_rank == task && task <= n_bar) {
     // Full row rank: (S J̄)ᵀ = Q R, so (S J̄)⁺ = Q R⁻ᵀ.
     small::Matrix Y = SJbar.transpose();
+    small::Vector tau;
     small::FactorColumns(Y, task, tau);
     small::Matrix Q;
     QColumns(Y, task, tau, Q);

@@ -6,6 +6,7 @@
 
 #include "ocmb/error.hpp"
 #include "small_qr.hpp"
+#include "strut_basis.hpp"
 
 namespace ocmb {
 
@@ -19,8 +20,8 @@ MatrixXd Columns(const MatrixXd& J, const std::vector<int>& ids) {
   for (size_t j = 0; j < ids.size(); ++j) out.col(j) = J.col(ids[j]);
   return out;
 }
-small::SixRows StackColumns(const MatrixXd& J, const std::vector<int>& ids) {
-  small::SixRows out(6, static_cast<Index>(ids.size()));
+small::SixByN StackColumns(const MatrixXd& J, const std::vector<int>& ids) {
+  small::SixByN out(6, static_cast<Index>(ids.size()));
   for (size_t j = 0; j < ids.size(); ++j) out.col(static_cast<Index>(j)) = J.col(ids[j]);
   return out;
 }
@@ -29,14 +30,11 @@ small::SixRows StackColumns(const MatrixXd& J, const std::vector<int>& ids) {
 // J_ip P = Q [R11 R12; 0 X22] (P = I unless pivoting is needed), when the
 // decision is clear: σ_r ≥ 1/‖R11⁻¹‖_F lies above, and σ_{r+1} ≤ ‖X22‖_F below,
 // the ill-conditioned band by a factor 2, with σ_max between the largest column
-// norm and ‖J_ip‖_F. False otherwise.
-bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, PassiveBasis* W) {
-  if (J_p.cols() == 0) {
-    *rank = 0;
-    *W = PassiveBasis::Identity(6, 6);
-    return true;
-  }
-  small::SixRows X = J_p;
+// norm and ‖J_ip‖_F. False otherwise. `Work` is 6 × J_ip's columns, of fixed
+// size for up to six columns (the common chains), so the loops unroll.
+template <class Work>
+bool ClearPassiveBasis(const Work& J_p, double tol, int* rank, PassiveBasis* W) {
+  Work X = J_p;
   const double largest = X.colwise().norm().maxCoeff(), upper = X.norm();
   small::Vector tau;
   double rest = 0;
@@ -47,14 +45,40 @@ bool ClearPassiveBasis(const small::SixRows& J_p, double tol, int* rank, Passive
     r = small::FactorPivoted(X, tol * largest, tau, order, &rest);
   }
   if (!(rest < tol / 2e3 * largest)) return false;
-  small::SixCols R_inverse;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Work::MaxColsAtCompileTime, Work::MaxColsAtCompileTime>
+      R_inverse;
   if (r > 0 && !(small::InvertTriangle(X, r, R_inverse) > 2e3 * tol * upper)) return false;
-  small::SixRows Q2 = small::SixRows::Zero(6, 6 - r);  // the last 6 − r columns of Q
-  Q2.bottomRows(6 - r).setIdentity();
+  PassiveBasis::PlainObject Q2t = PassiveBasis::Zero(6 - r, 6);  // the last 6 − r columns of Q, transposed
+  Q2t.rightCols(6 - r).setIdentity();
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> Q2 = Q2t.transpose();
   small::MultiplyQ(X, r, tau, Q2);
   *W = Q2.transpose();
   *rank = static_cast<int>(r);
   return true;
+}
+
+template <int C>
+bool ClearPassiveBasisOf(const MatrixXd& J, const std::vector<int>& ids, double tol, int* rank, PassiveBasis* W) {
+  Eigen::Matrix<double, 6, C> J_p;
+  for (int j = 0; j < C; ++j) J_p.col(j) = J.col(ids[static_cast<size_t>(j)]);
+  return ClearPassiveBasis(J_p, tol, rank, W);
+}
+
+// ClearPassiveBasis on the columns `ids` of the chain Jacobian J.
+bool ClearPassiveBasis(const MatrixXd& J, const std::vector<int>& ids, double tol, int* rank, PassiveBasis* W) {
+  switch (ids.size()) {
+    case 0:
+      *rank = 0;
+      *W = PassiveBasis::Identity(6, 6);
+      return true;
+    case 1: return ClearPassiveBasisOf<1>(J, ids, tol, rank, W);
+    case 2: return ClearPassiveBasisOf<2>(J, ids, tol, rank, W);
+    case 3: return ClearPassiveBasisOf<3>(J, ids, tol, rank, W);
+    case 4: return ClearPassiveBasisOf<4>(J, ids, tol, rank, W);
+    case 5: return ClearPassiveBasisOf<5>(J, ids, tol, rank, W);
+    case 6: return ClearPassiveBasisOf<6>(J, ids, tol, rank, W);
+    default: return ClearPassiveBasis(StackColumns(J, ids), tol, rank, W);
+  }
 }
 
 }  // namespace
@@ -66,8 +90,10 @@ FastAnalyzer::Impl::Impl(const Mechanism& mechanism, const Options& options)
   OCMB_DEMAND(mechanism.characteristic_length > 0);
   J_.reserve(mechanism.chains.size());
   variants_.reserve(mechanism.chains.size());
-  for (const Chain& c : mechanism.chains)
+  for (const Chain& c : mechanism.chains) {
     J_.push_back(ChainJacobian(c, mechanism.p_BO_B, mechanism.characteristic_length));
+    strut_shape_.push_back(HasStrutShape(c));
+  }
   if (!mechanism.load && mechanism.task_rates.size() == 0) return;  // no capacity to check
   // Every axis's limits on the dimensionless problem, gathered per fault state in Assemble.
   const FaultedState nominal = ApplyFaults(mechanism, {});
@@ -99,13 +125,10 @@ FastAnalyzer::Impl::Variant FastAnalyzer::Impl::MakeVariant(int chain, const std
 
 void FastAnalyzer::Impl::FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active,
                                Variant& v) const {
-  const MatrixXd& J_i = J_[chain];
-  const int n = static_cast<int>(J_i.cols());
-  v.active_axes.clear();  // refilled in place: a pose update allocates nothing here
+  const int n = static_cast<int>(J_[chain].cols());
+  v.active_axes.clear();  // refilled in place: allocates nothing once reserved
   v.passive_axes.clear();
   v.stuck_slots.clear();
-  v.exact_margins = v.complete = false;
-  v.generation = generation_;
   for (int a = 0; a < n; ++a) {
     if (active[a]) {
       if (stuck[a]) v.stuck_slots.push_back(static_cast<int>(v.active_axes.size()));
@@ -114,9 +137,20 @@ void FastAnalyzer::Impl::FillVariant(int chain, const std::vector<bool>& stuck, 
       v.passive_axes.push_back(a);
     }
   }
+  FactorVariant(chain, v);
+}
+
+void FastAnalyzer::Impl::FactorVariant(int chain, Variant& v) const {
+  const MatrixXd& J_i = J_[chain];
+  v.exact_margins = v.complete = false;
+  v.generation = generation_;
   const bool on_stack = v.passive_axes.size() <= small::kMax && v.active_axes.size() <= small::kMax;
-  if (!on_stack || !ClearPassiveBasis(StackColumns(J_i, v.passive_axes), options_.rank_tol,
-                                      &v.rank_passive.rank, &v.W)) {
+  Eigen::Matrix<double, 1, 6> line;
+  if (strut_shape_[chain] && StrutLine(mechanism_.chains[chain], mechanism_.p_BO_B, mechanism_.characteristic_length,
+                                       J_i, v.passive_axes, options_.rank_tol, &line)) {
+    v.W = line;  // eq. (29)'s row: rank J_ip = 5, certified
+    v.rank_passive.rank = 5;
+  } else if (!on_stack || !ClearPassiveBasis(J_i, v.passive_axes, options_.rank_tol, &v.rank_passive.rank, &v.W)) {
     const MatrixXd J_p = Columns(J_i, v.passive_axes);
     const Svd svd = FullSvd(J_p);  // not clear: the SVD decides, margins and all
     v.rank_passive = DecideRank("passive_mobility", "J_ip", svd.s, SpectralNorm(J_p), options_.rank_tol);
@@ -124,11 +158,11 @@ void FastAnalyzer::Impl::FillVariant(int chain, const std::vector<bool>& stuck, 
     v.exact_margins = true;
   }
   if (on_stack) {
-    const small::SixRows J_a = StackColumns(J_i, v.active_axes);
+    const small::SixByN J_a = StackColumns(J_i, v.active_axes);
     v.B = v.W * J_a;
     v.active_norm = J_a.cols() == 1 ? J_a.norm()
                     : J_a.cols() == 0 ? 0.0
-                                      : Eigen::JacobiSVD<small::SixRows>(J_a).singularValues()(0);
+                                      : Eigen::JacobiSVD<small::SixByN>(J_a).singularValues()(0);
   } else {
     const MatrixXd J_a = Columns(J_i, v.active_axes);
     v.B = v.W * J_a;
@@ -179,7 +213,7 @@ FastAnalyzer::Impl::Variant& FastAnalyzer::Impl::ChainVariant(int chain, const s
     last_key_[chain] = key;
     v = last_variant_[chain] = &it->second;
   }
-  if (v->generation != generation_) FillVariant(chain, stuck, active, *v);  // the pose moved: redo in place
+  if (v->generation != generation_) FactorVariant(chain, *v);  // the pose moved: same axes, new J_i
   return *v;
 }
 

@@ -64,6 +64,8 @@ class FastAnalyzer::Impl {
   Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
   Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
   void FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active, Variant& v) const;
+  /// The pose-dependent part of a variant (W, B, the rank of J_ip) from J_i, its axes kept.
+  void FactorVariant(int chain, Variant& v) const;
   StackedChains Stack(const FaultedState& state);
   /// Fills what only Solve reports: the SVD's passive margins and J_i'.
   void Complete(int chain, Variant& variant) const;
@@ -94,6 +96,7 @@ class FastAnalyzer::Impl {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStack, kMaxStack> WB_;
   int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)
   std::vector<MatrixXd> J_;  ///< per chain, dimensionless
+  std::vector<bool> strut_shape_;  ///< per chain: HasStrutShape (strut_basis.hpp)
   std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
   std::vector<Variant> uncached_;  ///< per chain: the variant of a chain of more than 32 axes
   std::vector<std::uint64_t> last_key_;  ///< per chain: the last cached variant looked up

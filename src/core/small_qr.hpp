@@ -18,6 +18,9 @@ using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kM
 using SixRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMax>;
 using SixCols = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, 6>;
 using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1>;
+/// Columns of a chain Jacobian: six rows known at compile time, so the
+/// reflector loops below unroll.
+using SixByN = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMax>;
 using Eigen::Index;
 
 /// One Householder step: reflects column j of X onto e_j (from row j down) and
