@@ -48,6 +48,7 @@ add_library(ocmb_core
   src/core/kinematics.cpp
   src/core/fast.cpp
   src/core/fast_evaluate.cpp
+  src/core/small_svd.cpp
   src/core/strut_basis.cpp
   src/core/capacity.cpp
   src/core/controller.cpp
@@ -90,6 +91,11 @@ target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers shared with the core (names.hpp)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
+# The file readers and writers and the command line are off the hot path: -O2
+# instead of Release's -O3 compiles them faster (the first run builds them).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(ocmb_io PRIVATE -O2)
+endif()
 
 # --- the executable: one file per subcommand ----------------------------------
 add_executable(ocmb
@@ -106,6 +112,9 @@ add_executable(ocmb
 target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(ocmb PRIVATE -O2)
+endif()
 
 # --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
 option(OCMB_PYTHON "Build the Python module ocmb when pybind11 (Debian pybind11-dev, python3-dev) is found" ON)

@@ -7,6 +7,7 @@
 
 #include "ocmb/error.hpp"
 #include "small_qr.hpp"
+#include "small_svd.hpp"
 
 namespace ocmb {
 

@@ -6,6 +6,7 @@
 
 #include "ocmb/error.hpp"
 #include "small_qr.hpp"
+#include "small_svd.hpp"
 #include "strut_basis.hpp"
 
 namespace ocmb {
@@ -36,7 +37,7 @@ template <class Work>
 bool ClearPassiveBasis(const Work& J_p, double tol, int* rank, PassiveBasis* W) {
   Work X = J_p;
   const double largest = X.colwise().norm().maxCoeff(), upper = X.norm();
-  small::Vector tau;
+  small::Vector tau = small::Vector::Zero(6);  // (zeroed: GCC cannot see FactorUnpivoted fill it)
   double rest = 0;
   Index r = small::FactorUnpivoted(X, tol * largest, tau, &rest);
   if (r < 0) {  // a dependent column before independent ones: pivot
@@ -162,7 +163,7 @@ void FastAnalyzer::Impl::FactorVariant(int chain, Variant& v) const {
     v.B = v.W * J_a;
     v.active_norm = J_a.cols() == 1 ? J_a.norm()
                     : J_a.cols() == 0 ? 0.0
-                                      : Eigen::JacobiSVD<small::SixByN>(J_a).singularValues()(0);
+                                      : Eigen::JacobiSVD<small::SixRows>(small::SixRows(J_a)).singularValues()(0);
   } else {
     const MatrixXd J_a = Columns(J_i, v.active_axes);
     v.B = v.W * J_a;

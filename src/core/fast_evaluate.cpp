@@ -19,6 +19,7 @@
 #include "ocmb/error.hpp"
 #include "fast_impl.hpp"
 #include "small_qr.hpp"
+#include "small_svd.hpp"
 
 namespace ocmb {
 

@@ -241,9 +241,12 @@ HexapodSpec MakeCubicHexapod(double edge, double inset, JointType base_joint, Jo
   const Vector3d upper[6] = {{1, 1, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}};
   // R_BC turns the body diagonal to z; the base origin lies under the cube centre,
   // in the plane of the lower vertices.
-  const Eigen::Matrix3d R_BC =
-      Eigen::Quaterniond::FromTwoVectors(Vector3d::Ones().normalized(), Vector3d::UnitZ())
-          .toRotationMatrix();
+  // The least rotation taking a onto b (Rodrigues, v = a × b, c = a · b):
+  // R = I + [v]× + [v]×² / (1 + c). (Eigen's FromTwoVectors would compile an SVD.)
+  const Vector3d a = Vector3d::Ones().normalized(), b = Vector3d::UnitZ(), v = a.cross(b);
+  Eigen::Matrix3d v_cross;
+  v_cross << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  const Eigen::Matrix3d R_BC = Eigen::Matrix3d::Identity() + v_cross + v_cross * v_cross / (1 + a.dot(b));
   const Vector3d centre_C = Vector3d::Constant(0.5);
   const double base_height = 1.0 / std::sqrt(3.0);  // lower vertices' height along the diagonal
   HexapodSpec spec;

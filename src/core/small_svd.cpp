@@ -1,0 +1,4 @@
+#include "small_svd.hpp"
+
+template class Eigen::JacobiSVD<ocmb::small::SixRows>;
+template class Eigen::JacobiSVD<ocmb::small::Matrix>;
