@@ -42,6 +42,8 @@ set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conve
 add_library(ocmb_core
   src/core/error.cpp
   src/core/linalg.cpp
+  src/core/exact_sum.cpp
+  src/core/manipulability.cpp
   src/core/mechanism.cpp
   src/core/hexapod.cpp
   src/core/fault.cpp

@@ -206,3 +206,55 @@ TEST_CASE("bad scan options exit 2 with a message", "[scan-cli]") {
   CHECK(Run("scan mechanisms/planar_five_bar.yaml --workspace 3").code == 2);
   CHECK(Run("merge mechanisms/uw_hexapod.yaml").code == 2);
 }
+
+TEST_CASE("whole-ellipsoid figures per k: rows, summary, shards, CSV, text and diff agree", "[scan-cli]") {
+  // A lost-strut universe of the 8-strut platform: r2 has a Cauchy–Binet expectation.
+  const std::string scan = "scan mechanisms/redundant_octopod.yaml --kinds lost --max-faults 3";
+  const auto rows = Run(scan + " --rows --format json"), summary = Run(scan + " --format json");
+  REQUIRE(rows.code == 0);
+  REQUIRE(summary.code == 0);
+  const json j = json::parse(summary.out);
+  double sum[4] = {0, 0, 0, 0}, lo[4] = {9, 9, 9, 9}, hi[4] = {0, 0, 0, 0};
+  int count[4] = {0, 0, 0, 0};
+  std::istringstream lines(rows.out);
+  for (std::string line; std::getline(lines, line);) {
+    const json row = json::parse(line);
+    const int k = row["k"].get<int>();
+    const double f = row["force_ratio"].get<double>(), r2 = row["r2"].get<double>();
+    CHECK(r2 == Approx(f * f).epsilon(1e-11));
+    if (f > 0) CHECK(row["velocity_ratio"].get<double>() == Approx(1 / f).epsilon(1e-11));
+    sum[k] += r2;
+    lo[k] = std::min(lo[k], r2);
+    hi[k] = std::max(hi[k], r2);
+    ++count[k];
+  }
+  const double expected[4] = {1, 7.0 / 28, 1.0 / 28, 0};  // C(8−k, 6)/C(8, 6)
+  for (int k = 1; k <= 3; ++k) {
+    INFO("k " << k);
+    const json& r2 = j["by_size"][k - 1]["r2"];
+    CHECK(r2["mean"].get<double>() == Approx(sum[k] / count[k]).epsilon(1e-11));
+    CHECK(r2["min"].get<double>() == Approx(lo[k]).epsilon(1e-11));
+    CHECK(r2["max"].get<double>() == Approx(hi[k]).epsilon(1e-11));
+    CHECK(r2["expected"].get<double>() == Approx(expected[k]).margin(1e-15));
+    CHECK(std::abs(r2["mean"].get<double>() - expected[k]) < 1e-9);
+  }
+  CHECK(j["by_size"][2]["r2"]["spread"].is_null());  // every 3-set leaves five struts: r2 = 0
+  // Shards merge into exactly the unsharded means (exact sums).
+  const std::string a = TempPath("cb0.json"), b = TempPath("cb1.json"), c = TempPath("cb2.json");
+  for (int i = 0; i < 3; ++i)
+    REQUIRE(Run(scan + " --format json --shard " + std::to_string(i) + "/3 -o " + (i == 0 ? a : i == 1 ? b : c)).code == 0);
+  CHECK(Run("merge " + c + " " + a + " " + b).out == summary.out);
+  // The dense method's sums differ in the last bits only: diff sees no difference but the method.
+  const std::string fast = TempPath("cb_fast.json"), dense = TempPath("cb_dense.json");
+  REQUIRE(Run(scan + " --format json -o " + fast).code == 0);
+  REQUIRE(Run(scan + " --format json --method dense -o " + dense).code == 0);
+  const auto d = Run("diff " + fast + " " + dense);
+  CHECK(d.out == "options.method: \"fast\" vs \"dense\"\ndifferent: 1 difference(s) (rtol 1e-08, atol 1e-10)\n");
+  const auto csv = Run(scan + " --format csv"), text = Run(scan);
+  CHECK(csv.out.find(",r2_min,r2_mean,r2_max,r2_spread,r2_expected\n") != std::string::npos);
+  CHECK(text.out.find("r2 mean   expected") != std::string::npos);
+  // Not a one-fault-per-strut universe: no expectation.
+  const json mixed = json::parse(Run("scan mechanisms/redundant_octopod.yaml --max-faults 1 --format json").out);
+  CHECK(mixed["by_size"][0]["r2"]["expected"].is_null());
+  CHECK(mixed["by_size"][0]["r2"]["mean"].is_number());
+}

@@ -43,6 +43,8 @@ TEST_CASE("scan rows agree with Analyze on the same fault sets", "[scan]") {
       CHECK(r.redundant_constraints == a.redundant_constraints);
       CHECK(r.task_rank == a.task.rank.rank);
       CHECK(r.manipulability_ratio == Approx(a.task.manipulability_ratio).margin(1e-12));
+      CHECK(r.velocity_ratio == Approx(a.manipulability.velocity_ratio).epsilon(1e-9).margin(1e-12));
+      CHECK(r.force_ratio == Approx(a.manipulability.force_ratio).epsilon(1e-9).margin(1e-12));
       CHECK(r.tolerated == a.verdict.tolerated);
       ++compared;
     });

@@ -9,6 +9,7 @@
 #include "ocmb/capacity.hpp"
 #include "ocmb/fault.hpp"
 #include "ocmb/kinematics.hpp"
+#include "ocmb/manipulability.hpp"
 #include "ocmb/mechanism.hpp"
 #include "ocmb/task.hpp"
 #include "ocmb/verdict.hpp"
@@ -108,6 +109,7 @@ struct Analysis {
   std::vector<std::string> active_names;  ///< rows of T
   MatrixXd T, T_projector, Jbar;          ///< file units (angles in rad); dimensionless.T is the dimensionless T
   Ellipsoid velocity, force;              ///< dimensionless
+  ManipulabilityRatios manipulability;    ///< the whole ellipsoids over nominal (README "Designing for fault tolerance")
   /// Orthonormal basis (dimensionless twists) of the nominal mobility range(J̄₀)
   /// orthogonal to the faulted range(J̄): the motions the faults took away.
   MatrixXd lost_motion;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ocmb/analysis.hpp"
+#include "ocmb/exact_sum.hpp"
 #include "ocmb/fault.hpp"
 
 namespace ocmb {
@@ -41,6 +42,8 @@ struct SetResult {
   bool stable = false;
   int dof = 0, redundant_constraints = 0, task_rank = 0;
   double manipulability_ratio = 0;
+  /// Whole-ellipsoid ratios (manipulability.hpp); 0 when unstable or the DOF drops.
+  double velocity_ratio = 0, force_ratio = 0;
   double load_utilization = 0, rate_utilization = 0;  ///< when the file asks (+inf: unbounded)
   VerdictStatus status = VerdictStatus::kNotTolerated;
   bool tolerated = false;  ///< status == kTolerated
@@ -56,6 +59,19 @@ struct Extreme {
   bool found() const { return !set.empty(); }
 };
 
+/// One figure over a size's analysed (not skipped) sets: least, greatest and
+/// the exact sum, from which merged shards give the unsharded mean.
+struct FigureStats {
+  std::uint64_t count = 0;
+  double min = 0, max = 0;
+  ExactSum sum;
+  void Add(double x);
+  /// Another part of the same size (a shard): counts and sums add, extremes combine.
+  void Add(const FigureStats& other);
+  /// sum / count, rounded to the reported digits; NaN when count is 0.
+  double Mean() const;
+};
+
 struct SizeSummary {
   int k = 0;
   /// sets = tolerated + indeterminate + failing (not tolerated) + skipped.
@@ -65,6 +81,8 @@ struct SizeSummary {
   std::uint64_t worst_index = 0;
   Extreme worst_tolerated;                 ///< the smallest ratio over the tolerated sets only
   Extreme worst_load, worst_rate;          ///< the largest load and rate utilization (capacity only)
+  /// README "Designing for fault tolerance": r2 = force_ratio², unstable sets counting 0.
+  FigureStats velocity_ratio, force_ratio, r2;
 };
 
 struct ScanSummary {
@@ -77,6 +95,9 @@ struct ScanSummary {
   bool nominal_tolerated = true;           ///< the empty set (stroke at the pose, threshold, capacity)
   bool load = false, rates = false;        ///< the capacity criteria the file asks for
   double nominal_load_utilization = 0, nominal_rate_utilization = 0;
+  /// n for a lost- or free-strut universe of an n-strut platform (CauchyBinetStruts),
+  /// whose mean r² per k is ExpectedMeanR2(n, k); 0 otherwise.
+  int cauchy_binet_struts = 0;
 };
 
 /// Called with every owned set, in enumeration order, from the calling thread.

@@ -254,6 +254,8 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   for (int id : k.active_ids) a.active_names.push_back(k.joint_names[id]);
   ToPhysical(m, k, a);
   Ellipsoids(k, a);
+  a.manipulability = RatiosOverNominal(k.stable ? VelocityVolume(k.Jbar, k.dof) : 0, k.stable, k.dof,
+                                       nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0, nominal.dof);
   a.lost_motion = LostMotion(nominal, k);
   a.internal_redundant_dimension = k.redundant_constraints;
   a.internal_dependent_dimension = k.dependent_constraints;

@@ -10,6 +10,7 @@
 
 #include "ocmb/error.hpp"
 #include "ocmb/fast.hpp"
+#include "ocmb/manipulability.hpp"
 
 namespace ocmb {
 
@@ -150,7 +151,10 @@ struct Worker {
   const TaskReference& reference;
   const ScanOptions& options;
   bool pose_ok;
+  double nominal_volume;  // VelocityVolume of the nominal mechanism
+  int nominal_dof;
   FastAnalyzer analyzer;
+  FastAnalyzer::Maps maps = {};
   FaultedState nominal = {}, state = {};
   FaultSet faults = {};
 
@@ -188,8 +192,9 @@ struct Worker {
       }
       r.status = DecideVerdict(WithStroke(Criteria(k, t, reference, capacity ? &*capacity : nullptr)));
       r.ill_conditioned = VerdictIllConditioned(k, t);
+      Ratios(k.Jbar, k.stable, k.dof, r);
     } else {
-      const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference);
+      const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference, FastAnalyzer::Route::kAuto, &maps);
       r.stable = f.stable;
       r.dof = f.dof;
       r.redundant_constraints = f.redundant_constraints;
@@ -200,8 +205,16 @@ struct Worker {
       // The pose's stroke is the one criterion Evaluate leaves out: a failure there rejects every set.
       r.status = pose_ok ? f.status : VerdictStatus::kNotTolerated;
       r.ill_conditioned = f.ill_conditioned;
+      Ratios(maps.Jbar, f.stable, f.dof, r);
     }
     r.tolerated = r.status == VerdictStatus::kTolerated;
+  }
+
+  void Ratios(const Eigen::Ref<const MatrixXd>& Jbar, bool stable, int dof, SetResult& r) const {
+    const double volume = stable && dof == nominal_dof ? VelocityVolume(Jbar, dof) : 0;
+    const ManipulabilityRatios ratios = RatiosOverNominal(volume, stable, dof, nominal_volume, nominal_dof);
+    r.velocity_ratio = ratios.velocity_ratio;
+    r.force_ratio = ratios.force_ratio;
   }
 
   VerdictCriteria WithStroke(VerdictCriteria c) const {
@@ -223,6 +236,25 @@ struct Chunk {
 };
 
 }  // namespace
+
+void FigureStats::Add(double x) {
+  min = count == 0 ? x : std::min(min, x);
+  max = count == 0 ? x : std::max(max, x);
+  ++count;
+  sum.Add(x);
+}
+
+void FigureStats::Add(const FigureStats& o) {
+  if (o.count == 0) return;
+  min = count == 0 ? o.min : std::min(min, o.min);
+  max = count == 0 ? o.max : std::max(max, o.max);
+  count += o.count;
+  sum.Add(o.sum);
+}
+
+double FigureStats::Mean() const {
+  return count == 0 ? std::nan("") : RoundToReported(sum.Value() / static_cast<double>(count));
+}
 
 int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated) {
   if (!nominal_tolerated) return -1;
@@ -260,6 +292,8 @@ struct Setup {
   std::vector<Fault> universe;
   TaskReference reference;
   bool pose_ok = true;  // every strut within its stroke at the pose
+  double nominal_volume = 1;
+  int nominal_dof = 0;
 };
 Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   Setup s;
@@ -271,6 +305,9 @@ Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   for (const Fault& f : s.universe) summary.universe.push_back(FaultName(m, f));
   const Kinematics nominal = Solve(m, ApplyFaults(m, {}), o.analysis);
   s.reference = MakeTaskReference(m, nominal, o.analysis.rank_tol);
+  s.nominal_dof = nominal.dof;
+  s.nominal_volume = nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0;
+  summary.cauchy_binet_struts = CauchyBinetStruts(m, s.universe);
   const Analysis nominal_analysis = Analyze(m, {}, o.analysis);
   summary.nominal_tolerated = nominal_analysis.verdict.tolerated;
   summary.load = s.reference.capacity.load;
@@ -339,6 +376,9 @@ void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size, Ex
                                                  : size.failing);
   size.ill_conditioned += r.ill_conditioned ? 1 : 0;
   OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, worst_ratio);
+  size.velocity_ratio.Add(r.velocity_ratio);
+  size.force_ratio.Add(r.force_ratio);
+  size.r2.Add(r.force_ratio * r.force_ratio);
   // What a tolerable fault costs: a failing set's ratio (often 0) says nothing about it.
   if (r.status == VerdictStatus::kTolerated)
     OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, size.worst_tolerated);
@@ -377,7 +417,8 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
 
   std::vector<Worker> workers;
   for (int t = 0; t < std::max(1, o.threads); ++t)
-    workers.push_back(Worker{m, setup.universe, setup.reference, o, setup.pose_ok, FastAnalyzer(m, o.analysis)});
+    workers.push_back(Worker{m, setup.universe, setup.reference, o, setup.pose_ok, setup.nominal_volume,
+                             setup.nominal_dof, FastAnalyzer(m, o.analysis)});
   for (Worker& w : workers) w.state = w.nominal = ApplyFaults(m, {});
 
   std::uint64_t total = 0, done = 0, index_base = 0;

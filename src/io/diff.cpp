@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "ocmb/error.hpp"
+#include "ocmb/exact_sum.hpp"
 #include "ocmb/linalg.hpp"
 
 namespace ocmb::io {
@@ -226,9 +227,23 @@ class Differ {
     if (path == "force_ellipsoid.axes") return EllipsoidAxes("force_ellipsoid", a, b, false);
     if (path == "task.axes") return EllipsoidAxes("task", a, b, false);
     if (path == "hexapod.residual_M_Jbar_minus_T") return Residual(path, a, b);
+    if (EndsWith(path, ".exact_sum")) return ExactSums(path, a, b);
     if (!o_.strict_margins && path == "method") return;
     if (!o_.strict_margins && path == "rank_margins") return RankMargins(path, a, b);
     Generic(path, a, b);
+  }
+
+  static bool EndsWith(const std::string& text, const std::string& tail) {
+    return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+  }
+
+  // A scan's exact sums (hex integers, for merging shards) compare by their values, like the means.
+  void ExactSums(const std::string& path, const ordered_json& a, const ordered_json& b) {
+    ExactSum x, y;
+    if (!a.is_string() || !b.is_string() || !ExactSum::FromHex(a.get<std::string>(), &x) ||
+        !ExactSum::FromHex(b.get<std::string>(), &y))
+      return Generic(path, a, b);
+    Generic(path, ordered_json(x.Value()), ordered_json(y.Value()));
   }
 
   // Screw axes of a set of directions: unique for one direction; for more they

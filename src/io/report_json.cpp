@@ -86,6 +86,8 @@ ordered_json ReportTree(const Analysis& a) {
   r["force_ellipsoid"] = {{"semi_axes", Vector(a.force.semi_axes)},
                           {"axes", Directions(a.force.axes)},
                           {"unbounded_axes", Directions(a.force.unbounded_axes)}};
+  r["manipulability"] = {{"velocity_ratio", Number(a.manipulability.velocity_ratio)},
+                         {"force_ratio", Number(a.manipulability.force_ratio)}};
   r["internal_force"] = {{"redundant_dimension", a.internal_redundant_dimension},
                          {"dependent_dimension", a.internal_dependent_dimension},
                          {"actuator_null_directions", Directions(a.actuator_null_directions)},

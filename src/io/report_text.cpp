@@ -196,6 +196,9 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   for (Eigen::Index i = 0; i < a.force.unbounded_axes.cols(); ++i)
     out << "  unbounded along [" << Direction(a.force.unbounded_axes.col(i))
         << "] (held by the structure, no actuator torque)\n";
+  out << "Relative manipulability (products of the semi-axes over nominal): velocity "
+      << G(a.manipulability.velocity_ratio) << ", force " << G(a.manipulability.force_ratio)
+      << (a.manipulability.force_ratio > 0 ? "" : " (unstable, or the DOF dropped)") << "\n";
   out << "\n";
 
   if (a.capacity) Capacity(a, out);

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "ocmb/error.hpp"
+#include "ocmb/manipulability.hpp"
 
 namespace ocmb::io {
 
@@ -29,6 +30,43 @@ void AddExtreme(ordered_json& out, const std::string& name, const Extreme& e, co
   out["worst_" + name + "_utilization"] = e.found() ? Ratio(e.value) : ordered_json(nullptr);
   out["worst_" + name + "_set"] = Names(e.set, universe);
   out["worst_" + name + "_index"] = e.index;
+}
+
+// max / min of the reported extremes (so that merged shards give the same); +inf when min is 0.
+double Spread(const FigureStats& f) {
+  const double lo = RoundToReported(f.min), hi = RoundToReported(f.max);
+  return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
+}
+
+// {min, mean, max, exact_sum} of a size's figure; the first three null when no set was analysed.
+ordered_json Stats(const FigureStats& f) {
+  const bool any = f.count > 0;
+  return {{"min", any ? Ratio(f.min) : ordered_json(nullptr)},
+          {"mean", any ? Ratio(f.Mean()) : ordered_json(nullptr)},
+          {"max", any ? Ratio(f.max) : ordered_json(nullptr)},
+          {"exact_sum", f.sum.ToHex()}};
+}
+
+// r² = force_ratio²: Stats with the spread and `expected`, the mean that Cauchy–Binet
+// gives a lost- or free-strut universe of an n-strut platform (else null).
+ordered_json R2Stats(const FigureStats& f, const ordered_json& expected) {
+  ordered_json out = Stats(f);
+  out["spread"] = f.count > 0 ? Ratio(Spread(f)) : ordered_json(nullptr);
+  out["expected"] = expected;
+  return out;
+}
+
+// The inverse of Stats for a shard's report (`count`: its analysed sets).
+FigureStats StatsOf(const ordered_json& j, std::uint64_t count) {
+  FigureStats f;
+  f.count = count;
+  if (count > 0) {
+    f.min = j["min"].get<double>();
+    f.max = j["max"].get<double>();
+  }
+  const std::string hex = j["exact_sum"].get<std::string>();
+  if (!ExactSum::FromHex(hex, &f.sum)) throw InputError("a shard's exact_sum '" + hex + "' is not a hexadecimal sum");
+  return f;
 }
 
 }  // namespace
@@ -60,6 +98,10 @@ ordered_json ScanSummaryTree(const ScanSummary& s) {
                          {"worst_tolerated_index", z.worst_tolerated.index}};
     if (s.load) AddExtreme(size, "load", z.worst_load, s.universe);
     if (s.rates) AddExtreme(size, "rate", z.worst_rate, s.universe);
+    size["velocity_ratio"] = Stats(z.velocity_ratio);
+    size["force_ratio"] = Stats(z.force_ratio);
+    size["r2"] = R2Stats(z.r2, s.cauchy_binet_struts > 0 ? Ratio(ExpectedMeanR2(s.cauchy_binet_struts, z.k))
+                                                         : ordered_json(nullptr));
     sizes.push_back(size);
   }
   t["by_size"] = sizes;
@@ -159,6 +201,29 @@ void WorstUtilization(const ordered_json& r, const std::string& name, const std:
   }
 }
 
+// A figure of the tables: "-" when null (none analysed, or no expectation), "inf" for an unbounded spread.
+std::string FigureText(const ordered_json& x, bool unbounded = false) {
+  return x.is_null() ? (unbounded ? "inf" : "-") : Short(x.get<double>());
+}
+
+// README "Designing for fault tolerance": the whole ellipsoids per k, and r² against Cauchy–Binet.
+void RelativeManipulability(const ordered_json& r, std::ostream& out) {
+  out << "\n  Whole ellipsoids over nominal, per k (unstable sets and lost DOF count 0; r2 = force ratio squared):\n"
+         "  k  velocity min / mean / max      force min / mean / max         r2 mean   expected     spread\n";
+  for (const auto& z : r["by_size"]) {
+    auto triple = [](const ordered_json& f) {
+      return FigureText(f["min"]) + " / " + FigureText(f["mean"]) + " / " + FigureText(f["max"]);
+    };
+    const ordered_json& r2 = z["r2"];
+    char line[200];
+    const bool unbounded = !r2["max"].is_null() && r2["max"].get<double>() > 0;  // some r2 > 0, the least 0
+    std::snprintf(line, sizeof line, "  %d  %-30s %-30s %8s %10s %10s\n", z["k"].get<int>(),
+                  triple(z["velocity_ratio"]).c_str(), triple(z["force_ratio"]).c_str(), FigureText(r2["mean"]).c_str(),
+                  FigureText(r2["expected"]).c_str(), FigureText(r2["spread"], unbounded).c_str());
+    out << line;
+  }
+}
+
 }  // namespace
 
 void WriteScanText(const ordered_json& r, std::ostream& out) {
@@ -180,6 +245,7 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
                   z["skipped"].get<unsigned long long>(), worst.c_str());
     out << line << "(" << SetText(z["worst_set"]) << ")\n";
   }
+  if (r["by_size"].size() > 0 && r["by_size"][0].contains("r2")) RelativeManipulability(r, out);
   if (r.contains("capacity")) {
     const auto& c = r["capacity"];
     if (c["load"].get<bool>()) WorstUtilization(r, "load", "force", c["nominal_load_utilization"], out);
@@ -205,6 +271,7 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
 void WriteScanCsv(const ordered_json& r, std::ostream& out) {
   const bool load = r.contains("capacity") && r["capacity"]["load"].get<bool>();
   const bool rates = r.contains("capacity") && r["capacity"]["rates"].get<bool>();
+  const bool figures = !r["by_size"].empty() && r["by_size"][0].contains("r2");  // older reports lack them
   auto words = [](const ordered_json& set) {
     std::string s;
     for (const auto& f : set) s += (s.empty() ? "" : " ") + f.get<std::string>();
@@ -213,6 +280,9 @@ void WriteScanCsv(const ordered_json& r, std::ostream& out) {
   auto number = [](const ordered_json& x, bool unbounded) { return x.is_null() ? (unbounded ? "inf" : "") : x.dump(); };
   out << "k,sets,tolerated,indeterminate,failing,skipped,ill_conditioned,worst_manipulability_ratio,worst_set"
       << (load ? ",worst_load_utilization,worst_load_set" : "") << (rates ? ",worst_rate_utilization,worst_rate_set" : "")
+      << (figures ? ",velocity_ratio_min,velocity_ratio_mean,velocity_ratio_max,force_ratio_min,force_ratio_mean,"
+                    "force_ratio_max,r2_min,r2_mean,r2_max,r2_spread,r2_expected"
+                  : "")
       << "\n";
   for (const auto& z : r["by_size"]) {
     out << z["k"] << "," << z["sets"] << "," << z["tolerated"] << "," << z["indeterminate"] << "," << z["failing"]
@@ -223,13 +293,19 @@ void WriteScanCsv(const ordered_json& r, std::ostream& out) {
       const ordered_json& set = z["worst_" + std::string(name) + "_set"];
       out << "," << number(z["worst_" + std::string(name) + "_utilization"], !set.empty()) << "," << words(set);
     }
+    if (figures) {
+      for (const char* name : {"velocity_ratio", "force_ratio"})
+        for (const char* key : {"min", "mean", "max"}) out << "," << number(z[name][key], false);
+      for (const char* key : {"min", "mean", "max"}) out << "," << number(z["r2"][key], false);
+      out << "," << number(z["r2"]["spread"], !z["r2"]["mean"].is_null()) << "," << number(z["r2"]["expected"], false);
+    }
     out << "\n";
   }
 }
 
 void WriteRowHeader(std::ostream& out) {
   out << "index,k,faults,skipped,stable,dof,redundant_constraints,task_rank,manipulability_ratio,tolerated,"
-         "ill_conditioned,status,load_utilization,rate_utilization\n";
+         "ill_conditioned,status,load_utilization,rate_utilization,velocity_ratio,force_ratio,r2\n";
 }
 
 void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
@@ -238,7 +314,7 @@ void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bo
   for (int i : row.faults) set += (set.empty() ? "" : " ") + universe[i];
   out << row.index << "," << row.faults.size() << "," << set << "," << (row.skipped ? 1 : 0) << ",";
   if (row.skipped) {
-    out << ",,,,,,,,,\n";
+    out << ",,,,,,,,,,,,\n";
     return;
   }
   auto number = [](double x) {
@@ -249,7 +325,8 @@ void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bo
   out << (row.stable ? 1 : 0) << "," << row.dof << "," << row.redundant_constraints << "," << row.task_rank << ","
       << number(row.manipulability_ratio) << "," << (row.tolerated ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0)
       << "," << ToString(row.status) << "," << (load ? number(row.load_utilization) : "") << ","
-      << (rates ? number(row.rate_utilization) : "") << "\n";
+      << (rates ? number(row.rate_utilization) : "") << "," << number(row.velocity_ratio) << ","
+      << number(row.force_ratio) << "," << number(row.force_ratio * row.force_ratio) << "\n";
 }
 
 void WriteRowJson(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
@@ -270,6 +347,9 @@ void WriteRowJson(const SetResult& row, const std::vector<std::string>& universe
     j["status"] = ToString(row.status);
     if (load) j["load_utilization"] = Ratio(row.load_utilization);
     if (rates) j["rate_utilization"] = Ratio(row.rate_utilization);
+    j["velocity_ratio"] = Ratio(row.velocity_ratio);
+    j["force_ratio"] = Ratio(row.force_ratio);
+    j["r2"] = Ratio(row.force_ratio * row.force_ratio);
   }
   out << j.dump() << "\n";
 }
@@ -302,6 +382,22 @@ void MergeSmallest(ordered_json& out, const ordered_json& in, const std::string&
   for (const std::string& key : {value, set, index}) out[key] = in[key];
 }
 
+// Size z's whole-ellipsoid figures of every shard into `out` (sums exact, so the mean is the unsharded one).
+void MergeFigures(const std::vector<const ordered_json*>& parts, size_t z, ordered_json& out) {
+  auto analysed = [](const ordered_json& size) {
+    return size["sets"].get<std::uint64_t>() - size["skipped"].get<std::uint64_t>();
+  };
+  for (const char* name : {"velocity_ratio", "force_ratio", "r2"}) {
+    if (!out.contains(name)) continue;
+    FigureStats all;
+    for (const ordered_json* p : parts) {
+      const ordered_json& in = (*p)["by_size"][z];
+      all.Add(StatsOf(in[name], analysed(in)));
+    }
+    out[name] = std::string(name) == "r2" ? R2Stats(all, out[name]["expected"]) : Stats(all);
+  }
+}
+
 // Merges one pose's summaries (the same keys in every shard).
 ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const std::vector<std::string>& universe) {
   ordered_json merged = *parts[0];
@@ -327,6 +423,7 @@ ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const
       MergeSmallest(out, in, "worst_manipulability_ratio", "worst_set", "worst_index");
       MergeSmallest(out, in, "worst_tolerated_manipulability_ratio", "worst_tolerated_set", "worst_tolerated_index");
     }
+    MergeFigures(parts, z, out);
     s.failing = out["failing"].get<std::uint64_t>();
     s.indeterminate = out["indeterminate"].get<std::uint64_t>();
     sizes.push_back(s);
