@@ -82,6 +82,7 @@ add_library(ocmb_io
   src/io/scan_report.cpp
   src/io/scan_svg.cpp
   src/io/svg.cpp
+  src/io/mechanism_edit.cpp
   src/io/track_report.cpp
   src/io/verdict_text.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
@@ -91,6 +92,18 @@ target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers shared with the core (names.hpp)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
+
+# --- design: `ocmb optimize` (README "Designing for fault tolerance"), NLopt ----
+# Debian's libnlopt-cxx-dev ships the config of NLopt::nlopt_cxx (libnlopt-dev: NLopt::nlopt).
+find_package(NLopt CONFIG REQUIRED)
+add_library(ocmb_design STATIC src/design/design_problem.cpp src/design/optimize.cpp)
+target_include_directories(ocmb_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/design)
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(ocmb_design PUBLIC ocmb_core PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(ocmb_design PUBLIC ocmb_core PRIVATE NLopt::nlopt)
+endif()
+target_compile_options(ocmb_design PRIVATE ${OCMB_WARNINGS})
 
 # --- the executable: one file per subcommand ----------------------------------
 add_executable(ocmb
@@ -103,8 +116,9 @@ add_executable(ocmb
   src/cli/merge.cpp
   src/cli/plot.cpp
   src/cli/track.cpp
-  src/cli/track_args.cpp)
-target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
+  src/cli/track_args.cpp
+  src/cli/optimize.cpp)
+target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design CLI11::CLI11)
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 

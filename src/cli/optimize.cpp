@@ -1,0 +1,187 @@
+// ocmb optimize FILE --vary points[:D] --objective NAME [--kinds …] [--max-faults K]
+//               [--seed S] [--time-limit SEC] [--max-evaluations N] [--workspace N] [--report] -o OUT
+// (README "Designing for fault tolerance"): moves the strut points to minimise
+// a fault-tolerance objective and writes the design as a mechanism file.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "common.hpp"
+#include "design_problem.hpp"
+#include "ocmb/error.hpp"
+#include "ocmb/io/mechanism_edit.hpp"
+#include "optimize.hpp"
+
+namespace ocmb::cli {
+
+namespace {
+
+struct OptimizeArgs {
+  std::string file, vary, objective, kinds = "lost", output;
+  int max_faults = 1, workspace = 0, max_evaluations = 0;
+  unsigned seed = 1;
+  double time_limit = 60;
+  bool report = false;
+  AnalysisArgs analysis;
+};
+
+// `points` or `points:D` (D in file length units, default 20 % of L): the half-width of the box.
+double HalfWidth(const std::string& vary, double L) {
+  if (vary == "points") return 0.2 * L;
+  if (vary.rfind("points:", 0) == 0) {
+    const std::string text = vary.substr(7);
+    char* end = nullptr;
+    const double D = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(D))
+      throw InputError("--vary '" + vary + "': D must be a number (file length units), e.g. --vary points:0.05",
+                       "command line");
+    if (!(D > 0))
+      throw InputError("--vary '" + vary + "': the bounds ±D exclude every point but the start; give D > 0",
+                       "command line");
+    return D;
+  }
+  throw InputError("--vary '" + vary + "': unknown variable set; valid: points, points:D", "command line");
+}
+
+design::Problem MakeProblem(const OptimizeArgs& a, const io::LoadedMechanism& loaded) {
+  if (!loaded.hexapod_spec)
+    throw InputError("optimize moves strut points: it needs a hexapod file (hexapod: struts: …)", a.file);
+  design::Problem p;
+  p.file = loaded.mechanism;
+  p.pose = loaded.pose;
+  p.variables.start = *loaded.hexapod_spec;
+  const double L = loaded.mechanism.characteristic_length;
+  p.variables.half_width = HalfWidth(a.vary, L);
+  if (!design::StringToObjective(a.objective, &p.objective))
+    throw InputError("--objective '" + a.objective + "': unknown objective; valid objectives: " +
+                         design::ObjectiveNames(),
+                     "command line");
+  p.scan.max_faults = a.max_faults;
+  SelectKinds(p.scan, SplitList(a.kinds), "--kinds", "command line");
+  p.scan.threads = 1;
+  p.scan.analysis = a.analysis.ToOptions();
+  p.min_strut_length = 0.1 * L;
+  if (a.workspace > 0) p.workspace = SampleWorkspace(*loaded.hexapod_spec, a.workspace, a.seed);
+  if (p.objective == design::Objective::kTolerantWorkspace && p.workspace.empty())
+    throw InputError("--objective tolerant-workspace needs the poses: add --workspace N", "command line");
+  return p;
+}
+
+// The start's figures, after the checks that need them (data the objective needs, feasibility).
+design::Figures CheckStart(design::Problem& p, const std::string& file) {
+  const Analysis nominal = Analyze(p.file, {}, p.scan.analysis);
+  p.nominal_dof = nominal.dof;
+  if (!nominal.stable) throw InputError("the start is unstable: optimize needs a stable mechanism to start from", file);
+  const design::Figures f = design::Evaluate(p, p.variables.start);
+  if (p.objective == design::Objective::kWorstLoadUtilization && !f.scan.load)
+    throw InputError("--objective worst-load-utilization needs a load and actuator force limits in the file "
+                     "(load: {mass: …}, limits: {force: …}; README \"Capacity after faults\")",
+                     file);
+  if (f.violation > 0) {
+    std::string why;
+    for (const std::string& v : f.violations) why += (why.empty() ? "" : "; ") + v;
+    throw InputError("the start violates the constraints (" + why + "); optimize starts from a feasible design", file);
+  }
+  return f;
+}
+
+std::string Figure(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+// Per k: r² min / mean / max and spread, the least force and velocity ratios, the tolerated sets.
+void Comparison(const design::Figures& before, const design::Figures& after, std::ostream& out) {
+  out << "\n  k  design   r2 min / mean / max            spread   least force   least velocity   tolerated\n";
+  for (size_t z = 0; z < before.scan.by_size.size(); ++z) {
+    for (const auto* f : {&before, &after}) {
+      const SizeSummary& s = f->scan.by_size[z];
+      char line[200];
+      const std::string r2 = Figure(s.r2.min) + " / " + Figure(s.r2.Mean()) + " / " + Figure(s.r2.max);
+      std::snprintf(line, sizeof line, "  %d  %-7s  %-30s %8s %13s %16s %6llu/%llu\n", s.k,
+                    f == &before ? "before" : "after", r2.c_str(),
+                    s.r2.min > 0 ? Figure(s.r2.max / s.r2.min).c_str() : "inf", Figure(s.force_ratio.min).c_str(),
+                    Figure(s.velocity_ratio.min).c_str(), static_cast<unsigned long long>(s.tolerated),
+                    static_cast<unsigned long long>(s.sets));
+      out << line;
+    }
+  }
+  out << "  fault-tolerance order: " << before.scan.fault_tolerance_order << " before, "
+      << after.scan.fault_tolerance_order << " after\n";
+}
+
+}  // namespace
+
+void RegisterOptimize(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<OptimizeArgs>();
+  CLI::App* cmd = app.add_subcommand("optimize", "Move the strut points to make a hexapod fault tolerant: "
+                                                 "equal r2 over every k-set, best worst ratio, order, …");
+  cmd->add_option("FILE", a->file, "hexapod mechanism file (YAML or JSON)")->required();
+  cmd->add_option("--vary", a->vary, "the variables: points (every strut point within ±20 % of L) or points:D")
+      ->required();
+  cmd->add_option("--objective", a->objective,
+                  "r2-spread, worst-force-ratio, worst-velocity-ratio, order, worst-load-utilization, "
+                  "tolerant-workspace")
+      ->required();
+  cmd->add_option("--kinds", a->kinds, "fault kinds of the scans the objective is taken from (default lost)");
+  cmd->add_option("--max-faults", a->max_faults, "largest fault set size K (default 1)")->check(CLI::Range(1, 8));
+  cmd->add_option("--seed", a->seed, "seed of the global search (and of --workspace's poses); default 1");
+  cmd->add_option("--time-limit", a->time_limit, "seconds for the whole search (default 60)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-evaluations", a->max_evaluations,
+                  "cap on the objective evaluations of both stages (default: none; the global stage takes 100 per "
+                  "variable)")
+      ->check(CLI::Range(2, 100000000));
+  cmd->add_option("--workspace", a->workspace, "N poses within the struts' stroke that must stay reachable")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_flag("--report", a->report, "print the figures per k before and after");
+  cmd->add_option("-o,--output", a->output, "the design, a mechanism file in FILE's format")->required();
+  AddAnalysisOptions(cmd, a->analysis);
+  cmd->callback([a, &exit_code] {
+    if (io::IsJsonPath(a->output) != io::IsJsonPath(a->file))
+      throw InputError("-o '" + a->output + "': the design is written in FILE's format; name it ." +
+                           (io::IsJsonPath(a->file) ? "json" : "yaml"),
+                       "command line");
+    const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
+    PrintWarnings(loaded);
+    design::Problem problem = MakeProblem(*a, loaded);
+    CheckStart(problem, a->file);
+    design::SearchOptions options;
+    options.seed = a->seed;
+    options.time_limit = a->time_limit;
+    options.max_evaluations = a->max_evaluations;
+    const bool terminal = isatty(2) != 0;
+    const design::SearchProgress progress = [terminal](const std::string& stage, std::uint64_t evaluations,
+                                                       double best) {
+      if (!terminal) return;
+      std::cerr << "\r  " << stage << ": " << evaluations << " evaluations, best objective " << Figure(best)
+                << "      " << (stage == "done" ? "\n" : "") << std::flush;
+    };
+    const design::SearchResult result = design::Search(problem, options, progress);
+    const std::string objective = design::ToString(problem.objective);
+    std::cout << "ocmb optimize: " << loaded.mechanism.name << ", " << result.x.size()
+              << " variables (strut points within ±" << Figure(problem.variables.half_width) << " "
+              << loaded.mechanism.length_unit << "), kinds " << a->kinds << ", K = " << a->max_faults << "\n";
+    const double before = design::Reported(problem.objective, result.before.objective),
+                 after = design::Reported(problem.objective, result.after.objective);
+    std::cout << "objective " << objective << (design::Maximised(problem.objective) ? " (maximised)" : "") << ": "
+              << Figure(before) << " before, " << Figure(after) << " after (" << result.evaluations << " evaluations"
+              << (result.time_limit_reached ? "; the time limit stopped the search" : "") << ")\n";
+    if (a->report) Comparison(result.before, result.after, std::cout);
+    Output out(a->output);
+    io::WriteWithStrutPoints(a->file, problem.variables.ToSpec(result.x),
+                             "ocmb optimize " + a->file + " --vary " + a->vary + " --objective " + objective +
+                                 " --kinds " + a->kinds + " --max-faults " + std::to_string(a->max_faults) +
+                                 " --seed " + std::to_string(a->seed) + "\nobjective " + Figure(before) + " before, " +
+                                 Figure(after) + " after",
+                             out.stream());
+    out.Close();
+    std::cout << "wrote " << a->output << "\n";
+    exit_code = kOk;
+  });
+}
+
+}  // namespace ocmb::cli

@@ -1,0 +1,184 @@
+#include "design_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ocmb::design {
+
+namespace {
+
+struct NamedObjective {
+  Objective objective;
+  const char* name;
+};
+constexpr NamedObjective kObjectives[] = {
+    {Objective::kR2Spread, "r2-spread"},
+    {Objective::kWorstForceRatio, "worst-force-ratio"},
+    {Objective::kWorstVelocityRatio, "worst-velocity-ratio"},
+    {Objective::kOrder, "order"},
+    {Objective::kWorstLoadUtilization, "worst-load-utilization"},
+    {Objective::kTolerantWorkspace, "tolerant-workspace"},
+};
+
+}  // namespace
+
+std::string ToString(Objective objective) {
+  for (const NamedObjective& o : kObjectives)
+    if (o.objective == objective) return o.name;
+  return "?";
+}
+
+bool StringToObjective(const std::string& text, Objective* objective) {
+  for (const NamedObjective& o : kObjectives)
+    if (text == o.name) {
+      *objective = o.objective;
+      return true;
+    }
+  return false;
+}
+
+std::string ObjectiveNames() {
+  std::string out;
+  for (const NamedObjective& o : kObjectives) out += (out.empty() ? "" : ", ") + std::string(o.name);
+  return out;
+}
+
+bool Maximised(Objective objective) {
+  return objective == Objective::kWorstForceRatio || objective == Objective::kWorstVelocityRatio ||
+         objective == Objective::kOrder || objective == Objective::kTolerantWorkspace;
+}
+
+double Reported(Objective objective, double value) { return Maximised(objective) ? 0.0 - value : value; }
+
+std::vector<double> Variables::Start() const {
+  std::vector<double> x;
+  for (const StrutSpec& s : start.struts)
+    for (const Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) x.insert(x.end(), p->data(), p->data() + 3);
+  return x;
+}
+
+HexapodSpec Variables::ToSpec(const std::vector<double>& x) const {
+  HexapodSpec spec = start;
+  size_t i = 0;
+  for (StrutSpec& s : spec.struts)
+    for (Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) {
+      *p = Vector3d(x[i], x[i + 1], x[i + 2]);
+      i += 3;
+    }
+  return spec;
+}
+
+Mechanism Candidate(const Problem& problem, const HexapodSpec& spec, const Pose& pose) {
+  // The file's extras without its geometry, so that the home lengths are the candidate's.
+  Mechanism extras = problem.file;
+  extras.chains.clear();
+  extras.hexapod.reset();
+  return RebuildHexapod(extras, spec, pose);
+}
+
+namespace {
+
+// Strut lengths no shorter than a tenth of L and within stroke at `pose`; adds the violations.
+void CheckStruts(const Problem& problem, const Mechanism& m, const std::string& where, Figures& f) {
+  const double L = problem.file.characteristic_length;
+  const Eigen::VectorXd lengths = StrutLengths(*m.hexapod);
+  for (size_t i = 0; i < m.hexapod->struts.size(); ++i) {
+    const StrutGeometry& s = m.hexapod->struts[i];
+    const double length = lengths[static_cast<Eigen::Index>(i)];
+    if (length < problem.min_strut_length) {
+      f.violation += (problem.min_strut_length - length) / L;
+      f.violations.push_back(s.chain + " shorter than L/10 " + where);
+    }
+    if (!s.stroke) continue;
+    const double d = length - s.home_length, lo = (*s.stroke)[0], hi = (*s.stroke)[1];
+    if (d < lo || d > hi) {
+      f.violation += std::max(lo - d, d - hi) / L;
+      f.violations.push_back(s.chain + " out of stroke " + where);
+    }
+  }
+}
+
+// Σ_k of the squared coefficient of variation of r² over the k-sets (0: every k-set's r² equal).
+std::vector<double> R2Variation(const std::vector<std::vector<double>>& r2_by_k) {
+  std::vector<double> cv2;
+  for (const std::vector<double>& r2 : r2_by_k) {
+    if (r2.empty()) {
+      cv2.push_back(0);
+      continue;
+    }
+    double mean = 0;
+    for (double x : r2) mean += x;
+    mean /= static_cast<double>(r2.size());
+    double v = 0;
+    for (double x : r2) v += mean > 0 ? (x / mean - 1) * (x / mean - 1) : 0;
+    cv2.push_back(v / static_cast<double>(r2.size()));
+  }
+  return cv2;
+}
+
+double ObjectiveValue(const Problem& problem, const Figures& f) {
+  const std::vector<SizeSummary>& sizes = f.scan.by_size;
+  double least_force = std::numeric_limits<double>::infinity(), least_velocity = least_force, worst_task = 1,
+         worst_load = 0;
+  for (const SizeSummary& z : sizes) {
+    if (z.force_ratio.count > 0) least_force = std::min(least_force, z.force_ratio.min);
+    if (z.velocity_ratio.count > 0) least_velocity = std::min(least_velocity, z.velocity_ratio.min);
+    if (z.worst_tolerated.found()) worst_task = std::min(worst_task, z.worst_tolerated.value);
+    if (z.worst_load.found()) worst_load = std::max(worst_load, z.worst_load.value);
+  }
+  switch (problem.objective) {
+    case Objective::kR2Spread: {
+      double sum = 0;
+      for (double c : f.r2_cv2) sum += c;
+      return sum;
+    }
+    case Objective::kWorstForceRatio: return -least_force;
+    case Objective::kWorstVelocityRatio: return -least_velocity;
+    // The order first; within an order, the worst task manipulability ratio of a tolerated set.
+    // (w / (1 + w) keeps it below the next order.)
+    case Objective::kOrder: return -(std::max(0, f.scan.fault_tolerance_order) + worst_task / (1 + worst_task));
+    // An unbounded utilization (a load no finite multiple of the limits holds) ranks last but finite.
+    case Objective::kWorstLoadUtilization: return std::isfinite(worst_load) ? worst_load : 1e6;
+    case Objective::kTolerantWorkspace: return -f.tolerant_fraction;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Figures Evaluate(const Problem& problem, const HexapodSpec& spec) {
+  Figures f;
+  const Mechanism m = Candidate(problem, spec, problem.pose);
+  CheckStruts(problem, m, "at the pose", f);
+  std::vector<Mechanism> at_poses;
+  for (const Pose& p : problem.workspace) {
+    at_poses.push_back(Candidate(problem, spec, p));
+    CheckStruts(problem, at_poses.back(), "in the workspace", f);
+  }
+  const Kinematics nominal = Solve(m, ApplyFaults(m, {}), problem.scan.analysis);
+  if (!nominal.stable || nominal.dof != problem.nominal_dof) {
+    f.violation += 1;
+    f.violations.push_back("the nominal mechanism is unstable or lost DOF");
+  }
+  if (f.violation > 0) {
+    f.objective = std::numeric_limits<double>::infinity();
+    return f;
+  }
+  std::vector<std::vector<double>> r2_by_k(static_cast<size_t>(problem.scan.max_faults));
+  f.scan = Scan(m, problem.scan, [&](const SetResult& r) {
+    if (!r.skipped) r2_by_k[r.faults.size() - 1].push_back(r.force_ratio * r.force_ratio);
+  });
+  f.r2_cv2 = R2Variation(r2_by_k);
+  f.r2_cv2.resize(f.scan.by_size.size());
+  if (problem.objective == Objective::kTolerantWorkspace && !at_poses.empty()) {
+    int tolerant = 0;
+    for (const Mechanism& at : at_poses)
+      tolerant += Scan(at, problem.scan).fault_tolerance_order >= problem.scan.max_faults ? 1 : 0;
+    f.tolerant_fraction = static_cast<double>(tolerant) / static_cast<double>(at_poses.size());
+  }
+  f.objective = ObjectiveValue(problem, f);
+  return f;
+}
+
+}  // namespace ocmb::design

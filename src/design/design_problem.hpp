@@ -1,0 +1,59 @@
+#pragma once
+// `ocmb optimize` (README "Designing for fault tolerance"): what a candidate
+// geometry is worth. The variables (strut points), the constraints (strut
+// lengths, strokes, nominal stability and DOF) and the objectives, evaluated
+// with the same scans that `ocmb scan` reports.
+#include <string>
+#include <vector>
+
+#include "ocmb/hexapod.hpp"
+#include "ocmb/scan.hpp"
+
+namespace ocmb::design {
+
+enum class Objective { kR2Spread, kWorstForceRatio, kWorstVelocityRatio, kOrder, kWorstLoadUtilization,
+                       kTolerantWorkspace };
+std::string ToString(Objective objective);
+bool StringToObjective(const std::string& text, Objective* objective);
+/// "r2-spread, worst-force-ratio, …" for messages.
+std::string ObjectiveNames();
+/// True for the figures that are maximised (the search minimises their negatives).
+bool Maximised(Objective objective);
+/// The figure as people read it: `value` (what the search minimises) negated back when maximised.
+double Reported(Objective objective, double value);
+
+/// The variables: every strut point coordinate (`points`), base then top, strut by strut.
+struct Variables {
+  HexapodSpec start;
+  double half_width = 0;  ///< ±D around the start, file length unit
+  std::vector<double> Start() const;
+  HexapodSpec ToSpec(const std::vector<double>& x) const;
+};
+
+struct Problem {
+  Mechanism file;              ///< the loaded mechanism: units, task, load, L
+  Pose pose;                   ///< the analysed pose
+  Variables variables;
+  Objective objective = Objective::kR2Spread;
+  ScanOptions scan;            ///< kinds, K; one thread (the optimiser calls it many times)
+  std::vector<Pose> workspace; ///< `--workspace N`: poses that must stay within stroke, and tolerant-workspace's
+  double min_strut_length = 0; ///< L / 10
+  int nominal_dof = 6;         ///< of the start: the design must keep it
+};
+
+struct Figures {
+  double objective = 0;  ///< to minimise (maximised figures negated); +inf when infeasible
+  double violation = 0;  ///< Σ of the constraints' violations (lengths / L; 1 for instability); 0: feasible
+  std::vector<std::string> violations;  ///< in words
+  ScanSummary scan;      ///< at the pose
+  std::vector<double> r2_cv2;  ///< per k: the squared coefficient of variation of r² over the k-sets
+  double tolerant_fraction = 0;  ///< tolerant-workspace: of the workspace poses, those of order ≥ K
+};
+
+/// The mechanism of a candidate at `pose`: the file's extras, the candidate's points and home lengths.
+Mechanism Candidate(const Problem& problem, const HexapodSpec& spec, const Pose& pose);
+
+/// Constraints then objective of the candidate `spec`.
+Figures Evaluate(const Problem& problem, const HexapodSpec& spec);
+
+}  // namespace ocmb::design
