@@ -83,6 +83,20 @@ TEST_CASE("optimize writes JSON for JSON, within the bounds, and reports before 
   CHECK(a_rest == b_rest);
 }
 
+TEST_CASE("optimize --vary symmetric keeps the platform symmetric: every strut of one length", "[optimize]") {
+  const std::string out = TempPath("symmetric_octopod.yaml");
+  const auto r = Run("optimize mechanisms/redundant_octopod.yaml --vary symmetric --objective worst-force-ratio "
+                     "--kinds lost --max-faults 1 --max-evaluations 120 -o " + out);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("5 variables (symmetric") != std::string::npos);
+  const auto a = Run("analyze " + out + " --format json");
+  REQUIRE(a.code == 0);
+  const json lengths = json::parse(a.out)["hexapod"]["strut_lengths"];
+  REQUIRE(lengths.size() == 8);
+  for (const auto& l : lengths) CHECK(l.get<double>() == Approx(lengths[0].get<double>()).epsilon(1e-9));
+}
+
 TEST_CASE("optimize: bad input is a located error and exit 2", "[optimize]") {
   const std::string out = " -o " + TempPath("bad.yaml");
   const std::string octopod = "optimize mechanisms/random_octopod.yaml ";
@@ -102,8 +116,10 @@ TEST_CASE("optimize: bad input is a located error and exit 2", "[optimize]") {
       {octopod + "--vary points --objective r2-spreed" + out,
        "command line: error: --objective 'r2-spreed': unknown objective; valid objectives: r2-spread,"},
       {octopod + "--vary corners --objective r2-spread" + out,
-       "command line: error: --vary 'corners': unknown variable set; valid: points, points:D"},
+       "command line: error: --vary 'corners': unknown variable set; valid: points, points:D, symmetric"},
       {octopod + "--vary points:0 --objective r2-spread" + out, "the bounds ±D exclude every point but the start"},
+      {octopod + "--vary symmetric --objective r2-spread" + out,
+       "mechanisms/random_octopod.yaml: error: --vary symmetric: the bounds exclude the start: beta = "},
       {octopod + "--vary points:-0.1 --objective r2-spread" + out, "the bounds ±D exclude every point but the start"},
       {octopod + "--vary points:x --objective r2-spread" + out, "D must be a number"},
       {octopod + "--vary points --objective worst-load-utilization" + out,

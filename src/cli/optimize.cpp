@@ -1,4 +1,4 @@
-// ocmb optimize FILE --vary points[:D] --objective NAME [--kinds …] [--max-faults K]
+// ocmb optimize FILE --vary points[:D]|symmetric --objective NAME [--kinds …] [--max-faults K]
 //               [--seed S] [--time-limit SEC] [--max-evaluations N] [--workspace N] [--report] -o OUT
 // (README "Designing for fault tolerance"): moves the strut points to minimise
 // a fault-tolerance objective and writes the design as a mechanism file.
@@ -27,6 +27,12 @@ struct OptimizeArgs {
   AnalysisArgs analysis;
 };
 
+std::string Figure(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
 // `points` or `points:D` (D in file length units, default 20 % of L): the half-width of the box.
 double HalfWidth(const std::string& vary, double L) {
   if (vary == "points") return 0.2 * L;
@@ -42,7 +48,7 @@ double HalfWidth(const std::string& vary, double L) {
                        "command line");
     return D;
   }
-  throw InputError("--vary '" + vary + "': unknown variable set; valid: points, points:D", "command line");
+  throw InputError("--vary '" + vary + "': unknown variable set; valid: points, points:D, symmetric", "command line");
 }
 
 design::Problem MakeProblem(const OptimizeArgs& a, const io::LoadedMechanism& loaded) {
@@ -51,9 +57,31 @@ design::Problem MakeProblem(const OptimizeArgs& a, const io::LoadedMechanism& lo
   design::Problem p;
   p.file = loaded.mechanism;
   p.pose = loaded.pose;
-  p.variables.start = *loaded.hexapod_spec;
   const double L = loaded.mechanism.characteristic_length;
-  p.variables.half_width = HalfWidth(a.vary, L);
+  if (a.vary == "symmetric") {
+    if (loaded.hexapod_spec->struts.size() % 2 != 0)
+      throw InputError("--vary symmetric pairs the struts: it needs an even number of them, not " +
+                           std::to_string(loaded.hexapod_spec->struts.size()),
+                       a.file);
+    p.variables = design::Variables::Symmetric(*loaded.hexapod_spec, loaded.mechanism.p_BO_B.z());
+  } else {
+    p.variables.start = *loaded.hexapod_spec;
+    p.variables.half_width = HalfWidth(a.vary, L);
+  }
+  const std::vector<double> x0 = p.variables.Start(), lower = p.variables.Lower(), upper = p.variables.Upper();
+  static const char* const kSymmetricNames[] = {"R_b", "R_t", "beta", "tau", "h"};
+  for (size_t i = 0; i < x0.size(); ++i)
+    if (!(lower[i] <= x0[i] && x0[i] <= upper[i]))
+      throw InputError("--vary " + a.vary + ": the bounds exclude the start: " +
+                           (p.variables.kind == design::Variables::Kind::kSymmetric
+                                ? std::string(kSymmetricNames[i])
+                                : "variable " + std::to_string(i + 1)) +
+                           " = " + Figure(x0[i]) + " is outside [" + Figure(lower[i]) + ", " + Figure(upper[i]) +
+                           "]" +
+                           (p.variables.kind == design::Variables::Kind::kSymmetric
+                                ? " (the struts are not in base and top pairs: strut 2j and 2j+1 share a base pair)"
+                                : ""),
+                       a.file);
   if (!design::StringToObjective(a.objective, &p.objective))
     throw InputError("--objective '" + a.objective + "': unknown objective; valid objectives: " +
                          design::ObjectiveNames(),
@@ -74,7 +102,7 @@ design::Figures CheckStart(design::Problem& p, const std::string& file) {
   const Analysis nominal = Analyze(p.file, {}, p.scan.analysis);
   p.nominal_dof = nominal.dof;
   if (!nominal.stable) throw InputError("the start is unstable: optimize needs a stable mechanism to start from", file);
-  const design::Figures f = design::Evaluate(p, p.variables.start);
+  const design::Figures f = design::Evaluate(p, p.variables.ToSpec(p.variables.Start()));
   if (p.objective == design::Objective::kWorstLoadUtilization && !f.scan.load)
     throw InputError("--objective worst-load-utilization needs a load and actuator force limits in the file "
                      "(load: {mass: …}, limits: {force: …}; README \"Capacity after faults\")",
@@ -85,12 +113,6 @@ design::Figures CheckStart(design::Problem& p, const std::string& file) {
     throw InputError("the start violates the constraints (" + why + "); optimize starts from a feasible design", file);
   }
   return f;
-}
-
-std::string Figure(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
 }
 
 // Per k: r² min / mean / max and spread, the least force and velocity ratios, the tolerated sets.
@@ -120,7 +142,9 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("optimize", "Move the strut points to make a hexapod fault tolerant: "
                                                  "equal r2 over every k-set, best worst ratio, order, …");
   cmd->add_option("FILE", a->file, "hexapod mechanism file (YAML or JSON)")->required();
-  cmd->add_option("--vary", a->vary, "the variables: points (every strut point within ±20 % of L) or points:D")
+  cmd->add_option("--vary", a->vary,
+                  "the variables: points (every strut point within ±20 % of L), points:D, or symmetric "
+                  "(radii, pair angles, height)")
       ->required();
   cmd->add_option("--objective", a->objective,
                   "r2-spread, worst-force-ratio, worst-velocity-ratio, order, worst-load-utilization, "
@@ -162,9 +186,12 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
     };
     const design::SearchResult result = design::Search(problem, options, progress);
     const std::string objective = design::ToString(problem.objective);
-    std::cout << "ocmb optimize: " << loaded.mechanism.name << ", " << result.x.size()
-              << " variables (strut points within ±" << Figure(problem.variables.half_width) << " "
-              << loaded.mechanism.length_unit << "), kinds " << a->kinds << ", K = " << a->max_faults << "\n";
+    std::cout << "ocmb optimize: " << loaded.mechanism.name << ", " << result.x.size() << " variables ("
+              << (problem.variables.kind == design::Variables::Kind::kSymmetric
+                      ? "symmetric: radii, pair angles, height; from the symmetric platform fitted to the file"
+                      : "strut points within ±" + Figure(problem.variables.half_width) + " " +
+                            loaded.mechanism.length_unit)
+              << "), kinds " << a->kinds << ", K = " << a->max_faults << "\n";
     const double before = design::Reported(problem.objective, result.before.objective),
                  after = design::Reported(problem.objective, result.after.objective);
     std::cout << "objective " << objective << (design::Maximised(problem.objective) ? " (maximised)" : "") << ": "

@@ -51,21 +51,83 @@ bool Maximised(Objective objective) {
 
 double Reported(Objective objective, double value) { return Maximised(objective) ? 0.0 - value : value; }
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+// The angle from a to b in the x-y plane, in (−π, π].
+double AngleBetween(const Vector3d& a, const Vector3d& b) {
+  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());
+}
+}  // namespace
+
+Variables Variables::Symmetric(const HexapodSpec& spec, double pose_z) {
+  Variables v;
+  v.kind = Kind::kSymmetric;
+  v.start = spec;
+  const size_t n = spec.struts.size();
+  double R_b = 0, R_t = 0, z_b = 0, z_t = 0;
+  for (const StrutSpec& s : spec.struts) {
+    R_b += s.p_BB_B.head<2>().norm() / static_cast<double>(n);
+    R_t += s.p_PT_P.head<2>().norm() / static_cast<double>(n);
+    z_b += s.p_BB_B.z() / static_cast<double>(n);
+    z_t += s.p_PT_P.z() / static_cast<double>(n);
+  }
+  const StrutSpec &s0 = spec.struts[0], &s1 = spec.struts[1], &s2 = spec.struts[2 % n];
+  const Vector3d mid = s0.p_BB_B + s1.p_BB_B;
+  v.theta0 = std::atan2(mid.y(), mid.x());
+  v.top_z = z_t;
+  v.pose_z = pose_z;
+  const double beta = std::abs(AngleBetween(s0.p_BB_B, s1.p_BB_B)), tau = std::abs(AngleBetween(s1.p_PT_P, s2.p_PT_P));
+  v.symmetric_start = {R_b, R_t, beta, tau, pose_z + z_t - z_b};
+  return v;
+}
+
 std::vector<double> Variables::Start() const {
+  if (kind == Kind::kSymmetric) return symmetric_start;
   std::vector<double> x;
   for (const StrutSpec& s : start.struts)
     for (const Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) x.insert(x.end(), p->data(), p->data() + 3);
   return x;
 }
 
+std::vector<double> Variables::Lower() const {
+  std::vector<double> x = Start();
+  if (kind == Kind::kPoints) {
+    for (double& v : x) v -= half_width;
+    return x;
+  }
+  return {0.5 * x[0], 0.5 * x[1], 0.0, 0.0, 0.5 * x[4]};
+}
+
+std::vector<double> Variables::Upper() const {
+  std::vector<double> x = Start();
+  if (kind == Kind::kPoints) {
+    for (double& v : x) v += half_width;
+    return x;
+  }
+  const double pair = 2 * kPi / static_cast<double>(start.struts.size() / 2);  // a pair's share of the circle
+  return {1.5 * x[0], 1.5 * x[1], pair, pair, 1.5 * x[4]};
+}
+
 HexapodSpec Variables::ToSpec(const std::vector<double>& x) const {
   HexapodSpec spec = start;
-  size_t i = 0;
-  for (StrutSpec& s : spec.struts)
-    for (Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) {
-      *p = Vector3d(x[i], x[i + 1], x[i + 2]);
-      i += 3;
-    }
+  if (kind == Kind::kPoints) {
+    size_t i = 0;
+    for (StrutSpec& s : spec.struts)
+      for (Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) {
+        *p = Vector3d(x[i], x[i + 1], x[i + 2]);
+        i += 3;
+      }
+    return spec;
+  }
+  const double R_b = x[0], R_t = x[1], beta = x[2], tau = x[3], h = x[4];
+  const int m = static_cast<int>(spec.struts.size() / 2);
+  const double z_b = pose_z + top_z - h;
+  for (int i = 0; i < 2 * m; ++i) {
+    const double theta = theta0 + 2 * kPi * (i / 2) / m, side = i % 2 ? 1.0 : -1.0;
+    const double base = theta + side * beta / 2, top = theta + side * (kPi / m - tau / 2);
+    spec.struts[i].p_BB_B = Vector3d(R_b * std::cos(base), R_b * std::sin(base), z_b);
+    spec.struts[i].p_PT_P = Vector3d(R_t * std::cos(top), R_t * std::sin(top), top_z);
+  }
   return spec;
 }
 

@@ -22,11 +22,24 @@ bool Maximised(Objective objective);
 /// The figure as people read it: `value` (what the search minimises) negated back when maximised.
 double Reported(Objective objective, double value);
 
-/// The variables: every strut point coordinate (`points`), base then top, strut by strut.
+/// The variables. `points`: every strut point coordinate, base then top, strut
+/// by strut, within ±D of the start. `symmetric` (an even number n = 2m of
+/// struts): [R_b, R_t, β, τ, h], base points in pairs at angles θ_j ∓ β/2 on
+/// radius R_b, top points in pairs at θ_j + π/m ± τ/2 on radius R_t (strut 2j
+/// and 2j+1 leave base pair j for top pairs j−1 and j), θ_j = θ_0 + 2πj/m, and
+/// h the height of the top points' plane over the base points' at the pose.
 struct Variables {
+  enum class Kind { kPoints, kSymmetric };
+  Kind kind = Kind::kPoints;
   HexapodSpec start;
-  double half_width = 0;  ///< ±D around the start, file length unit
+  double half_width = 0;  ///< points: ±D around the start, file length unit
+  double theta0 = 0, top_z = 0, pose_z = 0;  ///< symmetric: fixed from the start
+  std::vector<double> symmetric_start;       ///< symmetric: fitted to the start
+  /// `symmetric`: fits the parameters to `spec` (mean radii, the first pairs' angles, mean heights).
+  static Variables Symmetric(const HexapodSpec& spec, double pose_z);
   std::vector<double> Start() const;
+  std::vector<double> Lower() const;
+  std::vector<double> Upper() const;
   HexapodSpec ToSpec(const std::vector<double>& x) const;
 };
 

@@ -66,12 +66,8 @@ SearchResult Search(const Problem& problem, const SearchOptions& options, const 
   SearchResult result;
   const std::vector<double> x0 = problem.variables.Start();
   const unsigned n = static_cast<unsigned>(x0.size());
-  std::vector<double> lower(n), upper(n);
-  for (unsigned i = 0; i < n; ++i) {
-    lower[i] = x0[i] - problem.variables.half_width;
-    upper[i] = x0[i] + problem.variables.half_width;
-  }
-  result.before = Evaluate(problem, problem.variables.start);
+  const std::vector<double> lower = problem.variables.Lower(), upper = problem.variables.Upper();
+  result.before = Evaluate(problem, problem.variables.ToSpec(x0));
   OCMB_DEMAND(result.before.violation == 0);  // the command checks the start first
 
   Penalised f(problem, progress, x0, result.before.objective);
@@ -90,7 +86,9 @@ SearchResult Search(const Problem& problem, const SearchOptions& options, const 
   nlopt::opt local(nlopt::LN_BOBYQA, n);
   local.set_lower_bounds(lower);
   local.set_upper_bounds(upper);
-  local.set_initial_step(problem.variables.half_width / 4);
+  std::vector<double> step(n);
+  for (unsigned i = 0; i < n; ++i) step[i] = (upper[i] - lower[i]) / 8;
+  local.set_initial_step(step);
   local.set_ftol_abs(1e-15);
   local.set_xtol_rel(1e-10);
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
