@@ -477,6 +477,11 @@ void BindMechanism(py::module_& m) {
 }
 
 void BindAnalysis(py::module_& m) {
+  py::class_<ManipulabilityRatios> mr(m, "Manipulability",
+                                      "Products of the ellipsoids' semi-axes over nominal; 0 when unstable or the DOF drops.");
+  mr.def_readonly("velocity_ratio", &ManipulabilityRatios::velocity_ratio, "Velocity ellipsoid over nominal.");
+  mr.def_readonly("force_ratio", &ManipulabilityRatios::force_ratio,
+                  "Force ellipsoid over nominal (1 / velocity_ratio); r of Ukidve, McInroy & Jafari for lost struts.");
   py::class_<Ellipsoid> e(m, "Ellipsoid",
                           "Semi-axes (descending) and principal directions (columns, dimensionless twists "
                           "[w; v/L]) of a velocity or force ellipsoid.");
@@ -583,6 +588,8 @@ void BindAnalysis(py::module_& m) {
   Matrix(a, "Jbar", &Analysis::Jbar, "V = Jbar theta_bar (6 x n_bar; rows rx ry rz in rad, x y z in length).");
   a.def_readonly("velocity_ellipsoid", &Analysis::velocity, "Velocity ellipsoid {Jbar q : |q| = 1}, dimensionless.");
   a.def_readonly("force_ellipsoid", &Analysis::force, "Force ellipsoid, dimensionless.");
+  a.def_readonly("manipulability", &Analysis::manipulability,
+                 "The whole ellipsoids over nominal (Manipulability; README \"Designing for fault tolerance\").");
   a.def_property_readonly(
       "unactuated_task_motion", [](const Analysis& x) -> const Eigen::MatrixXd& { return x.dimensionless.unactuated_task_motion; },
       py::return_value_policy::reference_internal,

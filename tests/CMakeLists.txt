@@ -30,6 +30,11 @@ foreach(t ${OCMB_CORE_TESTS})
   catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
 target_include_directories(small_qr_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
+# ocmb optimize's problem (src/design, not installed).
+add_executable(design_test design_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+target_link_libraries(design_test PRIVATE ocmb_design Catch2::Catch2)
+target_include_directories(design_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+catch_discover_tests(design_test EXTRA_ARGS --warn NoTests)
 target_link_libraries(edge_test PRIVATE ocmb_io)  # ReportTree: no NaN/inf in a report
 target_compile_options(edge_test PRIVATE ${OCMB_WARNINGS})
 

@@ -288,6 +288,8 @@ const Figures kFigures[] = {
     // verdicts also need the load held and the rates reached, asserted from
     // the strut lines and the limits below ("mirror_octopod goldens").
     {"mirror_octopod.nominal", 6, 2, true, 2, true},
+    // random_octopod: 8 struts in general position (scripts/random-platform 8 1), no task.
+    {"random_octopod.nominal", 6, 2, true, 6, true},
     {"mirror_octopod.strut3-lost", 6, 1, true, 2, true},
     {"mirror_octopod.strut3-torque", 6, 1, true, 2, true},
     // Opposite struts gone: the six left come in centrally symmetric pairs, singular (as in the octopod).
@@ -397,11 +399,15 @@ TEST_CASE("golden figures: DOF, redundant constraints, stability, task rank, ver
 //   (the golden figures below); a stuck top joint leaves the payload turning
 //   about that strut's base joint, far from the mirror, which needs too much
 //   strut speed for the rates (asserted in "mirror_octopod goldens"): 32 of 40.
+// - random_octopod (no task): as the redundant octopod, 16 of 40; and its
+//   mean r² is Cauchy–Binet's: the 8 torque failures and 8 lost struts each
+//   average C(7,6)/C(8,6) = 1/4, the 24 stuck joints (a DOF lost) count 0.
 TEST_CASE("scan goldens: single-fault counts and the actuator-only scan", "[golden]") {
   const std::vector<std::tuple<std::string, int, int, int>> counts = {
       {"uw_hexapod.scan", 30, 18, 0},      {"redundant_octopod.scan", 40, 16, 0},
       {"three_finger_grasp.scan", 24, 9, 0}, {"planar_five_bar.scan", 9, 0, 0},
-      {"general_6_6_hexapod.scan", 30, 0, 0},  {"mirror_octopod.scan", 40, 32, 0}};
+      {"general_6_6_hexapod.scan", 30, 0, 0},  {"mirror_octopod.scan", 40, 32, 0},
+      {"random_octopod.scan", 40, 16, 0}};
   for (const auto& [name, sets, tolerated, order] : counts) {
     INFO(name);
     const json g = Golden(name);
@@ -410,6 +416,8 @@ TEST_CASE("scan goldens: single-fault counts and the actuator-only scan", "[gold
     CHECK(g["by_size"][0]["tolerated"] == tolerated);
     CHECK(g["fault_tolerance_order"] == order);
   }
+  CHECK(Golden("random_octopod.scan")["by_size"][0]["r2"]["mean"].get<double>() ==
+        Approx((8 * 0.25 + 8 * 0.25) / 40).epsilon(1e-11));
   const json grasp = Golden("three_finger_grasp.scan");  // kept: the loop must not outlive it
   for (const auto& f : grasp["minimal_failing_sets"]) {
     const std::string fault = f[0].get<std::string>();

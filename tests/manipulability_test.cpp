@@ -36,7 +36,7 @@ double Binomial(int n, int k) {
 
 }  // namespace
 
-TEST_CASE("force_ratio of lost and free struts is sqrt(det(M_f^T M_f)/det(M^T M)); velocity_ratio its inverse",
+TEST_CASE("force_ratio of lost and free struts is sqrt(det(M_f^T M_f)/det(M^T M)), velocity_ratio its inverse",
           "[manipulability]") {
   std::mt19937 rng(15);
   int compared = 0;

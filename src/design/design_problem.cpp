@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ocmb/error.hpp"
+
 namespace ocmb::design {
 
 namespace {
@@ -211,12 +213,20 @@ double ObjectiveValue(const Problem& problem, const Figures& f) {
 
 Figures Evaluate(const Problem& problem, const HexapodSpec& spec) {
   Figures f;
-  const Mechanism m = Candidate(problem, spec, problem.pose);
-  CheckStruts(problem, m, "at the pose", f);
+  Mechanism m;
   std::vector<Mechanism> at_poses;
-  for (const Pose& p : problem.workspace) {
-    at_poses.push_back(Candidate(problem, spec, p));
-    CheckStruts(problem, at_poses.back(), "in the workspace", f);
+  try {
+    m = Candidate(problem, spec, problem.pose);
+    CheckStruts(problem, m, "at the pose", f);
+    for (const Pose& p : problem.workspace) {
+      at_poses.push_back(Candidate(problem, spec, p));
+      CheckStruts(problem, at_poses.back(), "in the workspace", f);
+    }
+  } catch (const InputError& e) {  // a geometry the model rejects (a zero-length strut, a universal axis along it)
+    f.violation += 1;
+    f.violations.push_back(e.message());
+    f.objective = std::numeric_limits<double>::infinity();
+    return f;
   }
   const Kinematics nominal = Solve(m, ApplyFaults(m, {}), problem.scan.analysis);
   if (!nominal.stable || nominal.dof != problem.nominal_dof) {

@@ -125,3 +125,15 @@ def test_dense_and_fast_methods_agree(ocmb, uw):
     dense = ocmb.analyze(uw, faults=["strut4-top"], method="dense")
     assert (fast.method, dense.method) == ("fast", "dense")
     np.testing.assert_allclose(fast.T_projector, dense.T_projector, atol=1e-9)
+
+
+def test_lost_strut_force_ratio_is_the_determinant_ratio(ocmb):
+    # README "Designing for fault tolerance": r = sqrt(det(Mf^T Mf) / det(M^T M)), M from the nominal analysis.
+    m = ocmb.load("mechanisms/random_octopod.yaml")
+    M = ocmb.analyze(m).hexapod.M
+    a = ocmb.analyze(m, faults=["s3:lost"])
+    Mf = np.delete(M, 2, axis=0)
+    r = np.sqrt(np.linalg.det(Mf.T @ Mf) / np.linalg.det(M.T @ M))
+    assert a.manipulability.force_ratio == pytest.approx(r, rel=1e-9)
+    assert a.manipulability.velocity_ratio == pytest.approx(1 / r, rel=1e-9)
+    assert a.to_dict()["manipulability"]["force_ratio"] == pytest.approx(r, rel=1e-9)
