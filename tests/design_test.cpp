@@ -46,7 +46,7 @@ TEST_CASE("points: the start maps to the file's struts, the box is ±D", "[desig
   }
 }
 
-TEST_CASE("symmetric: equal radii, paired angles, one height; the fit recovers the parameters", "[design]") {
+TEST_CASE("symmetric: equal radii, paired angles, one height, and the fit recovers the parameters", "[design]") {
   std::mt19937 rng(6);
   const HexapodSpec spec = test::RandomPlatform(8, rng);
   Variables v = Variables::Symmetric(spec, spec.home.p_BP_B.z());
