@@ -83,6 +83,26 @@ TEST_CASE("optimize writes JSON for JSON, within the bounds, and reports before 
   CHECK(a_rest == b_rest);
 }
 
+TEST_CASE("optimize writes the format of OUT's extension: YAML to JSON and JSON to YAML", "[optimize]") {
+  const std::string json_out = TempPath("mirror_design.json"), yaml_out = TempPath("uw_design.yaml");
+  REQUIRE(Run("optimize mechanisms/mirror_octopod.yaml --vary points --objective worst-load-utilization "
+              "--kinds torque --max-evaluations 20 -o " + json_out).code == 0);
+  const auto v = Run("validate " + json_out);
+  CHECK(v.code == 0);
+  CHECK(v.out.find("scenario(s)") != std::string::npos);
+  const json j = json::parse(Slurp(json_out));
+  CHECK(j["load"]["mass"].is_number());
+  CHECK(j["units"]["length"] == "m");
+  CHECK(j["hexapod"]["struts"][2]["limits"]["force"][1] == 2500);
+  CHECK(j["scenarios"]["strut3-torque"][0] == "strut3-actuator:torque");
+  REQUIRE(Run("optimize tests/data/uw_hexapod.json --vary points:1 --objective worst-force-ratio "
+              "--max-evaluations 20 -o " + yaml_out).code == 0);
+  const auto w = Run("validate " + yaml_out);
+  CHECK(w.code == 0);
+  CHECK(w.out.find("5 scenario(s)") != std::string::npos);
+  CHECK(Slurp(yaml_out).rfind("# ocmb optimize tests/data/uw_hexapod.json", 0) == 0);
+}
+
 TEST_CASE("optimize --vary symmetric keeps the platform symmetric: every strut of one length", "[optimize]") {
   const std::string out = TempPath("symmetric_octopod.yaml");
   const auto r = Run("optimize mechanisms/redundant_octopod.yaml --vary symmetric --objective worst-force-ratio "
@@ -126,7 +146,6 @@ TEST_CASE("optimize: bad input is a located error and exit 2", "[optimize]") {
        "mechanisms/random_octopod.yaml: error: --objective worst-load-utilization needs a load and actuator force limits"},
       {octopod + "--vary points --objective tolerant-workspace" + out, "needs the poses: add --workspace N"},
       {octopod + "--vary points --objective r2-spread --kinds lots" + out, "--kinds: unknown kind 'lots'"},
-      {octopod + "--vary points --objective r2-spread -o " + TempPath("bad.json"), "name it .yaml"},
       {"optimize mechanisms/planar_five_bar.yaml --vary points --objective r2-spread" + out,
        "mechanisms/planar_five_bar.yaml: error: optimize moves strut points: it needs a hexapod file"},
       {"optimize " + short_strut + " --vary points --objective r2-spread" + out,

@@ -162,13 +162,10 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
   cmd->add_option("--workspace", a->workspace, "N poses within the struts' stroke that must stay reachable")
       ->check(CLI::Range(1, 10000));
   cmd->add_flag("--report", a->report, "print the figures per k before and after");
-  cmd->add_option("-o,--output", a->output, "the design, a mechanism file in FILE's format")->required();
+  cmd->add_option("-o,--output", a->output, "the design, a mechanism file: JSON when it ends in .json, else YAML")
+      ->required();
   AddAnalysisOptions(cmd, a->analysis);
   cmd->callback([a, &exit_code] {
-    if (io::IsJsonPath(a->output) != io::IsJsonPath(a->file))
-      throw InputError("-o '" + a->output + "': the design is written in FILE's format; name it ." +
-                           (io::IsJsonPath(a->file) ? "json" : "yaml"),
-                       "command line");
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);
     design::Problem problem = MakeProblem(*a, loaded);
@@ -204,7 +201,7 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
                                  " --kinds " + a->kinds + " --max-faults " + std::to_string(a->max_faults) +
                                  " --seed " + std::to_string(a->seed) + "\nobjective " + Figure(before) + " before, " +
                                  Figure(after) + " after",
-                             out.stream());
+                             io::IsJsonPath(a->output), out.stream());
     out.Close();
     std::cout << "wrote " << a->output << "\n";
     exit_code = kOk;

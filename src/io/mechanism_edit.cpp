@@ -2,11 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "ocmb/error.hpp"
+#include "ocmb/io/report.hpp"
 
 namespace ocmb::io {
 
@@ -27,7 +29,8 @@ std::string ReadText(const std::string& path) {
 // The shortest spelling that reads back as the same double (as the JSON reports write it).
 std::string Shortest(double x) { return nlohmann::json(x).dump(); }
 
-void WriteJson(const std::string& path, const std::string& text, const HexapodSpec& spec, std::ostream& out) {
+// The JSON file's tree with the new points.
+nlohmann::ordered_json EditJson(const std::string& path, const std::string& text, const HexapodSpec& spec) {
   nlohmann::ordered_json root = nlohmann::ordered_json::parse(text);
   nlohmann::ordered_json& struts = root["hexapod"]["struts"];
   if (!struts.is_array() || struts.size() != spec.struts.size())
@@ -37,7 +40,32 @@ void WriteJson(const std::string& path, const std::string& text, const HexapodSp
     struts[i]["base"] = {s.p_BB_B.x(), s.p_BB_B.y(), s.p_BB_B.z()};
     struts[i]["top"] = {s.p_PT_P.x(), s.p_PT_P.y(), s.p_PT_P.z()};
   }
-  out << root.dump(2) << "\n";
+  return root;
+}
+
+// A YAML tree as JSON: plain scalars that read as numbers, booleans or null become them.
+nlohmann::ordered_json ToJson(const YAML::Node& n) {
+  if (n.IsMap()) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (const auto& kv : n) out[kv.first.as<std::string>()] = ToJson(kv.second);
+    return out;
+  }
+  if (n.IsSequence()) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const auto& x : n) out.push_back(ToJson(x));
+    return out;
+  }
+  if (!n.IsScalar()) return nullptr;
+  const std::string text = n.Scalar();
+  if (n.Tag() == "!") return text;  // quoted: a string
+  if (text == "true" || text == "false") return text == "true";
+  if (text == "null" || text == "~" || text.empty()) return nullptr;
+  char* end = nullptr;
+  const long long integer = std::strtoll(text.c_str(), &end, 10);
+  if (*end == '\0') return integer;
+  const double number = std::strtod(text.c_str(), &end);
+  if (*end == '\0') return number;
+  return text;
 }
 
 YAML::Node Point(const Vector3d& p) {
@@ -47,8 +75,8 @@ YAML::Node Point(const Vector3d& p) {
   return seq;
 }
 
-void WriteYaml(const std::string& path, const std::string& text, const HexapodSpec& spec, const std::string& comment,
-               std::ostream& out) {
+// The YAML file's tree with the new points.
+YAML::Node EditYaml(const std::string& path, const std::string& text, const HexapodSpec& spec) {
   YAML::Node root = YAML::Load(text);
   YAML::Node struts = root["hexapod"]["struts"];
   if (!struts.IsSequence() || struts.size() != spec.struts.size())
@@ -58,20 +86,38 @@ void WriteYaml(const std::string& path, const std::string& text, const HexapodSp
     strut["base"] = Point(spec.struts[i].p_BB_B);
     strut["top"] = Point(spec.struts[i].p_PT_P);
   }
+  return root;
+}
+
+void Comment(const std::string& comment, std::ostream& out) {
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
-  YAML::Emitter e;
-  e << root;
-  out << e.c_str() << "\n";
 }
 
 }  // namespace
 
 void WriteWithStrutPoints(const std::string& source_path, const HexapodSpec& spec, const std::string& comment,
-                          std::ostream& out) {
+                          bool json, std::ostream& out) {
   const std::string text = ReadText(source_path);
-  if (IsJsonPath(source_path)) WriteJson(source_path, text, spec, out);
-  else WriteYaml(source_path, text, spec, comment, out);
+  if (IsJsonPath(source_path)) {
+    const nlohmann::ordered_json root = EditJson(source_path, text, spec);
+    if (json) {
+      out << root.dump(2) << "\n";
+    } else {
+      Comment(comment, out);
+      WriteYaml(root, out);
+    }
+    return;
+  }
+  const YAML::Node root = EditYaml(source_path, text, spec);
+  if (json) {
+    out << ToJson(root).dump(2) << "\n";
+  } else {
+    Comment(comment, out);
+    YAML::Emitter e;
+    e << root;
+    out << e.c_str() << "\n";
+  }
 }
 
 }  // namespace ocmb::io
