@@ -42,6 +42,8 @@ set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conve
 add_library(ocmb_core
   src/core/error.cpp
   src/core/linalg.cpp
+  src/core/exact_sum.cpp
+  src/core/manipulability.cpp
   src/core/mechanism.cpp
   src/core/hexapod.cpp
   src/core/fault.cpp
@@ -82,6 +84,7 @@ add_library(ocmb_io
   src/io/scan_report.cpp
   src/io/scan_svg.cpp
   src/io/svg.cpp
+  src/io/mechanism_edit.cpp
   src/io/track_report.cpp
   src/io/verdict_text.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
@@ -97,6 +100,18 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(ocmb_io PRIVATE -O2)
 endif()
 
+# --- design: `ocmb optimize` (README "Designing for fault tolerance"), NLopt ----
+# Debian's libnlopt-cxx-dev ships the config of NLopt::nlopt_cxx (libnlopt-dev: NLopt::nlopt).
+find_package(NLopt CONFIG REQUIRED)
+add_library(ocmb_design STATIC src/design/design_problem.cpp src/design/optimize.cpp)
+target_include_directories(ocmb_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/design)
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(ocmb_design PUBLIC ocmb_core PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(ocmb_design PUBLIC ocmb_core PRIVATE NLopt::nlopt)
+endif()
+target_compile_options(ocmb_design PRIVATE ${OCMB_WARNINGS})
+
 # --- the executable: one file per subcommand ----------------------------------
 add_executable(ocmb
   src/cli/main.cpp
@@ -108,8 +123,9 @@ add_executable(ocmb
   src/cli/merge.cpp
   src/cli/plot.cpp
   src/cli/track.cpp
-  src/cli/track_args.cpp)
-target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
+  src/cli/track_args.cpp
+  src/cli/optimize.cpp)
+target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design CLI11::CLI11)
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
