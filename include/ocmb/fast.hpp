@@ -38,6 +38,9 @@ class FastAnalyzer {
     VerdictStatus status = VerdictStatus::kNotTolerated;  ///< without the pose's stroke check
     bool tolerated = false;                               ///< status == kTolerated
     bool ill_conditioned = false;
+    /// Π of J̄'s `dof` largest singular values (dimensionless; 1 when dof = 0):
+    /// VelocityVolume (manipulability.hpp), the whole ellipsoids' ratios.
+    double velocity_volume = 1;
   };
   /// kAuto takes the certified QR route when every decision is clearly away from
   /// its threshold, else the SVD route; kSvd always takes the SVD route (for tests).

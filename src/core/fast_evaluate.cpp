@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "ocmb/error.hpp"
+#include "ocmb/manipulability.hpp"
 #include "fast_impl.hpp"
 #include "small_qr.hpp"
 #include "small_svd.hpp"
@@ -194,8 +195,10 @@ bool ClearTask(const ClearSteps& c, const TaskReference& reference, double activ
   const double scale_J = active_norm / c.sigma_W, scale_J_lower = active_norm / c.sigma_W_upper;
   *manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
   if (n_bar == 0) return true;
-  f.dof = ClearRank<small::SixCols>(c.Jbar, keep * scale_J, drop * scale_J_lower);
+  f.dof = ClearRank<small::SixCols>(c.Jbar, keep * scale_J, drop * scale_J_lower, &f.velocity_volume);
   if (f.dof < 0) return false;
+  if (f.dof < std::min<Index>(6, n_bar))  // rank-deficient: |det R11| is not Π σ
+    f.velocity_volume = Eigen::JacobiSVD<small::SixRows>(c.Jbar).singularValues().head(f.dof).prod();
   small::SixRows SJbar(task_rows, n_bar);
   for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = c.Jbar.row(reference.rows[static_cast<size_t>(i)]);
   double product = 0;
@@ -241,6 +244,7 @@ FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateLarge(const FaultedState& stat
   f.redundant_constraints = k.redundant_constraints;
   f.task_rank = t.rank.rank;
   f.manipulability_ratio = t.manipulability_ratio;
+  f.velocity_volume = VelocityVolume(k.Jbar, k.dof);
   std::optional<CapacityFigures> capacity;
   if (reference.capacity.load || reference.capacity.rates) {
     capacity = EvaluateCapacity(mechanism_, state, k, t, reference);
@@ -299,6 +303,7 @@ FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateBySvd(const TaskReference& ref
   if (n_bar > 0) {
     Eigen::JacobiSVD<Small> svd_Jbar(Jbar);
     rank_Jbar = DecideRank("dof", "Jbar", svd_Jbar.singularValues(), scale_J, tol);
+    f.velocity_volume = svd_Jbar.singularValues().head(rank_Jbar.rank).prod();
   }
   f.dof = rank_Jbar.rank;
 

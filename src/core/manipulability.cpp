@@ -3,20 +3,13 @@
 #include <algorithm>
 #include <set>
 
+#include "ocmb/linalg.hpp"
+
 namespace ocmb {
 
 double VelocityVolume(const Eigen::Ref<const Eigen::MatrixXd>& Jbar, int dof) {
   if (dof <= 0) return 1;
-  // With n̄ = dof columns the product of the singular values is √det(J̄ᵀJ̄):
-  // a Cholesky factor on the stack instead of an SVD per fault set.
-  if (Jbar.cols() == dof && dof <= 6) {
-    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-    const Small gram = Jbar.transpose() * Jbar;
-    const Eigen::LLT<Small> llt(gram);
-    if (llt.info() == Eigen::Success) return llt.matrixLLT().diagonal().prod();
-  }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jbar);
-  const Eigen::VectorXd& s = svd.singularValues();
+  const Eigen::VectorXd s = FullSvd(Jbar).s;  // the fast path has its own (FastAnalyzer::Figures)
   return s.head(std::min<Eigen::Index>(dof, s.size())).prod();
 }
 

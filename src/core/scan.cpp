@@ -154,7 +154,6 @@ struct Worker {
   double nominal_volume;  // VelocityVolume of the nominal mechanism
   int nominal_dof;
   FastAnalyzer analyzer;
-  FastAnalyzer::Maps maps = {};
   FaultedState nominal = {}, state = {};
   FaultSet faults = {};
 
@@ -192,9 +191,9 @@ struct Worker {
       }
       r.status = DecideVerdict(WithStroke(Criteria(k, t, reference, capacity ? &*capacity : nullptr)));
       r.ill_conditioned = VerdictIllConditioned(k, t);
-      Ratios(k.Jbar, k.stable, k.dof, r);
+      Ratios(k.stable ? VelocityVolume(k.Jbar, k.dof) : 0, k.stable, k.dof, r);
     } else {
-      const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference, FastAnalyzer::Route::kAuto, &maps);
+      const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference);
       r.stable = f.stable;
       r.dof = f.dof;
       r.redundant_constraints = f.redundant_constraints;
@@ -205,13 +204,12 @@ struct Worker {
       // The pose's stroke is the one criterion Evaluate leaves out: a failure there rejects every set.
       r.status = pose_ok ? f.status : VerdictStatus::kNotTolerated;
       r.ill_conditioned = f.ill_conditioned;
-      Ratios(maps.Jbar, f.stable, f.dof, r);
+      Ratios(f.velocity_volume, f.stable, f.dof, r);
     }
     r.tolerated = r.status == VerdictStatus::kTolerated;
   }
 
-  void Ratios(const Eigen::Ref<const MatrixXd>& Jbar, bool stable, int dof, SetResult& r) const {
-    const double volume = stable && dof == nominal_dof ? VelocityVolume(Jbar, dof) : 0;
+  void Ratios(double volume, bool stable, int dof, SetResult& r) const {
     const ManipulabilityRatios ratios = RatiosOverNominal(volume, stable, dof, nominal_volume, nominal_dof);
     r.velocity_ratio = ratios.velocity_ratio;
     r.force_ratio = ratios.force_ratio;
