@@ -14,6 +14,7 @@
 
 #include "ocmb/error.hpp"
 #include "ocmb/exact_sum.hpp"
+#include "line_column.hpp"
 #include "ocmb/linalg.hpp"
 
 namespace ocmb::io {
@@ -32,19 +33,6 @@ const char* const kWriteOne = "; an ocmb report is what 'ocmb analyze FILE --for
 
 // ---- reading -------------------------------------------------------------------
 
-// 1-based line and column of byte offset `byte` (as src/io/load.cpp does).
-std::pair<int, int> LineColumn(const std::string& text, size_t byte) {
-  int line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
 
 // Byte offset of the value of top-level key `key` in valid JSON text, or kNowhere:
 // nlohmann keeps no positions, so errors about a key's value find it here.

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "ocmb/hexapod.hpp"
+#include "line_column.hpp"
 #include "yaml_node.hpp"
 
 namespace ocmb::io {
@@ -494,13 +495,6 @@ LoadedMechanism Read(const YAML::Node& yaml, const std::string& file) {
   return out;
 }
 
-std::pair<int, int> LineColumn(const std::string& text, size_t byte) {
-  int line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
-  }
-  return {line, column};
-}
 
 }  // namespace
 
