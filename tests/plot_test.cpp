@@ -9,44 +9,16 @@
 #include <fstream>
 #include <string>
 
-#include "cli_util.hpp"
+#include "svg_util.hpp"
 
 using nlohmann::json;
 using ocmb::test::Run;
 using ocmb::test::Slurp;
 using ocmb::test::TempPath;
+using ocmb::test::Svg;
+using ocmb::test::Variant;
 
 namespace {
-
-// Writes the SVG of `args` (an ocmb command line ending in the output option)
-// to TempPath(name), checks that it parses, renders and keeps every label
-// inside the picture, and returns its text; `err` gets the command's stderr.
-std::string Svg(const std::string& args, const std::string& name, std::string* err = nullptr) {
-  const std::string path = TempPath(name);
-  std::remove(path.c_str());
-  const auto r = Run(args + " '" + path + "'");
-  INFO(args << "\n" << r.err);
-  REQUIRE(r.code == 0);
-  if (err) *err = r.err;
-  const std::string check = "/usr/bin/python3 '" + std::string(ocmb::test::kSourceDir) + "/tests/svg_check.py' '" + path +
-                            "' --png-dir '" + ocmb::test::kTestTmp + "' > '" + path + ".check' 2>&1";
-  const int status = std::system(check.c_str());
-  INFO(Slurp(path + ".check"));
-  REQUIRE(status == 0);
-  return Slurp(path);
-}
-
-// A copy of a shipped mechanism with `from` replaced by `to`, in the test folder.
-std::string Variant(const std::string& mechanism, const std::string& from, const std::string& to,
-                    const std::string& name) {
-  std::string text = Slurp(std::string(ocmb::test::kSourceDir) + "/mechanisms/" + mechanism);
-  const size_t at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-  const std::string path = TempPath(name);
-  std::ofstream(path) << text;
-  return path;
-}
 
 bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
