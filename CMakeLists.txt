@@ -74,6 +74,7 @@ add_library(ocmb_io
   src/io/yaml_node.cpp
   src/io/diff.cpp
   src/io/load.cpp
+  src/io/mechanism_svg.cpp
   src/io/report_json.cpp
   src/io/report_text.cpp
   src/io/report_yaml.cpp
@@ -95,6 +96,7 @@ add_executable(ocmb
   src/cli/main.cpp
   src/cli/common.cpp
   src/cli/diff.cpp
+  src/cli/draw.cpp
   src/cli/analyze.cpp
   src/cli/validate.cpp
   src/cli/scan.cpp

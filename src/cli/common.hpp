@@ -58,5 +58,6 @@ void RegisterMerge(CLI::App& app, int& exit_code);
 void RegisterPlot(CLI::App& app, int& exit_code);
 void RegisterTrack(CLI::App& app, int& exit_code);
 void RegisterDiff(CLI::App& app, int& exit_code);
+void RegisterDraw(CLI::App& app, int& exit_code);
 
 }  // namespace ocmb::cli

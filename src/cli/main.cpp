@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::RegisterPlot(app, exit_code);
   cli::RegisterTrack(app, exit_code);
   cli::RegisterDiff(app, exit_code);
+  cli::RegisterDraw(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

@@ -4,9 +4,12 @@
 /// without the corrected Jacobian). Self-contained SVG 1.1, deterministic,
 /// every number finite (degenerate and unbounded cases are drawn and labelled).
 #include <array>
+#include <string>
 #include <ostream>
 
 #include "ocmb/analysis.hpp"
+#include "ocmb/fault.hpp"
+#include "ocmb/mechanism.hpp"
 #include "ocmb/track.hpp"
 
 namespace ocmb::io {
@@ -26,5 +29,23 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
 /// the desired spiral, on one scale, with each case's RMS error; each axis
 /// labelled in its coordinate's unit (`mechanism`: name and length unit).
 void WriteTrackSvg(const TrackResult& result, const Mechanism& mechanism, std::ostream& out);
+
+/// One view of `ocmb draw`: a parallel projection of base-frame points onto
+/// the unit vectors `right` and `up` of the page. Orthographic views name the
+/// base axes they show (0 x, 1 y, 2 z); the isometric view has -1, -1.
+struct DrawingView {
+  std::string name, title;
+  Eigen::Vector3d right, up;
+  int horizontal, vertical;
+};
+/// The four views, in drawing order: iso, front, side, top.
+const std::array<DrawingView, 4>& DrawingViews();
+
+/// The mechanism at its pose (README "Drawing the mechanism"): the four views on
+/// one scale, base and payload outlines, chains with their names, joints by
+/// type with their axes, the payload frame, and `faults` marked (stuck: red
+/// cross, free actuator: dashed, lost chain: grey ghost), with a legend. Every
+/// joint mark carries `class="joint TYPE …"`, `data-joint` and `data-view`.
+void WriteMechanismSvg(const Mechanism& mechanism, const FaultSet& faults, std::ostream& out);
 
 }  // namespace ocmb::io
