@@ -55,7 +55,8 @@ add_library(ocmb_core
   src/core/scan.cpp
   src/core/analysis.cpp
   src/core/task.cpp
-  src/core/track.cpp)
+  src/core/track.cpp
+  src/core/workspace_map.cpp)
 add_library(ocmb::core ALIAS ocmb_core)
 set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_core)
 target_include_directories(ocmb_core PUBLIC
@@ -74,6 +75,8 @@ add_library(ocmb_io
   src/io/yaml_node.cpp
   src/io/diff.cpp
   src/io/load.cpp
+  src/io/map_report.cpp
+  src/io/map_svg.cpp
   src/io/mechanism_svg.cpp
   src/io/report_json.cpp
   src/io/report_text.cpp
@@ -97,9 +100,11 @@ add_executable(ocmb
   src/cli/common.cpp
   src/cli/diff.cpp
   src/cli/draw.cpp
+  src/cli/map.cpp
   src/cli/analyze.cpp
   src/cli/validate.cpp
   src/cli/scan.cpp
+  src/cli/scan_args.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp
   src/cli/track.cpp

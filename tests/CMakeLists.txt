@@ -105,8 +105,9 @@ target_link_libraries(track_test PRIVATE ocmb_io Catch2::Catch2)
 target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/cli ${PROJECT_SOURCE_DIR}/src/core)
 target_compile_options(track_test PRIVATE ${OCMB_WARNINGS})
 catch_discover_tests(track_test EXTRA_ARGS --warn NoTests)
-# draw_test: `ocmb draw` against an independent projection of the files' points.
-foreach(t plot_test draw_test)
+# draw_test: `ocmb draw` against an independent projection of the files' points;
+# map_test: `ocmb map` cells against `ocmb scan` at their poses and the strokes.
+foreach(t plot_test draw_test map_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})

@@ -12,14 +12,14 @@
 #include <vector>
 
 #include "svg_util.hpp"
+#include "uw_points.hpp"
 
 using ocmb::test::Run;
-using ocmb::test::Slurp;
 using ocmb::test::Svg;
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using ocmb::test::Vec3;
 
 struct Mark {
   std::string cls, view, joint;
@@ -97,29 +97,15 @@ double CheckProjection(const std::vector<Mark>& marks, const std::map<std::strin
   return s;
 }
 
-std::vector<double> Numbers(const std::string& text) {
-  std::vector<double> out;
-  const std::regex number("-?[0-9]+(\\.[0-9]+)?");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it)
-    out.push_back(std::stod(it->str()));
-  return out;
-}
-
-// The strut points of uw_hexapod.yaml in the base frame, read from the file
-// itself: base points as written, top points moved by the pose (rpy 0).
+// The strut points of uw_hexapod.yaml in the base frame: base points as
+// written, top points moved by the pose (rpy 0).
 std::map<std::string, Vec3> HexapodPoints() {
-  const std::string text = Slurp(std::string(ocmb::test::kSourceDir) + "/mechanisms/uw_hexapod.yaml");
-  std::smatch pose;
-  REQUIRE(std::regex_search(text, pose, std::regex("pose: \\{position: \\[([^\\]]*)\\], rpy: \\[0, 0, 0\\]\\}")));
-  const std::vector<double> o = Numbers(pose[1]);
+  const ocmb::test::UwHexapod h = ocmb::test::ReadUwHexapod();
   std::map<std::string, Vec3> points;
-  const std::regex strut("\\{name: (strut[0-9]), base: \\[([^\\]]*)\\], top: \\[([^\\]]*)\\]\\}");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), strut); it != std::sregex_iterator(); ++it) {
-    const std::vector<double> b = Numbers((*it)[2]), t = Numbers((*it)[3]);
-    points[(*it)[1].str() + "-base"] = {b[0], b[1], b[2]};
-    points[(*it)[1].str() + "-top"] = {t[0] + o[0], t[1] + o[1], t[2] + o[2]};
+  for (const auto& s : h.struts) {
+    points[s.name + "-base"] = s.base;
+    points[s.name + "-top"] = {s.top[0] + h.position[0], s.top[1] + h.position[1], s.top[2] + h.position[2]};
   }
-  REQUIRE(points.size() == 12);
   return points;
 }
 

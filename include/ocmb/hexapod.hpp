@@ -68,6 +68,11 @@ Eigen::VectorXd StrutLengths(const HexapodGeometry& geometry);
 /// threshold, rates, load and characteristic length (so that rank decisions compare).
 Mechanism RebuildHexapod(const Mechanism& base, const HexapodSpec& spec, const Pose& pose);
 
+/// The largest displacement from home any strut's stroke allows (0: no stroke), length unit.
+double LargestStroke(const HexapodSpec& spec);
+/// The largest distance of a payload attachment point from the payload origin, length unit.
+double PayloadRadius(const HexapodSpec& spec);
+
 /// `count` poses near home, each within every strut's stroke: translations
 /// within ± the largest stroke, rotations within ± that over the payload
 /// radius, drawn from a generator seeded with `seed` and kept when in stroke.

@@ -59,5 +59,6 @@ void RegisterPlot(CLI::App& app, int& exit_code);
 void RegisterTrack(CLI::App& app, int& exit_code);
 void RegisterDiff(CLI::App& app, int& exit_code);
 void RegisterDraw(CLI::App& app, int& exit_code);
+void RegisterMap(CLI::App& app, int& exit_code);
 
 }  // namespace ocmb::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::RegisterTrack(app, exit_code);
   cli::RegisterDiff(app, exit_code);
   cli::RegisterDraw(app, exit_code);
+  cli::RegisterMap(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

@@ -200,12 +200,21 @@ HexapodSpec HexapodSpecOf(const Mechanism& m) {
   return spec;
 }
 
-std::vector<Pose> SampleWorkspace(const HexapodSpec& spec, int count, unsigned seed) {
-  double stroke = 0, radius = 0;
-  for (const StrutSpec& s : spec.struts) {
+double LargestStroke(const HexapodSpec& spec) {
+  double stroke = 0;
+  for (const StrutSpec& s : spec.struts)
     if (s.stroke) stroke = std::max({stroke, -(*s.stroke)[0], (*s.stroke)[1]});
-    radius = std::max(radius, s.p_PT_P.norm());
-  }
+  return stroke;
+}
+
+double PayloadRadius(const HexapodSpec& spec) {
+  double radius = 0;
+  for (const StrutSpec& s : spec.struts) radius = std::max(radius, s.p_PT_P.norm());
+  return radius;
+}
+
+std::vector<Pose> SampleWorkspace(const HexapodSpec& spec, int count, unsigned seed) {
+  const double stroke = LargestStroke(spec), radius = PayloadRadius(spec);
   if (!(stroke > 0)) throw InputError("--workspace needs a strut stroke: add 'stroke' to the hexapod");
   const Eigen::Matrix3d R_home = RotationFromRpy(spec.home.rpy);
   std::mt19937 rng(seed);

@@ -89,6 +89,25 @@ void AddWorkspaceFractions(ordered_json& r) {
 
 }  // namespace
 
+ordered_json ScanOptionsTree(const ScanOptions& o) {
+  ordered_json kinds = ordered_json::array();
+  if (o.stuck) kinds.push_back("stuck");
+  if (o.torque) kinds.push_back("torque");
+  if (o.lost) kinds.push_back("lost");
+  return {{"max_faults", o.max_faults}, {"kinds", kinds},
+          {"granularity", o.granularity == Granularity::kJoint ? "joint" : "axis"},
+          {"only", o.only}, {"method", ToString(o.analysis.method)}, {"rank_tol", o.analysis.rank_tol}};
+}
+
+double ToFileAngle(const ReportUnits& units) { return units.angle == "deg" ? 180 / 3.14159265358979323846 : 1.0; }
+
+ordered_json PoseTree(const Pose& pose, const ReportUnits& units) {
+  const double to_file_angle = ToFileAngle(units);
+  return {{"position", {pose.p_BP_B.x(), pose.p_BP_B.y(), pose.p_BP_B.z()}},
+          {"rpy", {RoundToReported(pose.rpy.x() * to_file_angle), RoundToReported(pose.rpy.y() * to_file_angle),
+                   RoundToReported(pose.rpy.z() * to_file_angle)}}};
+}
+
 ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, const ReportUnits& units,
                             const std::vector<Pose>& poses, const std::vector<ScanSummary>& per_pose) {
   ordered_json r;
@@ -96,14 +115,7 @@ ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, co
   r["version"] = 1;
   r["mechanism"] = at_pose.mechanism;
   r["units"] = {{"length", units.length}, {"angle", units.angle}, {"force", units.force}};
-  const double to_file_angle = units.angle == "deg" ? 180 / 3.14159265358979323846 : 1.0;
-  ordered_json kinds = ordered_json::array();
-  if (o.stuck) kinds.push_back("stuck");
-  if (o.torque) kinds.push_back("torque");
-  if (o.lost) kinds.push_back("lost");
-  r["options"] = {{"max_faults", o.max_faults}, {"kinds", kinds},
-                  {"granularity", o.granularity == Granularity::kJoint ? "joint" : "axis"},
-                  {"only", o.only}, {"method", ToString(o.analysis.method)}, {"rank_tol", o.analysis.rank_tol}};
+  r["options"] = ScanOptionsTree(o);
   if (o.shard_count > 1) r["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}};
   r["universe"] = at_pose.universe;
   const ordered_json summary = ScanSummaryTree(at_pose);
@@ -111,10 +123,7 @@ ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, co
   if (!poses.empty()) {
     ordered_json list = ordered_json::array();
     for (size_t i = 0; i < poses.size(); ++i) {
-      ordered_json p = {{"position", {poses[i].p_BP_B.x(), poses[i].p_BP_B.y(), poses[i].p_BP_B.z()}},
-                        {"rpy", {RoundToReported(poses[i].rpy.x() * to_file_angle),
-                                 RoundToReported(poses[i].rpy.y() * to_file_angle),
-                                 RoundToReported(poses[i].rpy.z() * to_file_angle)}}};
+      ordered_json p = PoseTree(poses[i], units);
       const ordered_json pose_summary = ScanSummaryTree(per_pose[i]);
       for (const auto& [key, value] : pose_summary.items()) p[key] = value;
       list.push_back(p);

@@ -56,8 +56,10 @@ std::string Join(const nlohmann::ordered_json& names) {
   return out;
 }
 
+}  // namespace
+
 // "fault kinds stuck, torque (axis), only *-actuator; every set of 1 to K = 5 faults"
-std::string WhatWasScanned(const nlohmann::ordered_json& report) {
+std::string DescribeScan(const nlohmann::ordered_json& report) {
   const nlohmann::ordered_json options = report.value("options", nlohmann::ordered_json::object());
   std::string s = "fault kinds " + (options.contains("kinds") ? Join(options["kinds"]) : "?");
   if (options.contains("granularity")) s += " (" + options["granularity"].get<std::string>() + ")";
@@ -66,8 +68,6 @@ std::string WhatWasScanned(const nlohmann::ordered_json& report) {
                                                        : std::to_string(report["by_size"].size());
   return s + "; every set of 1 to K = " + K + " faults";
 }
-
-}  // namespace
 
 void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
   // The worst ratio over the tolerated sets: a failing set's 0 says nothing
@@ -99,7 +99,7 @@ void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
   out << "<text x=\"" << F(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">"
       << XmlEscape(FitText(report["mechanism"].get<std::string>(), 16, false, room)) << "</text>\n";
   out << "<text x=\"" << F(width / 2) << "\" y=\"46\" text-anchor=\"middle\" font-size=\"13\">"
-      << XmlEscape(FitText("fault-tolerance order " + order + "; " + WhatWasScanned(report), 13, false, room))
+      << XmlEscape(FitText("fault-tolerance order " + order + "; " + DescribeScan(report), 13, false, room))
       << "</text>\n";
   Panel(out, 70, 104, 330, 250, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
   Panel(out, 520, 104, 330, 250,

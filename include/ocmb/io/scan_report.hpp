@@ -18,6 +18,16 @@ struct ReportUnits {
   std::string length = "m", angle = "rad", force = "N";
 };
 
+/// The scan's options as the report writes them (`options`).
+nlohmann::ordered_json ScanOptionsTree(const ScanOptions& options);
+/// Radians to the file's angle unit (1 or 180/π).
+double ToFileAngle(const ReportUnits& units);
+/// A pose as {position, rpy} in the file's units (angles rounded to 12 significant digits).
+nlohmann::ordered_json PoseTree(const Pose& pose, const ReportUnits& units);
+/// "fault kinds stuck, torque (joint), only *-actuator; every set of 1 to K = 2
+/// faults", from a report's `options` (scan or map).
+std::string DescribeScan(const nlohmann::ordered_json& report);
+
 /// The whole report: options, the summary at the file's pose and, when given,
 /// the workspace poses with the failure-tolerant fraction per k.
 nlohmann::ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& options, const ReportUnits& units,

@@ -1,0 +1,43 @@
+#include "scan_args.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+#include <thread>
+
+namespace ocmb::cli {
+
+void AddScanSetOptions(CLI::App* cmd, ScanSetArgs& a) {
+  cmd->add_option("--max-faults", a.max_faults, "largest fault set size K (default 2)")->check(CLI::Range(1, 8));
+  cmd->add_option("--kinds", a.kinds, "fault kinds in the universe, comma-separated (default stuck,torque,lost)");
+  cmd->add_option("--granularity", a.granularity, "joint: a stuck joint locks all its axes; axis: each axis alone")
+      ->check(CLI::IsMember({"joint", "axis"}));
+  cmd->add_option("--only", a.only, "comma-separated globs on fault names, e.g. '*-actuator'");
+  cmd->add_option("--threads", a.threads, "worker threads (default: all cores); output does not depend on it")
+      ->check(CLI::Range(0, 256));
+  AddAnalysisOptions(cmd, a.analysis);
+}
+
+ScanOptions ToScanOptions(const ScanSetArgs& a) {
+  ScanOptions o;
+  o.max_faults = a.max_faults;
+  SelectKinds(o, SplitList(a.kinds), "--kinds", "command line");
+  o.granularity = a.granularity == "axis" ? Granularity::kAxis : Granularity::kJoint;
+  o.only = SplitList(a.only);
+  o.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.analysis = a.analysis.ToOptions();
+  return o;
+}
+
+Progress::Progress(std::string unit) : enabled_(isatty(2) != 0), unit_(std::move(unit)) {}
+
+void Progress::operator()(std::uint64_t done, std::uint64_t total) {
+  if (!enabled_ || total == 0) return;
+  const int width = 30, filled = static_cast<int>(width * done / total);
+  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << total
+            << " " << unit_ << std::flush;
+  if (done >= total) std::cerr << "\n";
+}
+
+}  // namespace ocmb::cli

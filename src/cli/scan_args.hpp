@@ -1,0 +1,35 @@
+#pragma once
+// The scan options that `ocmb scan`, `ocmb map` and `ocmb report` share, and
+// the progress bar of long runs (on stderr, only when it is a terminal).
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+
+#include "common.hpp"
+#include "ocmb/scan.hpp"
+
+namespace ocmb::cli {
+
+struct ScanSetArgs {
+  std::string kinds = "stuck,torque,lost", granularity = "joint", only;
+  int max_faults = 2, threads = 0;
+  AnalysisArgs analysis;
+};
+/// --max-faults, --kinds, --granularity, --only, --threads, --rank-tol, --method.
+void AddScanSetOptions(CLI::App* cmd, ScanSetArgs& args);
+/// Throws InputError for an unknown kind. threads 0: every core.
+ScanOptions ToScanOptions(const ScanSetArgs& args);
+
+/// "\r[#####     ] 12/40 UNIT" on a terminal; nothing otherwise.
+class Progress {
+ public:
+  explicit Progress(std::string unit);
+  void operator()(std::uint64_t done, std::uint64_t total);
+
+ private:
+  bool enabled_;
+  std::string unit_;
+};
+
+}  // namespace ocmb::cli
