@@ -74,6 +74,7 @@ endif()
 add_library(ocmb_io
   src/io/yaml_node.cpp
   src/io/diff.cpp
+  src/io/html_report.cpp
   src/io/load.cpp
   src/io/map_report.cpp
   src/io/map_svg.cpp
@@ -107,6 +108,7 @@ add_executable(ocmb
   src/cli/scan_args.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp
+  src/cli/report.cpp
   src/cli/track.cpp
   src/cli/track_args.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)

@@ -123,6 +123,13 @@ add_test(NAME docs_pictures_current
   COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_pictures_current.sh $<TARGET_FILE:ocmb> ${OCMB_TEST_TMP}/docs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# ocmb report: one self-contained HTML page, rendered by headless Chromium
+# (Debian chromium, installed by scripts/setup --tests) to a screenshot that is
+# not blank and a DOM that holds the verdict.
+add_test(NAME html_report_renders_in_chromium
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/html_report_check.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+          ${OCMB_TEST_TMP}/html_report)
+
 # The scan chart's panels and title, from reports with and without the tolerated sets' worst ratio.
 add_executable(scan_svg_test scan_svg_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
 target_link_libraries(scan_svg_test PRIVATE ocmb_io Catch2::Catch2)

@@ -163,3 +163,17 @@ TEST_CASE("map: bad options exit 2 with a located message", "[map]") {
   expect("map mechanisms/planar_five_bar.yaml -o /dev/null", "map needs a hexapod file");
   expect(uw + "--only 'nothing*'", "the fault universe is empty");
 }
+
+TEST_CASE("report: bad options exit 2 with a located message", "[map]") {
+  const auto expect = [&](const std::string& args, const std::string& words) {
+    const auto r = Run("report " + args + " -o /dev/null");
+    INFO(args << "\n" << r.err);
+    CHECK(r.code == 2);
+    CHECK(r.err.find(words) != std::string::npos);
+  };
+  expect("mechanisms/uw_hexapod.yaml --map-axes x,w", "--map-axes x,w: unknown axis 'w'");
+  expect("mechanisms/uw_hexapod.yaml --map-grid 0", "--map-grid");
+  expect("mechanisms/uw_hexapod.yaml --fail strut9-top", "--fail strut9-top");
+  expect("mechanisms/uw_hexapod.yaml --coords rx,qq", "--coords rx,qq");
+  expect("mechanisms/uw_hexapod.yaml --kinds broken", "--kinds");
+}

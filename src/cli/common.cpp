@@ -65,6 +65,19 @@ std::string UnknownOptionMessage(const CLI::App& app) {
   return "";
 }
 
+std::array<int, 2> PlotCoordinates(const io::LoadedMechanism& loaded, const std::string& command) {
+  const std::vector<int>& task = loaded.task_in_file_order;
+  if (task.size() < 2) return {0, 1};
+  if (task.size() > 2) {
+    std::string all;
+    for (int c : task) all += std::string(all.empty() ? "" : ", ") + kTaskCoordinateNames[c];
+    std::cerr << command << ": the task has " << task.size() << " coordinates (" << all << "); plotting the first two, "
+              << kTaskCoordinateNames[task[0]] << ", " << kTaskCoordinateNames[task[1]]
+              << " (choose others with --coords)\n";
+  }
+  return {task[0], task[1]};
+}
+
 void PrintWarnings(const io::LoadedMechanism& loaded) {
   for (const std::string& w : loaded.warnings) std::cerr << w << "\n";
 }

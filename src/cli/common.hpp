@@ -2,6 +2,7 @@
 // Shared by the subcommands: exit codes, faults from the command line, output files.
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -48,6 +49,11 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args);
 /// valid options: …" (the question only when one is close); else "".
 std::string UnknownOptionMessage(const CLI::App& app);
 
+/// The plane of `ocmb plot`: the file's first two task coordinates, in its
+/// order, when it lists two or more (said on stderr, as "COMMAND: …", when it
+/// lists more), else rx, ry.
+std::array<int, 2> PlotCoordinates(const io::LoadedMechanism& loaded, const std::string& command);
+
 /// Prints the loader's warnings to stderr.
 void PrintWarnings(const io::LoadedMechanism& loaded);
 
@@ -60,5 +66,6 @@ void RegisterTrack(CLI::App& app, int& exit_code);
 void RegisterDiff(CLI::App& app, int& exit_code);
 void RegisterDraw(CLI::App& app, int& exit_code);
 void RegisterMap(CLI::App& app, int& exit_code);
+void RegisterReport(CLI::App& app, int& exit_code);
 
 }  // namespace ocmb::cli

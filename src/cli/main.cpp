@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::RegisterDiff(app, exit_code);
   cli::RegisterDraw(app, exit_code);
   cli::RegisterMap(app, exit_code);
+  cli::RegisterReport(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

@@ -20,21 +20,6 @@ struct MapArgs {
   ScanSetArgs set;
 };
 
-std::array<int, 2> Axes(const std::string& text) {
-  const std::vector<std::string> names = SplitList(text);
-  std::string valid;
-  for (const char* n : kTaskCoordinateNames) valid += std::string(valid.empty() ? "" : ", ") + n;
-  if (names.size() != 2)
-    throw InputError("--axes " + text + ": give two pose coordinates, e.g. --axes x,y (valid: " + valid + ")", "command line");
-  std::array<int, 2> axes{};
-  for (int k = 0; k < 2; ++k) {
-    axes[k] = TaskCoordinateIndex(names[k]);
-    if (axes[k] < 0)
-      throw InputError("--axes " + text + ": unknown axis '" + names[k] + "'; valid axes: " + valid, "command line");
-  }
-  return axes;
-}
-
 }  // namespace
 
 void RegisterMap(CLI::App& app, int& exit_code) {
@@ -55,7 +40,7 @@ void RegisterMap(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", a->output, "write to this file instead of standard output");
   AddScanSetOptions(cmd, a->set);
   cmd->callback([a, &exit_code] {
-    const std::array<int, 2> axes = Axes(a->axes);
+    const std::array<int, 2> axes = ParseSliceAxes("--axes", a->axes);
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);
     if (!loaded.hexapod_spec)

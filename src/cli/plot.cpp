@@ -14,21 +14,6 @@ namespace ocmb::cli {
 
 namespace {
 
-// The file's first two task coordinates, in its order, when it lists two or
-// more (said on stderr when it lists more), else rx, ry.
-std::array<int, 2> PlotCoordinates(const io::LoadedMechanism& loaded) {
-  const std::vector<int>& task = loaded.task_in_file_order;
-  if (task.size() < 2) return {0, 1};
-  if (task.size() > 2) {
-    std::string all;
-    for (int c : task) all += std::string(all.empty() ? "" : ", ") + kTaskCoordinateNames[c];
-    std::cerr << "plot: the task has " << task.size() << " coordinates (" << all << "); plotting the first two, "
-              << kTaskCoordinateNames[task[0]] << ", " << kTaskCoordinateNames[task[1]]
-              << " (choose others with --coords)\n";
-  }
-  return {task[0], task[1]};
-}
-
 struct PlotArgs {
   std::string file, output, coords, kind = "velocity";
   std::vector<std::string> fails, scenarios;
@@ -58,7 +43,7 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
     const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
     std::array<int, 2> coordinates{0, 1};
     if (args->coords.empty()) {
-      coordinates = PlotCoordinates(loaded);
+      coordinates = PlotCoordinates(loaded, "plot");
     } else {
       try {
         coordinates = ParseCoordinatePair(args->coords);

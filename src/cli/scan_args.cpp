@@ -6,6 +6,8 @@
 #include <iostream>
 #include <thread>
 
+#include "ocmb/error.hpp"
+
 namespace ocmb::cli {
 
 void AddScanSetOptions(CLI::App* cmd, ScanSetArgs& a) {
@@ -28,6 +30,21 @@ ScanOptions ToScanOptions(const ScanSetArgs& a) {
   o.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   o.analysis = a.analysis.ToOptions();
   return o;
+}
+
+std::array<int, 2> ParseSliceAxes(const std::string& option, const std::string& text) {
+  const std::vector<std::string> names = SplitList(text);
+  std::string valid;
+  for (const char* n : kTaskCoordinateNames) valid += std::string(valid.empty() ? "" : ", ") + n;
+  if (names.size() != 2)
+    throw InputError(option + " " + text + ": give two pose coordinates, e.g. x,y (valid: " + valid + ")", "command line");
+  std::array<int, 2> axes{};
+  for (int k = 0; k < 2; ++k) {
+    axes[k] = TaskCoordinateIndex(names[k]);
+    if (axes[k] < 0)
+      throw InputError(option + " " + text + ": unknown axis '" + names[k] + "'; valid axes: " + valid, "command line");
+  }
+  return axes;
 }
 
 Progress::Progress(std::string unit) : enabled_(isatty(2) != 0), unit_(std::move(unit)) {}

@@ -3,6 +3,7 @@
 // the progress bar of long runs (on stderr, only when it is a terminal).
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -20,6 +21,10 @@ struct ScanSetArgs {
 void AddScanSetOptions(CLI::App* cmd, ScanSetArgs& args);
 /// Throws InputError for an unknown kind. threads 0: every core.
 ScanOptions ToScanOptions(const ScanSetArgs& args);
+
+/// The two slice axes of a map, from "x,y" (names of kTaskCoordinateNames).
+/// Throws InputError "OPTION TEXT: unknown axis …" at the command line.
+std::array<int, 2> ParseSliceAxes(const std::string& option, const std::string& text);
 
 /// "\r[#####     ] 12/40 UNIT" on a terminal; nothing otherwise.
 class Progress {

@@ -1,0 +1,25 @@
+#pragma once
+/// `ocmb report` (README "The HTML report"): one self-contained HTML page —
+/// inline SVG and CSS, no script, nothing fetched — with the verdict, the
+/// tables, the pictures and the scan.
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+namespace ocmb::io {
+
+struct HtmlReport {
+  nlohmann::ordered_json analysis;  ///< ReportTree of the faulted analysis
+  std::string headline;             ///< VerdictHeadline of its status
+  std::string text_report;          ///< WriteTextReport of it
+  nlohmann::ordered_json scan;      ///< ScanReportTree at the pose
+  std::string scan_text;            ///< WriteScanText of it
+  /// Whole SVG documents, as the writers make them; an empty map gets `map_note` instead.
+  std::string drawing_svg, ellipse_svg, scan_svg, map_svg, map_note;
+};
+
+/// Writes the page. Each SVG goes inline (its XML declaration dropped, its ids
+/// prefixed so that two pictures never share one); text is escaped.
+void WriteHtmlReport(const HtmlReport& report, std::ostream& out);
+
+}  // namespace ocmb::io

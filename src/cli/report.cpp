@@ -1,0 +1,103 @@
+// ocmb report FILE [--fail F]… [--scenario NAME]… [scan options] [--coords rx,ry]
+//             [--map-axes x,y] [--map-grid N] -o report.html
+// One self-contained HTML page: the verdict, the tables, the drawing, the
+// ellipses, the scan and a map (README "The HTML report").
+#include <sstream>
+
+#include "common.hpp"
+#include "ocmb/error.hpp"
+#include "ocmb/io/html_report.hpp"
+#include "ocmb/io/map_report.hpp"
+#include "ocmb/io/report.hpp"
+#include "ocmb/io/svg.hpp"
+#include "ocmb/track.hpp"
+#include "scan_args.hpp"
+#include "track_args.hpp"
+
+namespace ocmb::cli {
+
+namespace {
+
+struct ReportArgs {
+  std::string file, output, coords, map_axes = "x,y";
+  std::vector<std::string> fails, scenarios;
+  int map_grid = 15;
+  ScanSetArgs set;
+};
+
+template <typename Write>
+std::string ToString(Write write) {
+  std::ostringstream s;
+  write(s);
+  return s.str();
+}
+
+}  // namespace
+
+void RegisterReport(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand("report", "One self-contained HTML page: verdict, tables, the mechanism, the "
+                                               "ellipses, the fault scan and a workspace map");
+  cmd->add_option("FILE", a->file, "mechanism file (.yaml, .yml or .json); '-' reads standard input")->required();
+  AddFaultOptions(cmd, a->fails, a->scenarios);
+  cmd->add_option("--coords", a->coords, "the ellipses' two task coordinates, e.g. rx,ry (default: as ocmb plot)");
+  cmd->add_option("--map-axes", a->map_axes, "the map's slice, as ocmb map --axes (hexapods; default x,y)");
+  cmd->add_option("--map-grid", a->map_grid, "the map's poses per axis (default 15)")->check(CLI::Range(2, 401));
+  cmd->add_option("-o,--output", a->output, "write the HTML to this file (default: standard output)");
+  AddScanSetOptions(cmd, a->set);
+  cmd->callback([a, &exit_code] {
+    const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
+    PrintWarnings(loaded);
+    const FaultSet faults = CommandLineFaults(loaded, a->scenarios, a->fails);
+    std::array<int, 2> coordinates = PlotCoordinates(loaded, "report");
+    if (!a->coords.empty()) {
+      try {
+        coordinates = ParseCoordinatePair(a->coords);
+      } catch (const InputError& e) {
+        throw InputError("--coords " + a->coords + ": " + e.message(), "command line");
+      }
+    }
+    const ScanOptions scan_options = ToScanOptions(a->set);
+    const Analysis nominal = Analyze(loaded.mechanism, {}, scan_options.analysis);
+    const Analysis faulted = Analyze(loaded.mechanism, faults, scan_options.analysis);
+    io::HtmlReport r;
+    r.analysis = io::ReportTree(faulted);
+    r.headline = io::VerdictHeadline(faulted.verdict.status);
+    r.text_report = ToString([&](std::ostream& s) { io::WriteTextReport(faulted, s); });
+    r.drawing_svg = ToString([&](std::ostream& s) { io::WriteMechanismSvg(loaded.mechanism, faults, s); });
+    r.ellipse_svg = ToString([&](std::ostream& s) {
+      io::WriteEllipseSvg(nominal, faulted, coordinates, EllipseKind::kVelocity, io::EllipseLayout::kSideBySide, s);
+    });
+    const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
+    Progress progress("sets");
+    r.scan = io::ScanReportTree(Scan(loaded.mechanism, scan_options, nullptr, std::ref(progress)), scan_options, units,
+                                {}, {});
+    r.scan_text = ToString([&](std::ostream& s) { io::WriteScanText(r.scan, s); });
+    r.scan_svg = ToString([&](std::ostream& s) { io::WriteScanSvg(r.scan, s); });
+    if (!loaded.hexapod_spec) {
+      r.map_note = "No map: the platform is rebuilt at each pose of a slice, which needs a hexapod file.";
+    } else if (LargestStroke(*loaded.hexapod_spec) <= 0) {
+      r.map_note = "No map: the struts have no stroke to bound the slice (add 'stroke' to the hexapod).";
+    } else {
+      MapOptions m;
+      m.axes = ParseSliceAxes("--map-axes", a->map_axes);
+      m.grid = a->map_grid;
+      m.scan = scan_options;
+      for (int k = 0; k < 2; ++k) m.span[k] = DefaultMapSpan(*loaded.hexapod_spec, m.axes[k]);
+      Progress poses("poses");
+      try {
+        const WorkspaceMap map = MapWorkspace(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, m,
+                                              [&](int done, int total) { poses(done, total); });
+        r.map_svg = ToString([&](std::ostream& s) { io::WriteMapSvg(io::MapReportTree(map, loaded.mechanism.name, units), s); });
+      } catch (const InputError& e) {
+        throw InputError(e.message(), "command line");
+      }
+    }
+    Output out(a->output);
+    io::WriteHtmlReport(r, out.stream());
+    out.Close();
+    exit_code = kOk;
+  });
+}
+
+}  // namespace ocmb::cli
