@@ -146,6 +146,7 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
     for (int k = 0; k <= K; ++k) {
       const std::string what = k == 0 ? "0: some single fault fails"
                                : k == K ? std::to_string(k) + ": every set scanned (≤ K) tolerated"
+                               : k == 1 ? std::string("1: every single fault tolerated")
                                         : std::to_string(k) + ": every set of ≤ " + std::to_string(k) + " faults tolerated";
       swatch(OrderColour(k, K), what);
     }
@@ -179,8 +180,8 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
   }
   ly += 18;
   const std::string unit_x = report["units"][ax[0] == 'r' ? "angle" : "length"];
-  svg.Text(lx, ly, "±" + Short(span_x) + " " + unit_x + " in " + ax + ", ±" + Short(span_y) + " " +
-                       report["units"][ay[0] == 'r' ? "angle" : "length"].get<std::string>() + " in " + ay,
+  svg.Text(lx, ly, "slice: " + ax + " ± " + Short(span_x) + " " + unit_x + ", " + ay + " ± " + Short(span_y) + " " +
+                       report["units"][ay[0] == 'r' ? "angle" : "length"].get<std::string>(),
            12);
   svg.Write(out);
 }
