@@ -49,6 +49,7 @@ add_library(ocmb_core
   src/core/fast.cpp
   src/core/fast_evaluate.cpp
   src/core/capacity.cpp
+  src/core/capacity_slice.cpp
   src/core/controller.cpp
   src/core/statics.cpp
   src/core/verdict.cpp
@@ -73,6 +74,7 @@ endif()
 # --- io: mechanism files and reports -------------------------------------------
 add_library(ocmb_io
   src/io/yaml_node.cpp
+  src/io/capacity_svg.cpp
   src/io/diff.cpp
   src/io/html_report.cpp
   src/io/load.cpp

@@ -75,8 +75,9 @@ if(NOT OCMB_SANITIZE)
   set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2 cycle dof 4")
 endif()
 
-# ocmb diff (the library and the command) and the golden reports' independent figures.
-foreach(t diff_test golden_test)
+# ocmb diff (the library and the command) and the golden reports' independent figures;
+# the wrench-set slice of plot --capacity against the analysis' load utilization.
+foreach(t diff_test golden_test capacity_slice_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_io Catch2::Catch2)
   target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})

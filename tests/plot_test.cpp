@@ -247,3 +247,21 @@ TEST_CASE("pictures keep every label inside the picture, whatever the names", "[
   CHECK(!Has(Svg("track " + file + faults + " --spiral samples=16 --svg", "long_track.svg"), name));
   CHECK(!Has(Svg("scan " + file + " --max-faults 1 --plot", "long_scan.svg"), name));
 }
+
+TEST_CASE("plot --capacity: the wrench-set slice, nominal and faulted, with the load marked", "[plot]") {
+  const std::string svg =
+      Svg("plot mechanisms/mirror_octopod.yaml --capacity --coords rx,z --fail strut3:lost -o", "capacity.svg");
+  CHECK(Has(svg, "Available wrench set"));
+  CHECK(Has(svg, "moment m_x (rx) [×10³ N·m]"));
+  CHECK(Has(svg, "force f_z (z) [×10³ N]"));
+  CHECK(Has(svg, "strut3:lost"));
+  CHECK(Has(svg, "class=\"nominal-outline\""));
+  CHECK(Has(svg, "class=\"load\""));
+  size_t sets = 0;
+  for (size_t at = svg.find("class=\"wrench-set\""); at != std::string::npos; at = svg.find("class=\"wrench-set\"", at + 1))
+    ++sets;
+  CHECK(sets == 2);
+  const auto no_limits = Run("plot mechanisms/uw_hexapod.yaml --capacity -o /dev/null");
+  CHECK(no_limits.code == 2);
+  CHECK(Has(no_limits.err, "--capacity: the available wrench set needs a force limit on every active joint"));
+}

@@ -12,10 +12,12 @@
 /// Both gauges come from the zonotopes' facets (hyperplane shifting), and the
 /// worst vertex of a load or rate box falls out of each facet in closed form.
 #include <Eigen/Dense>
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "ocmb/fault.hpp"
+#include "ocmb/kinematics.hpp"
 #include "ocmb/mechanism.hpp"
 
 namespace ocmb {
@@ -69,6 +71,17 @@ CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
                                  const Eigen::Ref<const Eigen::MatrixXd>& unactuated, const ActuatorSlot* slots,
                                  const CapacityProblem& problem, const std::vector<int>& task_rows,
                                  bool task_available);
+
+/// The slice of the available wrench set by the plane of the task rows `rows`
+/// (e.g. rx, ry: the moments m_x, m_y; the other four components zero),
+/// through the origin: for each unit direction d of `directions` (file units,
+/// [torque; force] components along rows[0], rows[1]) the largest s with
+/// s·d held within the force limits, s = 1 / t*(d) (the gauge above, eq.
+/// 17–19); +inf where d is held by the structure (t* = 0), 0 where no finite
+/// t holds it. `dimensionless` is the Kinematics of `faults` (Analysis::dimensionless).
+/// Throws InputError when an actuator that still acts has no force limit.
+std::vector<double> WrenchSliceRadii(const Mechanism& mechanism, const FaultSet& faults, const Kinematics& dimensionless,
+                                     const std::array<int, 2>& rows, const std::vector<Eigen::Vector2d>& directions);
 
 /// t* ≤ 1: held, reached.
 inline bool WithinLimits(double utilization) { return utilization <= 1; }

@@ -1,5 +1,5 @@
 // ocmb plot FILE [--fail F]… [--scenario NAME]… [--coords rx,ry] [--kind velocity|force]
-//           [--overlay] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
+//           [--overlay | --capacity] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
 // The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism.
 #include <iostream>
 
@@ -17,7 +17,7 @@ namespace {
 struct PlotArgs {
   std::string file, output, coords, kind = "velocity";
   std::vector<std::string> fails, scenarios;
-  bool overlay = false;
+  bool overlay = false, capacity = false;
   AnalysisArgs analysis;
 };
 }  // namespace
@@ -35,6 +35,8 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
                                         "{f : (S Jbar)^T f = tau, |tau| = 1}")
       ->check(CLI::IsMember({"velocity", "force"}));
   cmd->add_flag("--overlay", args->overlay, "one panel with both ellipses instead of side by side");
+  cmd->add_flag("--capacity", args->capacity, "instead of the ellipse: the slice of the available wrench set by the "
+                                              "plane of --coords, within the file's force limits, load marked");
   cmd->add_option("-o,--output", args->output, "write the SVG to this file (default: standard output)");
   AddAnalysisOptions(cmd, args->analysis);
   cmd->callback([args, &exit_code] {
@@ -62,6 +64,16 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
                 << " in the nominal mechanism, so every ellipse is " << (rows.rank == 1 ? "a segment" : "a point")
                 << "; choose coordinates the mechanism moves in with --coords\n";
     Output out(args->output);
+    if (args->capacity) {
+      try {
+        io::WriteCapacitySvg(loaded.mechanism, faults, nominal, faulted, coordinates, out.stream());
+      } catch (const InputError& e) {
+        throw InputError("--capacity: " + e.message(), "command line");
+      }
+      out.Close();
+      exit_code = kOk;
+      return;
+    }
     io::WriteEllipseSvg(nominal, faulted, coordinates, kind,
                         args->overlay ? io::EllipseLayout::kOverlay : io::EllipseLayout::kSideBySide, out.stream());
     out.Close();

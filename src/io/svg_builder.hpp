@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "ocmb/mechanism.hpp"
+#include "ocmb/track.hpp"
 #include "svg_text.hpp"
 #include "xml_escape.hpp"
 
@@ -118,6 +120,83 @@ inline std::string TickLabel(double value, double step) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
   return buffer;
+}
+
+// Square plot area [−range, range]² (data units, already divided by `factor`).
+struct Panel {
+  double x0 = 0, y0 = 0, size = 300;  // top-left corner and side, px
+  double range = 1;                   // half-width in displayed units
+  double factor = 1;                  // displayed = data / factor
+  int id = 0;                         // for the clip path
+  double X(double u) const { return x0 + (u / factor + range) / (2 * range) * size; }
+  double Y(double v) const { return y0 + size - (v / factor + range) / (2 * range) * size; }
+  Vector2d P(const Vector2d& data) const { return Vector2d(X(data.x()), Y(data.y())); }
+};
+
+// The half-width shown for data reaching `extent`, the display factor (10^3k)
+// and the unit suffix it implies ("×10⁻³ ").
+struct Scale {
+  double range = 1, factor = 1, step = 0.25;
+  std::string prefix;
+};
+inline Scale ChooseScale(double extent) {
+  Scale s;
+  if (!(extent > 0) || !std::isfinite(extent)) extent = 1;
+  const int exponent = static_cast<int>(std::floor(std::log10(extent) / 3.0)) * 3;
+  if (exponent != 0 && (extent < 0.05 || extent >= 1e4)) {
+    s.factor = std::pow(10.0, exponent);
+    s.prefix = "×10" + Superscript(exponent) + " ";
+  }
+  const double shown = 1.12 * extent / s.factor;
+  s.step = NiceStep(shown);
+  s.range = std::ceil(shown / s.step - 1e-9) * s.step;
+  return s;
+}
+
+
+inline void DrawAxes(Svg& svg, const Panel& p, double step, const std::string& x_label, const std::string& y_label) {
+  svg.Raw("<defs><clipPath id=\"clip" + std::to_string(p.id) + "\"><rect x=\"" + Px(p.x0) + "\" y=\"" +
+          Px(p.y0) + "\" width=\"" + Px(p.size) + "\" height=\"" + Px(p.size) + "\"/></clipPath></defs>");
+  svg.Rect(p.x0, p.y0, p.size, p.size, "fill=\"#fbfbfb\" stroke=\"none\"");
+  const int ticks = static_cast<int>(std::round(p.range / step));
+  for (int i = -ticks; i <= ticks; ++i) {
+    const double v = i * step;
+    const double x = p.x0 + (v + p.range) / (2 * p.range) * p.size;
+    const double y = p.y0 + p.size - (v + p.range) / (2 * p.range) * p.size;
+    const std::string grid = i == 0 ? Stroke("#9a9a9a", 1) : Stroke("#e2e2e2", 1);
+    svg.Line(x, p.y0, x, p.y0 + p.size, grid);
+    svg.Line(p.x0, y, p.x0 + p.size, y, grid);
+    svg.Line(x, p.y0 + p.size, x, p.y0 + p.size + 5, Stroke("#333333", 1));
+    svg.Line(p.x0 - 5, y, p.x0, y, Stroke("#333333", 1));
+    svg.Text(x, p.y0 + p.size + 18, TickLabel(v, step), 11, "middle");
+    svg.Text(p.x0 - 8, y + 4, TickLabel(v, step), 11, "end");
+  }
+  svg.Rect(p.x0, p.y0, p.size, p.size, Stroke("#333333", 1));
+  svg.Text(p.x0 + p.size / 2, p.y0 + p.size + 38, x_label, 13, "middle");
+  const double yx = p.x0 - 58, yy = p.y0 + p.size / 2;
+  svg.Text(yx, yy, y_label, 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
+}
+
+inline std::string ClipOpen(const Panel& p) { return "<g clip-path=\"url(#clip" + std::to_string(p.id) + ")\">"; }
+
+inline constexpr const char* kNominalColour = "#1f5fbf";
+inline constexpr const char* kFaultedColour = "#c8281e";
+inline constexpr const char* kCorrectedColour = "#1e8c3a";
+inline constexpr const char* kDesiredColour = "#202020";
+
+// The symbol of a task coordinate on an axis: ω_x … v_z (velocity), moment m_x … force f_z (force).
+inline std::string RateSymbol(int coordinate, EllipseKind kind) {
+  static const char* const velocity[6] = {"ω_x", "ω_y", "ω_z", "v_x", "v_y", "v_z"};
+  static const char* const force[6] = {"moment m_x", "moment m_y", "moment m_z", "force f_x", "force f_y",
+                                       "force f_z"};
+  return kind == EllipseKind::kVelocity ? velocity[coordinate] : force[coordinate];
+}
+
+inline void LegendItem(Svg& svg, double& x, double y, const char* colour, const std::string& dash,
+                const std::string& text) {
+  svg.Line(x, y - 4, x + 30, y - 4, Stroke(colour, 2.2, dash));
+  svg.Text(x + 36, y, text, 12);
+  x += 36 + 7.0 * static_cast<double>(text.size()) + 30;
 }
 
 }  // namespace ocmb::io::svg

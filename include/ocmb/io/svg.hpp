@@ -30,6 +30,14 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
 /// labelled in its coordinate's unit (`mechanism`: name and length unit).
 void WriteTrackSvg(const TrackResult& result, const Mechanism& mechanism, std::ostream& out);
 
+/// `ocmb plot --capacity`: the slice of the available wrench set
+/// {f : Tᵀτ = J̄ᵀf for some τ within the force limits} by the plane of the task
+/// rows `coordinates` through the origin (WrenchSliceRadii), nominal and with
+/// `faults` side by side on one scale, the load f = −w marked (its projection
+/// when it leaves the plane). Throws InputError when an actuator has no force limit.
+void WriteCapacitySvg(const Mechanism& mechanism, const FaultSet& faults, const Analysis& nominal,
+                      const Analysis& faulted, const std::array<int, 2>& coordinates, std::ostream& out);
+
 /// One view of `ocmb draw`: a parallel projection of base-frame points onto
 /// the unit vectors `right` and `up` of the page. Orthographic views name the
 /// base axes they show (0 x, 1 y, 2 z); the isometric view has -1, -1.
