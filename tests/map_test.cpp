@@ -18,7 +18,6 @@ using nlohmann::json;
 using ocmb::test::Run;
 using ocmb::test::Slurp;
 using ocmb::test::TempPath;
-using ocmb::test::Variant;
 
 namespace {
 
