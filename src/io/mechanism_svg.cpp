@@ -305,6 +305,7 @@ void LabelChains(Svg& svg, const Projection& pr, const Scene& s, const Vector2d&
     if (out.x() > 0.35) left = p.x();
     if (out.x() < -0.35) left = p.x() - w;
     double base = p.y() + (out.y() > 0.35 ? h : out.y() < -0.35 ? 0 : 4);
+    const double first_base = base;
     for (int tries = 0; tries < 12; ++tries) {
       const std::array<double, 4> box = {left - 2, base - h, left + w + 2, base + 3};
       const bool clash = std::any_of(placed.begin(), placed.end(), [&](const auto& b) {
@@ -316,6 +317,11 @@ void LabelChains(Svg& svg, const Projection& pr, const Scene& s, const Vector2d&
     left = std::clamp(left, lo.x() + 3, hi.x() - w - 3);
     base = std::clamp(base, lo.y() + h + 2, hi.y() - 4);
     p = Vector2d(left + w / 2, base);
+    if (std::abs(base - first_base) > 1) {  // moved off its mark by another label: a leader line to the mark
+      const Vector2d end(std::clamp(at.x(), left, left + w), base < at.y() ? base + 2 : base - h);
+      const Vector2d from = at + 6 * (end - at).normalized();
+      svg.Line(from.x(), from.y(), end.x(), end.y(), Stroke("#9a9a9a", 0.8));
+    }
     placed.push_back({left - 2, base - h, left + w + 2, base + 3});
     svg.Text(p.x(), p.y(), c.name, 11, "middle",
              Cls("chain-name", pr.view.name) + " fill=\"" + (c.lost ? "#8a8a8a" : "#202020") + "\"");
