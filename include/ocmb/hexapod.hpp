@@ -73,6 +73,10 @@ double LargestStroke(const HexapodSpec& spec);
 /// The largest distance of a payload attachment point from the payload origin, length unit.
 double PayloadRadius(const HexapodSpec& spec);
 
+/// Every strut with a stroke within it at `pose`: length minus its length at
+/// `spec.home` within [min, max].
+bool WithinStrokes(const HexapodSpec& spec, const Pose& pose);
+
 /// `count` poses near home, each within every strut's stroke: translations
 /// within ± the largest stroke, rotations within ± that over the payload
 /// radius, drawn from a generator seeded with `seed` and kept when in stroke.

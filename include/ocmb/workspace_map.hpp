@@ -40,10 +40,11 @@ struct WorkspaceMap {
   std::vector<MapCell> cells;   ///< row by row, columns ascending
 };
 
-/// The default half-width along `axis`: 1.5 × the largest strut stroke for a
-/// translation, that over the payload radius (rad) for a rotation, so that the
-/// slice reaches past the stroke. Throws InputError when no strut has a stroke.
-double DefaultMapSpan(const HexapodSpec& spec, int axis);
+/// The default half-width along `axis` (length unit, or rad): 1.25 × the
+/// smallest offset from `pose` along that axis alone, either way, that takes a
+/// strut out of its stroke, so that the slice shows where the stroke ends.
+/// Throws InputError when no strut has a stroke.
+double DefaultMapSpan(const HexapodSpec& spec, const Pose& pose, int axis);
 
 /// Scans `mechanism` (a hexapod built from `spec`) at every pose of the grid,
 /// as `ocmb scan --workspace` does at each of its poses; cells whose pose puts

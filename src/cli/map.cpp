@@ -30,8 +30,8 @@ void RegisterMap(CLI::App& app, int& exit_code) {
   cmd->add_option("--axes", a->axes, "the slice's two pose coordinates: x, y, z (position) or rx, ry, rz (roll, "
                                      "pitch, yaw), e.g. x,y (default) or rx,ry");
   cmd->add_option("--span", a->span, "± half-width around the file's pose, in the file's length (angle) unit; one "
-                                     "value or one per axis (default: 1.5 × the largest stroke, over the payload "
-                                     "radius for angles)")
+                                     "value or one per axis (default: 1.25 × the offset along the axis alone "
+                                     "that takes a strut out of its stroke)")
       ->expected(1, 2)
       ->delimiter(',');
   cmd->add_option("--grid", a->grid, "poses per axis (default 21: the file's pose at the centre)");
@@ -54,7 +54,7 @@ void RegisterMap(CLI::App& app, int& exit_code) {
       const double per_unit = axes[k] < 3 ? to_radians : 1.0;
       if (a->span.empty()) {
         try {
-          options.span[k] = DefaultMapSpan(*loaded.hexapod_spec, axes[k]);
+          options.span[k] = DefaultMapSpan(*loaded.hexapod_spec, loaded.pose, axes[k]);
         } catch (const InputError& e) {
           throw InputError(e.message(), "command line");
         }

@@ -83,7 +83,7 @@ void RegisterReport(CLI::App& app, int& exit_code) {
       m.axes = ParseSliceAxes("--map-axes", a->map_axes);
       m.grid = a->map_grid;
       m.scan = scan_options;
-      for (int k = 0; k < 2; ++k) m.span[k] = DefaultMapSpan(*loaded.hexapod_spec, m.axes[k]);
+      for (int k = 0; k < 2; ++k) m.span[k] = DefaultMapSpan(*loaded.hexapod_spec, loaded.pose, m.axes[k]);
       Progress poses("poses");
       try {
         const WorkspaceMap map = MapWorkspace(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, m,

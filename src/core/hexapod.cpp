@@ -213,6 +213,17 @@ double PayloadRadius(const HexapodSpec& spec) {
   return radius;
 }
 
+bool WithinStrokes(const HexapodSpec& spec, const Pose& pose) {
+  const Eigen::Matrix3d R_home = RotationFromRpy(spec.home.rpy), R = RotationFromRpy(pose.rpy);
+  for (const StrutSpec& s : spec.struts) {
+    if (!s.stroke) continue;
+    const double home = (spec.home.p_BP_B + R_home * s.p_PT_P - s.p_BB_B).norm();
+    const double d = (pose.p_BP_B + R * s.p_PT_P - s.p_BB_B).norm() - home;
+    if (d < (*s.stroke)[0] || d > (*s.stroke)[1]) return false;
+  }
+  return true;
+}
+
 std::vector<Pose> SampleWorkspace(const HexapodSpec& spec, int count, unsigned seed) {
   const double stroke = LargestStroke(spec), radius = PayloadRadius(spec);
   if (!(stroke > 0)) throw InputError("--workspace needs a strut stroke: add 'stroke' to the hexapod");
@@ -228,14 +239,7 @@ std::vector<Pose> SampleWorkspace(const HexapodSpec& spec, int count, unsigned s
                                   .toRotationMatrix() * R_home;
     const Vector3d ypr = R.eulerAngles(2, 1, 0);  // R = Rz(yaw) Ry(pitch) Rx(roll)
     p.rpy = Vector3d(ypr[2], ypr[1], ypr[0]);
-    bool inside = true;
-    for (const StrutSpec& s : spec.struts) {
-      if (!s.stroke) continue;
-      const double home = (spec.home.p_BP_B + R_home * s.p_PT_P - s.p_BB_B).norm();
-      const double d = (p.p_BP_B + RotationFromRpy(p.rpy) * s.p_PT_P - s.p_BB_B).norm() - home;
-      inside = inside && d >= (*s.stroke)[0] && d <= (*s.stroke)[1];
-    }
-    if (inside) poses.push_back(p);
+    if (WithinStrokes(spec, p)) poses.push_back(p);
   }
   if (static_cast<int>(poses.size()) < count)
     throw InputError("found only " + std::to_string(poses.size()) + " of " + std::to_string(count) +

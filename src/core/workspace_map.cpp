@@ -9,11 +9,36 @@
 
 namespace ocmb {
 
-double DefaultMapSpan(const HexapodSpec& spec, int axis) {
+namespace {
+
+// The pose moved by `offset` along `axis` (a translation, or a change of roll, pitch or yaw).
+void Move(Pose& pose, int axis, double offset) {
+  if (axis >= 3) pose.p_BP_B[axis - 3] += offset;
+  else pose.rpy[axis] += offset;
+}
+
+}  // namespace
+
+double DefaultMapSpan(const HexapodSpec& spec, const Pose& pose, int axis) {
   const double stroke = LargestStroke(spec);
   if (!(stroke > 0))
     throw InputError("map needs --span or a strut stroke to choose it: add 'stroke' to the hexapod or give --span");
-  return axis >= 3 ? 1.5 * stroke : 1.5 * stroke / std::max(PayloadRadius(spec), 1e-12);
+  // The smallest offset along `axis` alone, either way, that takes a strut out of its stroke.
+  const auto inside = [&](double s) {
+    Pose plus = pose, minus = pose;
+    Move(plus, axis, s);
+    Move(minus, axis, -s);
+    return WithinStrokes(spec, plus) && WithinStrokes(spec, minus);
+  };
+  const double guess = axis >= 3 ? stroke : stroke / std::max(PayloadRadius(spec), 1e-12);
+  double lo = 0, hi = guess;
+  for (int i = 0; i < 40 && inside(hi); ++i) {
+    lo = hi;
+    hi *= 2;
+  }
+  if (inside(hi)) return 1.5 * guess;  // no strut length changes along this axis
+  for (int i = 0; i < 50; ++i) (inside(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  return 1.25 * hi;
 }
 
 namespace {
@@ -28,12 +53,6 @@ void Check(const MapOptions& o) {
   for (double d : o.span)
     if (!(d > 0) || !std::isfinite(d))
       throw InputError("--span must be positive (a half-width around the file's pose), e.g. --span 0.03");
-}
-
-// The pose moved by `offset` along `axis` (a translation, or a change of roll, pitch or yaw).
-void Move(Pose& pose, int axis, double offset) {
-  if (axis >= 3) pose.p_BP_B[axis - 3] += offset;
-  else pose.rpy[axis] += offset;
 }
 
 double Largest(double now, double value) { return std::isnan(value) ? now : std::max(now, value); }
