@@ -42,12 +42,16 @@ set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conve
 add_library(ocmb_core
   src/core/error.cpp
   src/core/linalg.cpp
+  src/core/exact_sum.cpp
+  src/core/manipulability.cpp
   src/core/mechanism.cpp
   src/core/hexapod.cpp
   src/core/fault.cpp
   src/core/kinematics.cpp
   src/core/fast.cpp
   src/core/fast_evaluate.cpp
+  src/core/small_svd.cpp
+  src/core/strut_basis.cpp
   src/core/capacity.cpp
   src/core/capacity_slice.cpp
   src/core/controller.cpp
@@ -87,6 +91,7 @@ add_library(ocmb_io
   src/io/scan_report.cpp
   src/io/scan_svg.cpp
   src/io/svg.cpp
+  src/io/mechanism_edit.cpp
   src/io/track_report.cpp
   src/io/verdict_text.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
@@ -96,6 +101,23 @@ target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers shared with the core (names.hpp)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
+# The file readers and writers and the command line are off the hot path: -O2
+# instead of Release's -O3 compiles them faster (the first run builds them).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(ocmb_io PRIVATE -O2)
+endif()
+
+# --- design: `ocmb optimize` (README "Designing for fault tolerance"), NLopt ----
+# Debian's libnlopt-cxx-dev ships the config of NLopt::nlopt_cxx (libnlopt-dev: NLopt::nlopt).
+find_package(NLopt CONFIG REQUIRED)
+add_library(ocmb_design STATIC src/design/design_problem.cpp src/design/optimize.cpp)
+target_include_directories(ocmb_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/design)
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(ocmb_design PUBLIC ocmb_core PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(ocmb_design PUBLIC ocmb_core PRIVATE NLopt::nlopt)
+endif()
+target_compile_options(ocmb_design PRIVATE ${OCMB_WARNINGS})
 
 # --- the executable: one file per subcommand ----------------------------------
 add_executable(ocmb
@@ -112,10 +134,14 @@ add_executable(ocmb
   src/cli/plot.cpp
   src/cli/report.cpp
   src/cli/track.cpp
-  src/cli/track_args.cpp)
-target_link_libraries(ocmb PRIVATE ocmb_io CLI11::CLI11)
+  src/cli/track_args.cpp
+  src/cli/optimize.cpp)
+target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design CLI11::CLI11)
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(ocmb PRIVATE -O2)
+endif()
 
 # --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
 option(OCMB_PYTHON "Build the Python module ocmb when pybind11 (Debian pybind11-dev, python3-dev) is found" ON)

@@ -22,14 +22,22 @@ target_include_directories(ocmb_test_main PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
-    fast_test scan_test edge_test alloc_test small_qr_test statics_test capacity_test controller_test)
+    fast_test scan_test manipulability_test edge_test alloc_test small_qr_test statics_test capacity_test controller_test
+    strut_basis_test)
 foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
-target_include_directories(small_qr_test PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # an internal header
+foreach(t small_qr_test strut_basis_test)  # internal headers
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+endforeach()
+# ocmb optimize's problem (src/design, not installed).
+add_executable(design_test design_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+target_link_libraries(design_test PRIVATE ocmb_design Catch2::Catch2)
+target_include_directories(design_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+catch_discover_tests(design_test EXTRA_ARGS --warn NoTests)
 target_link_libraries(edge_test PRIVATE ocmb_io)  # ReportTree: no NaN/inf in a report
 target_compile_options(edge_test PRIVATE ${OCMB_WARNINGS})
 
@@ -42,7 +50,7 @@ add_test(NAME capacity_matches_linear_programmes
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/capacity_lp_test.py $<TARGET_FILE:capacity_cases> 320)
 
 # CLI tests: the real executable on the shipped files.
-foreach(t cli_test invalid_input_test scan_cli_test report_cli_test)
+foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -50,6 +58,7 @@ foreach(t cli_test invalid_input_test scan_cli_test report_cli_test)
   catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
 target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
+target_link_libraries(optimize_cli_test PRIVATE Eigen3::Eigen)
 
 # Every sample output in the README is what the tool prints (tests/readme_samples.py;
 # `tests/readme_samples.py build/ocmb . --update` rewrites them for review).

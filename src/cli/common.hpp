@@ -67,5 +67,6 @@ void RegisterDiff(CLI::App& app, int& exit_code);
 void RegisterDraw(CLI::App& app, int& exit_code);
 void RegisterMap(CLI::App& app, int& exit_code);
 void RegisterReport(CLI::App& app, int& exit_code);
+void RegisterOptimize(CLI::App& app, int& exit_code);
 
 }  // namespace ocmb::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   cli::RegisterDraw(app, exit_code);
   cli::RegisterMap(app, exit_code);
   cli::RegisterReport(app, exit_code);
+  cli::RegisterOptimize(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;
