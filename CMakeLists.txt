@@ -53,13 +53,15 @@ add_library(ocmb_core
   src/core/small_svd.cpp
   src/core/strut_basis.cpp
   src/core/capacity.cpp
+  src/core/capacity_slice.cpp
   src/core/controller.cpp
   src/core/statics.cpp
   src/core/verdict.cpp
   src/core/scan.cpp
   src/core/analysis.cpp
   src/core/task.cpp
-  src/core/track.cpp)
+  src/core/track.cpp
+  src/core/workspace_map.cpp)
 add_library(ocmb::core ALIAS ocmb_core)
 set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_core)
 target_include_directories(ocmb_core PUBLIC
@@ -76,8 +78,13 @@ endif()
 # --- io: mechanism files and reports -------------------------------------------
 add_library(ocmb_io
   src/io/yaml_node.cpp
+  src/io/capacity_svg.cpp
   src/io/diff.cpp
+  src/io/html_report.cpp
   src/io/load.cpp
+  src/io/map_report.cpp
+  src/io/map_svg.cpp
+  src/io/mechanism_svg.cpp
   src/io/report_json.cpp
   src/io/report_text.cpp
   src/io/report_yaml.cpp
@@ -117,11 +124,15 @@ add_executable(ocmb
   src/cli/main.cpp
   src/cli/common.cpp
   src/cli/diff.cpp
+  src/cli/draw.cpp
+  src/cli/map.cpp
   src/cli/analyze.cpp
   src/cli/validate.cpp
   src/cli/scan.cpp
+  src/cli/scan_args.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp
+  src/cli/report.cpp
   src/cli/track.cpp
   src/cli/track_args.cpp
   src/cli/optimize.cpp)

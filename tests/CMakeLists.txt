@@ -84,8 +84,9 @@ if(NOT OCMB_SANITIZE)
   set_tests_properties(install_find_package PROPERTIES PASS_REGULAR_EXPRESSION "dof 4 redundant 2 cycle dof 4")
 endif()
 
-# ocmb diff (the library and the command) and the golden reports' independent figures.
-foreach(t diff_test golden_test)
+# ocmb diff (the library and the command) and the golden reports' independent figures;
+# the wrench-set slice of plot --capacity against the analysis' load utilization.
+foreach(t diff_test golden_test capacity_slice_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_io Catch2::Catch2)
   target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})
@@ -114,12 +115,16 @@ target_link_libraries(track_test PRIVATE ocmb_io Catch2::Catch2)
 target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/cli ${PROJECT_SOURCE_DIR}/src/core)
 target_compile_options(track_test PRIVATE ${OCMB_WARNINGS})
 catch_discover_tests(track_test EXTRA_ARGS --warn NoTests)
-add_executable(plot_test plot_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
-target_link_libraries(plot_test PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
-target_compile_options(plot_test PRIVATE ${OCMB_WARNINGS})
-target_include_directories(plot_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_dependencies(plot_test ocmb)
-catch_discover_tests(plot_test EXTRA_ARGS --warn NoTests)
+# draw_test: `ocmb draw` against an independent projection of the files' points;
+# map_test: `ocmb map` cells against `ocmb scan` at their poses and the strokes.
+foreach(t plot_test draw_test map_test)
+  add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+  target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
+  target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(${t} ocmb)
+  catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
+endforeach()
 file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/*.svg)
 if(ocmb_doc_svgs)
   add_test(NAME svg_docs_render COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
@@ -127,6 +132,13 @@ endif()
 add_test(NAME docs_pictures_current
   COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_pictures_current.sh $<TARGET_FILE:ocmb> ${OCMB_TEST_TMP}/docs
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# ocmb report: one self-contained HTML page, rendered by headless Chromium
+# (Debian chromium, installed by scripts/setup --tests) to a screenshot that is
+# not blank and a DOM that holds the verdict.
+add_test(NAME html_report_renders_in_chromium
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/html_report_check.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+          ${OCMB_TEST_TMP}/html_report)
 
 # The scan chart's panels and title, from reports with and without the tolerated sets' worst ratio.
 add_executable(scan_svg_test scan_svg_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)

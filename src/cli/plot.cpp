@@ -1,5 +1,5 @@
 // ocmb plot FILE [--fail F]… [--scenario NAME]… [--coords rx,ry] [--kind velocity|force]
-//           [--overlay] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
+//           [--overlay | --capacity] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
 // The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism.
 #include <iostream>
 
@@ -14,25 +14,10 @@ namespace ocmb::cli {
 
 namespace {
 
-// The file's first two task coordinates, in its order, when it lists two or
-// more (said on stderr when it lists more), else rx, ry.
-std::array<int, 2> PlotCoordinates(const io::LoadedMechanism& loaded) {
-  const std::vector<int>& task = loaded.task_in_file_order;
-  if (task.size() < 2) return {0, 1};
-  if (task.size() > 2) {
-    std::string all;
-    for (int c : task) all += std::string(all.empty() ? "" : ", ") + kTaskCoordinateNames[c];
-    std::cerr << "plot: the task has " << task.size() << " coordinates (" << all << "); plotting the first two, "
-              << kTaskCoordinateNames[task[0]] << ", " << kTaskCoordinateNames[task[1]]
-              << " (choose others with --coords)\n";
-  }
-  return {task[0], task[1]};
-}
-
 struct PlotArgs {
   std::string file, output, coords, kind = "velocity";
   std::vector<std::string> fails, scenarios;
-  bool overlay = false;
+  bool overlay = false, capacity = false;
   AnalysisArgs analysis;
 };
 }  // namespace
@@ -50,6 +35,8 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
                                         "{f : (S Jbar)^T f = tau, |tau| = 1}")
       ->check(CLI::IsMember({"velocity", "force"}));
   cmd->add_flag("--overlay", args->overlay, "one panel with both ellipses instead of side by side");
+  cmd->add_flag("--capacity", args->capacity, "instead of the ellipse: the slice of the available wrench set by the "
+                                              "plane of --coords, within the file's force limits, load marked");
   cmd->add_option("-o,--output", args->output, "write the SVG to this file (default: standard output)");
   AddAnalysisOptions(cmd, args->analysis);
   cmd->callback([args, &exit_code] {
@@ -58,7 +45,7 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
     const FaultSet faults = CommandLineFaults(loaded, args->scenarios, args->fails);
     std::array<int, 2> coordinates{0, 1};
     if (args->coords.empty()) {
-      coordinates = PlotCoordinates(loaded);
+      coordinates = PlotCoordinates(loaded, "plot");
     } else {
       try {
         coordinates = ParseCoordinatePair(args->coords);
@@ -77,6 +64,16 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
                 << " in the nominal mechanism, so every ellipse is " << (rows.rank == 1 ? "a segment" : "a point")
                 << "; choose coordinates the mechanism moves in with --coords\n";
     Output out(args->output);
+    if (args->capacity) {
+      try {
+        io::WriteCapacitySvg(loaded.mechanism, faults, nominal, faulted, coordinates, out.stream());
+      } catch (const InputError& e) {
+        throw InputError("--capacity: " + e.message(), "command line");
+      }
+      out.Close();
+      exit_code = kOk;
+      return;
+    }
     io::WriteEllipseSvg(nominal, faulted, coordinates, kind,
                         args->overlay ? io::EllipseLayout::kOverlay : io::EllipseLayout::kSideBySide, out.stream());
     out.Close();
