@@ -106,6 +106,9 @@ target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(ocmb_io PRIVATE -O2)
 endif()
+# Compiled in batches of files (a unity build): the shared headers (Eigen,
+# nlohmann-json, CLI11, about 5 s a file) are then compiled once per batch.
+set_target_properties(ocmb_io PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 
 # --- design: `ocmb optimize` (README "Designing for fault tolerance"), NLopt ----
 # Debian's libnlopt-cxx-dev ships the config of NLopt::nlopt_cxx (libnlopt-dev: NLopt::nlopt).
@@ -142,6 +145,7 @@ target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(ocmb PRIVATE -O2)
 endif()
+set_target_properties(ocmb PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)  # as ocmb_io
 
 # --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
 option(OCMB_PYTHON "Build the Python module ocmb when pybind11 (Debian pybind11-dev, python3-dev) is found" ON)

@@ -23,7 +23,7 @@ struct ScanArgs {
   ScanSetArgs set;
 };
 
-ScanOptions Options(const ScanArgs& a) {
+ScanOptions ScanCommandOptions(const ScanArgs& a) {
   ScanOptions o = ToScanOptions(a.set);
   int index = -1, count = -1;
   char extra = 0;
@@ -54,7 +54,7 @@ void RegisterScan(CLI::App& app, int& exit_code) {
   cmd->callback([a, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);
-    const ScanOptions options = Options(*a);
+    const ScanOptions options = ScanCommandOptions(*a);
     if ((!a->poses.empty() || a->workspace > 0) && !loaded.hexapod_spec)
       throw InputError("--poses and --workspace need a hexapod file (the platform is rebuilt at each pose)", "command line");
     if (!a->poses.empty() && a->workspace > 0)

@@ -15,7 +15,6 @@ using namespace svg;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kDirections = 360;
 
 struct Slice {

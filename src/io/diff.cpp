@@ -15,6 +15,7 @@
 #include "ocmb/error.hpp"
 #include "ocmb/exact_sum.hpp"
 #include "line_column.hpp"
+#include "number_text.hpp"
 #include "ocmb/linalg.hpp"
 
 namespace ocmb::io {
@@ -69,23 +70,17 @@ std::string TypeName(const ordered_json& v) {
 
 // ---- printing ------------------------------------------------------------------
 
-std::string Fixed(double x, int digits) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
-  return buffer;
-}
-
 // Two numbers with just enough digits (12 to 17) to tell them apart.
 std::pair<std::string, std::string> ShowPair(double a, double b) {
   for (int digits = 12; digits < 17; ++digits) {
-    std::string sa = Fixed(a, digits), sb = Fixed(b, digits);
+    std::string sa = Significant(a, digits), sb = Significant(b, digits);
     if (sa != sb) return {sa, sb};
   }
-  return {Fixed(a, 17), Fixed(b, 17)};
+  return {Significant(a, 17), Significant(b, 17)};
 }
 
 std::string Show(const ordered_json& v) {
-  if (v.is_number_float()) return Fixed(v.get<double>(), 12);
+  if (v.is_number_float()) return Significant(v.get<double>(), 12);
   std::string s = v.dump();
   if (!v.is_structured() || s.size() <= 80) return s;
   size_t n = 76;

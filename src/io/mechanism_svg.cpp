@@ -10,6 +10,7 @@
 
 #include "ocmb/hexapod.hpp"
 #include "ocmb/io/svg.hpp"
+#include "ocmb/linalg.hpp"
 #include "svg_builder.hpp"
 
 namespace ocmb::io {
@@ -83,8 +84,8 @@ std::vector<Vector3d> Outline(const std::vector<Vector3d>& points) {
   centre /= static_cast<double>(points.size());
   Eigen::MatrixXd A(points.size(), 3);
   for (size_t i = 0; i < points.size(); ++i) A.row(static_cast<Eigen::Index>(i)) = (points[i] - centre).transpose();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
-  const Vector3d e1 = svd.matrixV().col(0), e2 = svd.matrixV().col(1);
+  const Svd svd = FullSvd(A);  // linalg's, compiled once
+  const Vector3d e1 = svd.V.col(0), e2 = svd.V.col(1);
   std::vector<std::pair<Vector2d, Vector3d>> flat;
   for (const Vector3d& p : points) flat.push_back({Vector2d((p - centre).dot(e1), (p - centre).dot(e2)), p});
   std::sort(flat.begin(), flat.end(), [](const auto& a, const auto& b) {

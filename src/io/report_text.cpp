@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "number_text.hpp"
 #include "ocmb/io/report.hpp"
 
 namespace ocmb::io {
@@ -78,20 +79,13 @@ std::string ScrewText(const Analysis& a, const Eigen::VectorXd& twist) {
          (std::abs(s.pitch) < 1e-12 ? std::string("") : ", pitch " + G(s.pitch) + " " + a.length_unit + "/rad");
 }
 
-std::string Percent(double utilization) {
-  if (!std::isfinite(utilization)) return "unbounded";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.3g %%", 100 * utilization);
-  return b;
-}
-
 // Capacity after faults: utilizations first, then the forces behind them.
 void Capacity(const Analysis& a, std::ostream& out) {
   const CapacityResult& c = *a.capacity;
   const std::string torque = a.force_unit + "·" + a.length_unit;
   out << "Capacity after faults (100 % = at the limits; the redundancy used at its best):\n";
   if (c.load) {
-    out << "  load utilization: " << Percent(c.load_utilization) << " (nominal " << Percent(c.nominal_load_utilization)
+    out << "  load utilization: " << PercentText(c.load_utilization) << " (nominal " << PercentText(c.nominal_load_utilization)
         << "): " << (c.load_holds ? "held" : "NOT held") << "\n";
     out << "    worst vertex of the load box w = [" << List(c.worst_load_vertex) << "] (" << torque << ", "
         << a.force_unit << ")\n";
@@ -111,7 +105,7 @@ void Capacity(const Analysis& a, std::ostream& out) {
     }
   }
   if (c.rates) {
-    out << "  rate utilization: " << Percent(c.rate_utilization) << " (nominal " << Percent(c.nominal_rate_utilization)
+    out << "  rate utilization: " << PercentText(c.rate_utilization) << " (nominal " << PercentText(c.nominal_rate_utilization)
         << "): " << (c.rates_reached ? "reached" : "NOT reached") << "\n";
     if (c.worst_rate_vertex.size() > 0 && std::isfinite(c.rate_utilization)) {
       out << "    worst vertex of the rate box [" << Coordinates(a.task.required) << "] = [" << List(c.worst_rate_vertex)

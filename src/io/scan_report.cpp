@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "number_text.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/manipulability.hpp"
 
@@ -178,12 +179,6 @@ ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, co
 
 namespace {
 
-std::string Short(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", x);
-  return b;
-}
-
 std::string SetText(const ordered_json& set) {
   std::string out;
   for (const auto& f : set) out += (out.empty() ? "" : ", ") + f.get<std::string>();
@@ -212,7 +207,7 @@ void WorstUtilization(const ordered_json& r, const std::string& name, const std:
 
 // A figure of the tables: "-" when null (none analysed, or no expectation), "inf" for an unbounded spread.
 std::string FigureText(const ordered_json& x, bool unbounded = false) {
-  return x.is_null() ? (unbounded ? "inf" : "-") : Short(x.get<double>());
+  return x.is_null() ? (unbounded ? "inf" : "-") : Significant(x.get<double>(), 4);
 }
 
 // README "Designing for fault tolerance": the whole ellipsoids per k, and r² against Cauchy–Binet.
@@ -247,7 +242,7 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
     char line[160];
     const std::string worst = z["worst_manipulability_ratio"].is_null()
                                   ? "-"
-                                  : Short(z["worst_manipulability_ratio"].get<double>());
+                                  : Significant(z["worst_manipulability_ratio"].get<double>(), 4);
     std::snprintf(line, sizeof line, "  %d %11llu %11llu %14llu %11llu %11llu  %s ", z["k"].get<int>(),
                   z["sets"].get<unsigned long long>(), z["tolerated"].get<unsigned long long>(),
                   z["indeterminate"].get<unsigned long long>(), z["failing"].get<unsigned long long>(),

@@ -20,7 +20,7 @@ std::string F(double x) {
 
 
 // One panel: bars of values[k] in [0, top], labelled, at (x0, y0) of size w×h.
-void Panel(std::ostream& out, double x0, double y0, double w, double h, const std::string& title,
+void BarPanel(std::ostream& out, double x0, double y0, double w, double h, const std::string& title,
            const std::vector<double>& values, const std::vector<bool>& defined, double top) {
   out << "<text x=\"" << F(x0 + w / 2) << "\" y=\"" << F(y0 - 24) << "\" text-anchor=\"middle\" font-size=\"14\">"
       << XmlEscape(title) << "</text>\n";
@@ -101,8 +101,8 @@ void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
   out << "<text x=\"" << F(width / 2) << "\" y=\"46\" text-anchor=\"middle\" font-size=\"13\">"
       << XmlEscape(FitText("fault-tolerance order " + order + "; " + DescribeScan(report), 13, false, room))
       << "</text>\n";
-  Panel(out, 70, 104, 330, 250, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
-  Panel(out, 520, 104, 330, 250,
+  BarPanel(out, 70, 104, 330, 250, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
+  BarPanel(out, 520, 104, 330, 250,
         tolerated_only ? "worst manipulability ratio of tolerated sets" : "worst manipulability ratio (all sets)",
         worst, has_worst, top_worst);
   out << "</svg>\n";

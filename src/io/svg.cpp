@@ -15,7 +15,6 @@ namespace ocmb::io {
 namespace {
 
 using namespace svg;
-constexpr double kPi = 3.14159265358979323846;
 
 
 

@@ -20,6 +20,7 @@ namespace ocmb::io::svg {
 
 using Eigen::Vector2d;
 
+inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 
 inline std::string Px(double value) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "json_values.hpp"
+#include "number_text.hpp"
 
 namespace ocmb::io {
 
@@ -18,12 +19,8 @@ ordered_json Path(const std::vector<Eigen::Vector2d>& points) {
   return out;
 }
 
-std::string G(double x, int digits = 4) {
-  if (!std::isfinite(x)) return "-";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
+// A table entry: "-" where the figure is not finite.
+std::string Entry(double x, int digits = 4) { return std::isfinite(x) ? Significant(x, digits) : "-"; }
 
 std::string Csv(double x) {
   if (!std::isfinite(x)) return "";
@@ -105,8 +102,8 @@ void WriteTrackText(const TrackResult& r, const Mechanism& m, std::ostream& out)
   for (size_t i = 0; i < r.faults.size(); ++i) faults += (i ? ", " : "") + r.faults[i];
   out << "ocmb track: " << m.name << "\n"
       << "  faults: " << (faults.empty() ? "none" : faults) << "\n"
-      << "  spiral in " << CoordinateNames(r.coordinates) << ": amplitude " << G(r.spiral.amplitude) << " "
-      << r.unit << ", " << G(r.spiral.turns) << " turns, " << r.spiral.samples
+      << "  spiral in " << CoordinateNames(r.coordinates) << ": amplitude " << Entry(r.spiral.amplitude) << " "
+      << r.unit << ", " << Entry(r.spiral.turns) << " turns, " << r.spiral.samples
       << " RKMK4 steps (time normalised to 1)\n\n";
   char line[256];
   std::snprintf(line, sizeof line, "  %-12s %12s %12s %10s %14s %10s %12s\n", "case", "rms error", "max error",
@@ -114,9 +111,9 @@ void WriteTrackText(const TrackResult& r, const Mechanism& m, std::ostream& out)
   out << line;
   for (const TrackCase& c : r.cases) {
     std::snprintf(line, sizeof line, "  %-12s %12s %12s %10s %14s %10s %12s\n", ToString(c.kind).c_str(),
-                  G(c.rms_error, 3).c_str(), G(c.max_error, 3).c_str(), G(Relative(r, c.rms_error), 3).c_str(),
-                  G(c.internal_fight, 3).c_str(), G(c.internal_fight_relative, 3).c_str(),
-                  std::isfinite(c.stroke_use) ? (G(100 * c.stroke_use, 3) + " %").c_str() : "no stroke");
+                  Entry(c.rms_error, 3).c_str(), Entry(c.max_error, 3).c_str(), Entry(Relative(r, c.rms_error), 3).c_str(),
+                  Entry(c.internal_fight, 3).c_str(), Entry(c.internal_fight_relative, 3).c_str(),
+                  std::isfinite(c.stroke_use) ? (Entry(100 * c.stroke_use, 3) + " %").c_str() : "no stroke");
     out << line;
   }
   out << "\n  errors in " << r.unit << "; internal fight = RMS of |(I - T T^T) theta_cmd| in " << m.length_unit
@@ -125,7 +122,7 @@ void WriteTrackText(const TrackResult& r, const Mechanism& m, std::ostream& out)
   const TrackCase& uncorrected = r.cases[1];
   const TrackCase& corrected = r.cases[2];
   if (corrected.rms_error > 0)
-    out << "  uncorrected / corrected RMS error: " << G(uncorrected.rms_error / corrected.rms_error, 3) << "\n";
+    out << "  uncorrected / corrected RMS error: " << Entry(uncorrected.rms_error / corrected.rms_error, 3) << "\n";
 }
 
 // --- analyze --export-controller ----------------------------------------------------

@@ -3,19 +3,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "number_text.hpp"
 #include "ocmb/io/report.hpp"
 
 namespace ocmb::io {
 
 namespace {
 
-std::string Fixed(double value, int digits = 3) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-  return buffer;
-}
-
-std::string Percent(double utilization) { return Fixed(100 * utilization) + " %"; }
 
 std::string CoordinateList(const std::vector<int>& coordinates) {
   std::string out;
@@ -58,34 +52,34 @@ std::string Sentence(const Analysis& a, Reason reason) {
     case Reason::kManipulabilityTooLow: {
       const bool enough = reason == Reason::kManipulabilityEnough;
       return std::string(enough ? "" : "too little manipulability: ") + "task manipulability ratio " +
-             Fixed(t.manipulability_ratio) + (enough ? " ≥ " : " < ") + "the required " +
-             Fixed(t.min_manipulability_ratio);
+             Significant(t.manipulability_ratio, 3) + (enough ? " ≥ " : " < ") + "the required " +
+             Significant(t.min_manipulability_ratio, 3);
     }
     case Reason::kOutOfStroke: {
       std::string out;
       for (const StrokeViolation& v : a.hexapod->out_of_stroke)
-        out += (out.empty() ? "out of stroke: " : "; ") + v.strut + " at " + Fixed(v.displacement, 4) + " " +
-               a.length_unit + " from home, outside [" + Fixed(v.min, 4) + ", " + Fixed(v.max, 4) + "]";
+        out += (out.empty() ? "out of stroke: " : "; ") + v.strut + " at " + Significant(v.displacement, 4) + " " +
+               a.length_unit + " from home, outside [" + Significant(v.min, 4) + ", " + Significant(v.max, 4) + "]";
       return out;
     }
     case Reason::kLoadHeld:
-      return "holds the load with " + Percent(a.capacity->load_utilization) + " of the force limits" +
+      return "holds the load with " + PercentText(a.capacity->load_utilization) + " of the force limits" +
              (a.capacity->limiting.empty() ? "" : " (" + AtLimits(a.capacity->limiting) + ")") + "; nominal " +
-             Percent(a.capacity->nominal_load_utilization);
+             PercentText(a.capacity->nominal_load_utilization);
     case Reason::kLoadNotHeld:
-      return "needs " + Percent(a.capacity->load_utilization) + " of the force limits" +
+      return "needs " + PercentText(a.capacity->load_utilization) + " of the force limits" +
              (a.capacity->limiting.empty() ? "" : " (" + AtLimits(a.capacity->limiting) + ")") +
-             ": the load is not held (nominal " + Percent(a.capacity->nominal_load_utilization) + ")";
+             ": the load is not held (nominal " + PercentText(a.capacity->nominal_load_utilization) + ")";
     case Reason::kLoadAlongUnactuatedMotion:
       return "the load is not held: it pushes along the unactuated motion, which no actuator resists (eq. 13)";
     case Reason::kRatesReached:
-      return "reaches the required rates with " + Percent(a.capacity->rate_utilization) + " of the velocity limits" +
+      return "reaches the required rates with " + PercentText(a.capacity->rate_utilization) + " of the velocity limits" +
              (a.capacity->rate_limiting.empty() ? "" : " (" + AtLimits(a.capacity->rate_limiting) + ")") +
-             "; nominal " + Percent(a.capacity->nominal_rate_utilization);
+             "; nominal " + PercentText(a.capacity->nominal_rate_utilization);
     case Reason::kRatesNotReached:
-      return "needs " + Percent(a.capacity->rate_utilization) + " of the velocity limits" +
+      return "needs " + PercentText(a.capacity->rate_utilization) + " of the velocity limits" +
              (a.capacity->rate_limiting.empty() ? "" : " (" + AtLimits(a.capacity->rate_limiting) + ")") +
-             ": the required rates are not reached (nominal " + Percent(a.capacity->nominal_rate_utilization) + ")";
+             ": the required rates are not reached (nominal " + PercentText(a.capacity->nominal_rate_utilization) + ")";
     case Reason::kRatesTaskUnavailable:
       return "the required rates are not reached: the task coordinates are not all available";
     case Reason::kRatesUnstable:
