@@ -5,9 +5,12 @@
 // Each case: the dense J_T and J_C (dimensionless), the active and passive
 // joints, the stuck actuators, dimensionless limits, the load box and the rate
 // box, and ocmb's utilizations from Analyze (dense and fast) and from
-// FastAnalyzer::Evaluate. Usage: capacity_cases [COUNT] > cases.json
+// FastAnalyzer::Evaluate; with two or more task rows, the radii of the rate-set
+// slice by the first two (RateSliceRadii) along a few directions. Usage: capacity_cases [COUNT] > cases.json
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <random>
@@ -115,6 +118,21 @@ json Case(const std::string& name, const Mechanism& m, const FaultSet& faults) {
   for (Eigen::Index i = 0; i < rate.size(); ++i)
     if (m.task_required[i] >= 3) rate[i] /= L;
   c["worst_rate"] = Vector(rate);
+  // The rate-set slice (plot --capacity) by the plane of the first two task rows, in
+  // file units (rad/s, length unit/s) along a few directions, not all unit.
+  if (m.task_required.size() >= 2) {
+    const std::array<int, 2> rows{m.task_required[0], m.task_required[1]};
+    std::vector<Eigen::Vector2d> directions;
+    for (int i = 0; i < 5; ++i) directions.emplace_back(std::cos(0.9 + 1.3 * i), 0.5 * std::sin(0.9 + 1.3 * i));
+    json slice;
+    slice["rows"] = rows;
+    json d = json::array();
+    for (const Eigen::Vector2d& v : directions) d.push_back({v.x(), v.y()});
+    slice["directions"] = d;
+    slice["radii"] = RateSliceRadii(m, faults, fast.dimensionless, fast.task.available, rows, directions);
+    c["rate_slice"] = slice;
+  }
+  c["L"] = L;
   return c;
 }
 

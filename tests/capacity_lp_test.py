@@ -9,7 +9,10 @@ The programmes come straight from the paper's dense form, without T or J̄:
       min t  s.t.  J_C θ̇ = 0,  S J_T θ̇ = ẋ,  t·vlo_i ≤ θ̇_i ≤ t·vhi_i (not stuck).
 The worst vertex's t must equal ocmb's utilization (both methods and the scan's
 Evaluate) to 1e-6 relative; an infeasible programme is ocmb's null (unbounded);
-ocmb's reported worst vertex must attain the maximum.
+ocmb's reported worst vertex must attain the maximum. The rate-set slice of
+plot --capacity (RateSliceRadii, first two task rows, other task rows 0):
+      max s  s.t.  J_C θ̇ = 0,  S J_T θ̇ = s·d,  vlo_i ≤ θ̇_i ≤ vhi_i (not stuck),
+its radius along d, 0 where the set is unstable or the task unavailable.
 
 Usage: capacity_lp_test.py CASES_EXECUTABLE [COUNT]
 """
@@ -86,6 +89,60 @@ def rate_lp(case, xdot):
     return solve(c, np.array(A_ub) if A_ub else None, np.array(b_ub) if b_ub else None, A_eq, b_eq, bounds)
 
 
+def rate_slice_lp(case, rows, d):
+    """max s s.t. J_C θ̇ = 0, S J_T θ̇ = s·d on the task (rows ∉ the plane 0), θ̇ within the limits.
+
+    d is in file units (rad/s, length unit/s); the dense problem's translation rows are / L."""
+    J_T = np.array(case["J_T"]).reshape(6, -1)
+    n = J_T.shape[1]
+    J_C = np.array(case["J_C"]).reshape(-1, n)
+    task = case["task_rows"]
+    target = np.zeros(len(task))
+    for row, component in zip(rows, d):
+        target[task.index(row)] = component if row < 3 else component / case["L"]
+    # x = [θ̇ (n), s]
+    A_eq = np.vstack([np.hstack([J_C, np.zeros((J_C.shape[0], 1))]),
+                      np.hstack([J_T[task, :], -target.reshape(-1, 1)])])
+    b_eq = np.zeros(A_eq.shape[0])
+    A_ub, b_ub = [], []
+    for i, j in enumerate(case["active"]):
+        if case["stuck"][i]:
+            continue
+        lo, hi = case["velocity_limits"][i]
+        up = np.zeros(n + 1); up[j] = 1
+        down = np.zeros(n + 1); down[j] = -1
+        A_ub += [up, down]
+        b_ub += [hi, -lo]
+    c = np.zeros(n + 1); c[-1] = -1
+    bounds = [(None, None)] * n + [(0, None)]
+    r = linprog(c, A_ub=np.array(A_ub) if A_ub else None, b_ub=np.array(b_ub) if b_ub else None, A_eq=A_eq,
+                b_eq=b_eq, bounds=bounds, method="highs", options=OPTIONS)
+    if r.status == 3:
+        return float("inf")
+    if r.status != 0:
+        raise RuntimeError(r.message)
+    return -r.fun
+
+
+def check_rate_slice(case, tally, failures):
+    """The rate-set slice of plot --capacity: each radius is the LP's largest s (0 when no rate is reached)."""
+    slice_ = case.get("rate_slice")
+    if slice_ is None:
+        return
+    tally["rate_slices"] += 1
+    reachable = case["stable"] and case["task_available"]
+    for d, ours in zip(slice_["directions"], slice_["radii"]):
+        if not reachable:
+            if ours != 0:
+                failures.append(f"{case['name']}: rate slice radius {ours} where no rate is reached (0 expected)")
+            continue
+        tally["slice_lps"] += 1
+        tally["slice_translation"] += any(row >= 3 for row in slice_["rows"])
+        lp = rate_slice_lp(case, slice_["rows"], d)
+        if not same(ours, lp):
+            failures.append(f"{case['name']}: rate slice radius {ours} along {d} vs LP {lp}")
+
+
 def vertices(center, half_width):
     axes = [i for i, h in enumerate(half_width) if h > 0]
     for signs in itertools.product((-1, 1), repeat=len(axes)):
@@ -108,7 +165,8 @@ def main():
     count = sys.argv[2] if len(sys.argv) > 2 else "320"
     cases = json.loads(subprocess.run([exe, count], check=True, capture_output=True, text=True).stdout)
     failures, tally = [], {"cases": 0, "redundant": 0, "stuck": 0, "unstable": 0, "unbounded_load": 0,
-                           "rates": 0, "unreachable_rates": 0, "lps": 0}
+                           "rates": 0, "unreachable_rates": 0, "lps": 0,
+                           "rate_slices": 0, "slice_lps": 0, "slice_translation": 0}
     for case in cases:
         tally["cases"] += 1
         tally["redundant"] += case["redundant"] > 0
@@ -123,6 +181,7 @@ def main():
                 failures.append(f"{case['name']}: load utilization ({method}) {ours} vs LP {worst}")
         if not np.isinf(worst) and not same(load_lp(case, np.array(case["worst_f"])), worst):
             failures.append(f"{case['name']}: the reported worst load vertex does not attain the LP's maximum")
+        check_rate_slice(case, tally, failures)
         if not case["stable"]:  # only actuated motion counts: unstable sets reach no rates
             for method, ours in zip(("dense", "fast", "evaluate"), case["rate_utilization"]):
                 if ours is not None:
@@ -142,6 +201,7 @@ def main():
     for f in failures[:40]:
         print("FAIL", f)
     enough = tally["cases"] >= 300 and tally["redundant"] >= 50 and tally["stuck"] >= 30 and tally["unstable"] >= 10
+    enough = enough and tally["slice_lps"] >= 200 and tally["slice_translation"] >= 50
     if not enough:
         print("FAIL: too few cases of some kind:", tally)
     failing = len({f.split(":")[0] for f in failures})

@@ -30,6 +30,9 @@ struct CapacityProblem {
   Vector6d f_half_width = Vector6d::Zero();  ///< the disturbance box around it
   bool rates = false;                        ///< task rates to reach
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> rate_half_width;  ///< ± per task row (the reference's rows)
+  /// The centre of the rate box, per task row; empty: 0 (the file's ± rates).
+  /// A point ẋ is the centre with zero half-widths (RateSliceRadii).
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> rate_centre;
 };
 
 /// The mechanism's load (at its pose) and rates on the dimensionless problem.
@@ -82,6 +85,21 @@ CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
 /// Throws InputError when an actuator that still acts has no force limit.
 std::vector<double> WrenchSliceRadii(const Mechanism& mechanism, const FaultSet& faults, const Kinematics& dimensionless,
                                      const std::array<int, 2>& rows, const std::vector<Eigen::Vector2d>& directions);
+
+/// The slice of the set of reachable task rates {S J̄ q̄ : T q̄ within the
+/// velocity limits} by the plane of the task rows `rows` (e.g. rx, ry), the
+/// task's other rows 0 and the coordinates outside the task free: for each
+/// direction d of `directions` (rad/s and length unit/s along rows[0],
+/// rows[1]; not necessarily unit) the largest s with s·d reached within the
+/// velocity limits, s = 1 / t*(d) (the rate gauge above). 0 where no rate is
+/// reached: the task is not available (`task_available`, the verdict's rank
+/// decision, Analysis::task.available) or the set is unstable (its task motion
+/// is then not all actuated). `dimensionless` is the Kinematics of `faults`.
+/// Throws InputError when the mechanism has no task, a row of `rows` is not
+/// a task row, or an actuator that still acts has no velocity limit.
+std::vector<double> RateSliceRadii(const Mechanism& mechanism, const FaultSet& faults, const Kinematics& dimensionless,
+                                   bool task_available, const std::array<int, 2>& rows,
+                                   const std::vector<Eigen::Vector2d>& directions);
 
 /// t* ≤ 1: held, reached.
 inline bool WithinLimits(double utilization) { return utilization <= 1; }

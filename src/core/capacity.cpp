@@ -201,7 +201,8 @@ void LoadGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
   AtLimits(G, best, free.slot, &out.at_max, &out.at_min);
 }
 
-// Rates: t* of every vertex of the ± rate box in {[S J̄ T_freeᵀ; N_freeᵀ] θ̇ : θ̇ ∈ VBox}.
+// Rates: t* of every vertex of the rate box (centre ± half-widths) in
+// {[S J̄ T_freeᵀ; N_freeᵀ] θ̇ : θ̇ ∈ VBox}: the box [ẋ; 0] sits in the first `task` rows.
 void RateGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
                const CapacityProblem& p, const std::vector<int>& rows, CapacityFigures& out) {
   const Index n_bar = Jbar.cols(), n = free.count, task = static_cast<Index>(rows.size());
@@ -224,10 +225,11 @@ void RateGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
   Best best;
   small::Vector s(n);
   ForEachFacetNormal(G, [&](const small::Vector& c) {
+    const double a = p.rate_centre.size() == 0 ? 0.0 : c.head(task).dot(p.rate_centre.head(task));
     const double e = c.head(task).cwiseAbs().dot(p.rate_half_width.head(task));
     const Support h = SupportOf(G, c, free.velocity, s);
-    best.Offer(e, h.plus, c, 1);
-    best.Offer(e, h.minus, c, -1);
+    best.Offer(a + e, h.plus, c, 1);
+    best.Offer(e - a, h.minus, c, -1);
   });
   out.rate_utilization = best.t;
   if (!best.found) return;
@@ -311,6 +313,8 @@ CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
     else LoadGauge(free, Jbar, p, out);
   }
   if (p.rates) {
+    OCMB_DEMAND(p.rate_half_width.size() == static_cast<Index>(task_rows.size()) &&
+                (p.rate_centre.size() == 0 || p.rate_centre.size() == p.rate_half_width.size()));
     // Only actuated motion counts: an unstable set does not control its task motion.
     if (!task_available || unactuated.cols() > 0) out.rate_utilization = kInfinity;
     else RateGauge(free, Jbar, p, task_rows, out);
