@@ -261,7 +261,82 @@ TEST_CASE("plot --capacity: the wrench-set slice, nominal and faulted, with the 
   for (size_t at = svg.find("class=\"wrench-set\""); at != std::string::npos; at = svg.find("class=\"wrench-set\"", at + 1))
     ++sets;
   CHECK(sets == 2);
-  const auto no_limits = Run("plot mechanisms/uw_hexapod.yaml --capacity -o /dev/null");
+  CHECK(!Has(svg, "Reachable task rates"));  // z is not a task row: the wrench set alone, and a note says why
+  const auto note = Run("plot mechanisms/mirror_octopod.yaml --capacity --coords rx,z -o /dev/null");
+  CHECK(note.code == 0);
+  CHECK(Has(note.err, "plot: note: --capacity draws the available wrench set only"));
+  CHECK(Has(note.err, "z is not one; choose two task rows with --coords for both, or say --capacity wrench"));
+  CHECK(Run("plot mechanisms/mirror_octopod.yaml --capacity wrench --coords rx,z -o /dev/null").err.empty());
+  const auto no_limits = Run("plot mechanisms/uw_hexapod.yaml --capacity wrench -o /dev/null");
   CHECK(no_limits.code == 2);
   CHECK(Has(no_limits.err, "--capacity: the available wrench set needs a force limit on every active joint"));
+  const auto nothing = Run("plot mechanisms/uw_hexapod.yaml --capacity -o /dev/null");
+  CHECK(nothing.code == 2);
+  CHECK(Has(nothing.err, "--capacity: no set to draw"));
+}
+
+namespace {
+
+size_t Count(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("plot --capacity: the rate-set slice under the wrench set, nominal and faulted, required rates marked",
+          "[plot]") {
+  std::string err;
+  const std::string both =
+      Svg("plot mechanisms/mirror_octopod.yaml --capacity --fail strut3:lost -o", "capacity_both.svg", &err);
+  CHECK(err.empty());
+  CHECK(Has(both, "Available wrench set"));
+  CHECK(Has(both, "Reachable task rates: 8-strut secondary-mirror platform"));
+  CHECK(Has(both, "ω_x (rx) [deg/s]"));  // the file's angle unit
+  CHECK(Has(both, "ω_y (ry) [deg/s]"));
+  CHECK(Count(both, "class=\"wrench-set\"") == 2);
+  CHECK(Count(both, "class=\"rate-set\"") == 2);
+  CHECK(Count(both, "class=\"required-rates\"") == 2);
+  CHECK(Count(both, "class=\"nominal-outline\"") == 2);
+  CHECK(Count(both, "rate utilization 0.548") == 2);  // analyze: 54.8 %, nominal 54.8 %
+  CHECK(Has(both, "the required rates ± task.rates"));
+  CHECK(Has(both, "Velocity limits from the file"));
+  CHECK(Has(both, "height=\"1196.00\""));
+
+  const std::string rates = Svg("plot mechanisms/mirror_octopod.yaml --capacity rates -o", "capacity_rates.svg");
+  CHECK(!Has(rates, "Available wrench set"));
+  CHECK(Count(rates, "class=\"rate-set\"") == 2);
+  CHECK(Has(rates, "height=\"598.00\""));
+
+  // Two struts of one hand lost: unstable, no rate reached.
+  const std::string unstable = Svg("plot mechanisms/mirror_octopod.yaml --capacity rates --fail strut3:lost,strut5:lost -o",
+                                   "capacity_unstable.svg");
+  CHECK(Has(unstable, "With faults, unstable"));
+  CHECK(Has(unstable, "no rate is reached: the task motion is not all actuated"));
+  CHECK(Has(unstable, "the required rates are not reached"));
+
+  // Velocity limits and no force limits (no load): the rate set alone, rather than failing.
+  const std::string file = Variant("mirror_octopod.yaml", "limits: {force: 2000, velocity: 0.01}", "limits: {velocity: 0.01}",
+                                   "mirror_rates_only.yaml");
+  std::string text = Slurp(file);
+  const std::string weak = "limits: {force: [-1500, 2500]}";
+  REQUIRE(text.find(weak) != std::string::npos);
+  text.replace(text.find(weak), weak.size(), "limits: {velocity: 0.008}");
+  REQUIRE(text.find("load:") != std::string::npos);
+  text.erase(text.find("load:"), text.find("task:") - text.find("load:"));
+  std::ofstream(file) << text;
+  const std::string only = Svg("plot " + file + " --capacity -o", "capacity_rates_only.svg");
+  CHECK(!Has(only, "Available wrench set"));
+  CHECK(Count(only, "class=\"rate-set\"") == 2);
+
+  const auto outside = Run("plot mechanisms/mirror_octopod.yaml --capacity rates --coords rx,z -o /dev/null");
+  CHECK(outside.code == 2);
+  CHECK(Has(outside.err, "--capacity: the reachable task rates are defined on the task's rows, and z is not one "
+                         "(task.required: rx, ry); choose two of them with --coords"));
+  const auto no_velocity = Run("plot mechanisms/uw_hexapod.yaml --capacity rates -o /dev/null");
+  CHECK(no_velocity.code == 2);
+  CHECK(Has(no_velocity.err, "--capacity: the reachable task rates need a velocity limit on every active joint"));
+  const auto bad = Run("plot mechanisms/mirror_octopod.yaml --capacity speeds -o /dev/null");
+  CHECK(bad.code != 0);
 }

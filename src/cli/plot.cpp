@@ -1,6 +1,8 @@
 // ocmb plot FILE [--fail F]… [--scenario NAME]… [--coords rx,ry] [--kind velocity|force]
-//           [--overlay | --capacity] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
-// The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism.
+//           [--overlay | --capacity [wrench|rates|both]] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
+// The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism;
+// --capacity: the slices of the available wrench set and the reachable task rates.
+#include <algorithm>
 #include <iostream>
 
 #include "common.hpp"
@@ -17,9 +19,53 @@ namespace {
 struct PlotArgs {
   std::string file, output, coords, kind = "velocity";
   std::vector<std::string> fails, scenarios;
-  bool overlay = false, capacity = false;
+  bool overlay = false;
+  std::string capacity;  // "" (not asked), "auto" (what the file's limits give), wrench, rates, both
   AnalysisArgs analysis;
 };
+
+bool EveryActiveJointHas(const Mechanism& m, bool force) {
+  for (const Chain& c : m.chains)
+    for (const Joint& j : c.joints)
+      for (const Axis& a : j.axes)
+        if (a.active && !(force ? a.force_limit : a.velocity_limit)) return false;
+  return true;
+}
+
+bool InTask(const Mechanism& m, int row) {
+  return std::find(m.task_required.begin(), m.task_required.end(), row) != m.task_required.end();
+}
+
+// The sets --capacity draws: those asked for, or (auto) those the file's limits
+// and task give; with --coords outside the task, auto leaves the rates out and says so.
+io::CapacityPlot CapacitySets(const io::LoadedMechanism& loaded, const std::string& asked,
+                              const std::array<int, 2>& c) {
+  const Mechanism& m = loaded.mechanism;
+  io::CapacityPlot what;
+  what.angle_unit = loaded.angle_unit;
+  if (asked != "auto") {
+    what.wrench = asked != "rates";
+    what.rates = asked != "wrench";
+    return what;
+  }
+  what.wrench = EveryActiveJointHas(m, true);
+  what.rates = EveryActiveJointHas(m, false) && !m.task_required.empty();
+  if (what.rates && !(InTask(m, c[0]) && InTask(m, c[1]))) {
+    if (what.wrench) {
+      what.rates = false;
+      std::cerr << "plot: note: --capacity draws the available wrench set only: the reachable task rates are "
+                   "defined on the task's rows, and "
+                << kTaskCoordinateNames[InTask(m, c[0]) ? c[1] : c[0]]
+                << " is not one; choose two task rows with --coords for both, or say --capacity wrench\n";
+    }
+    // else the rate set alone: it throws with what to do.
+  }
+  if (!what.wrench && !what.rates)
+    throw InputError("no set to draw: the available wrench set needs a force limit on every active joint and the "
+                     "reachable task rates a velocity limit and a task; add 'limits: {force: …, velocity: …}' "
+                     "(README \"Capacity after faults\")");
+  return what;
+}
 }  // namespace
 
 void RegisterPlot(CLI::App& app, int& exit_code) {
@@ -35,8 +81,13 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
                                         "{f : (S Jbar)^T f = tau, |tau| = 1}")
       ->check(CLI::IsMember({"velocity", "force"}));
   cmd->add_flag("--overlay", args->overlay, "one panel with both ellipses instead of side by side");
-  cmd->add_flag("--capacity", args->capacity, "instead of the ellipse: the slice of the available wrench set by the "
-                                              "plane of --coords, within the file's force limits, load marked");
+  cmd->add_option("--capacity", args->capacity,
+                  "instead of the ellipse: the slices by the plane of --coords of the available wrench set (force "
+                  "limits, load marked) and of the reachable task rates (velocity limits, task rows, required rates "
+                  "marked); without a value, those the file's limits give")
+      ->expected(0, 1)
+      ->default_str("auto")
+      ->check(CLI::IsMember({"auto", "wrench", "rates", "both"}));
   cmd->add_option("-o,--output", args->output, "write the SVG to this file (default: standard output)");
   AddAnalysisOptions(cmd, args->analysis);
   cmd->callback([args, &exit_code] {
@@ -64,9 +115,10 @@ void RegisterPlot(CLI::App& app, int& exit_code) {
                 << " in the nominal mechanism, so every ellipse is " << (rows.rank == 1 ? "a segment" : "a point")
                 << "; choose coordinates the mechanism moves in with --coords\n";
     Output out(args->output);
-    if (args->capacity) {
+    if (!args->capacity.empty()) {
       try {
-        io::WriteCapacitySvg(loaded.mechanism, faults, nominal, faulted, coordinates, out.stream());
+        const io::CapacityPlot what = CapacitySets(loaded, args->capacity, coordinates);
+        io::WriteCapacitySvg(loaded.mechanism, faults, nominal, faulted, coordinates, what, out.stream());
       } catch (const InputError& e) {
         throw InputError("--capacity: " + e.message(), "command line");
       }

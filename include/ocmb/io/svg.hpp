@@ -30,13 +30,25 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
 /// labelled in its coordinate's unit (`mechanism`: name and length unit).
 void WriteTrackSvg(const TrackResult& result, const Mechanism& mechanism, std::ostream& out);
 
-/// `ocmb plot --capacity`: the slice of the available wrench set
-/// {f : Tᵀτ = J̄ᵀf for some τ within the force limits} by the plane of the task
-/// rows `coordinates` through the origin (WrenchSliceRadii), nominal and with
-/// `faults` side by side on one scale, the load f = −w marked (its projection
-/// when it leaves the plane). Throws InputError when an actuator has no force limit.
+/// What `ocmb plot --capacity` draws: the available wrench set (the file's
+/// force limits), the reachable task rates (its velocity limits, in the plane
+/// of two task rows), or both, one above the other.
+struct CapacityPlot {
+  bool wrench = true, rates = false;
+  std::string angle_unit = "rad";  ///< the file's: rotation rates are shown per second in it ("rad" or "deg")
+};
+
+/// `ocmb plot --capacity`: slices by the plane of the task rows `coordinates`,
+/// nominal and with `faults` side by side, each set on one scale. The wrench
+/// set {f : Tᵀτ = J̄ᵀf for some τ within the force limits} through the origin
+/// (WrenchSliceRadii), the load f = −w marked (its projection when it leaves
+/// the plane); the rate set {S J̄ q̄ : T q̄ within the velocity limits}, the
+/// task's other rows 0 (RateSliceRadii), the ± required rates marked. Throws
+/// InputError when an actuator has no limit of a set drawn, or (rates) a row
+/// is not a task row.
 void WriteCapacitySvg(const Mechanism& mechanism, const FaultSet& faults, const Analysis& nominal,
-                      const Analysis& faulted, const std::array<int, 2>& coordinates, std::ostream& out);
+                      const Analysis& faulted, const std::array<int, 2>& coordinates, const CapacityPlot& what,
+                      std::ostream& out);
 
 /// One view of `ocmb draw`: a parallel projection of base-frame points onto
 /// the unit vectors `right` and `up` of the page. Orthographic views name the
