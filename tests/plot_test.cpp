@@ -302,19 +302,23 @@ TEST_CASE("plot --capacity: the rate-set slice under the wrench set, nominal and
   CHECK(Count(both, "rate utilization 0.548") == 2);  // analyze: 54.8 %, nominal 54.8 %
   CHECK(Has(both, "the required rates ± task.rates"));
   CHECK(Has(both, "Velocity limits from the file"));
-  CHECK(Has(both, "height=\"1196.00\""));
 
   const std::string rates = Svg("plot mechanisms/mirror_octopod.yaml --capacity rates -o", "capacity_rates.svg");
   CHECK(!Has(rates, "Available wrench set"));
   CHECK(Count(rates, "class=\"rate-set\"") == 2);
-  CHECK(Has(rates, "height=\"598.00\""));
+  CHECK(!Has(rates, "scales of their own"));  // rx, ry: one unit, one scale
 
   // Two struts of one hand lost: unstable, no rate reached.
   const std::string unstable = Svg("plot mechanisms/mirror_octopod.yaml --capacity rates --fail strut3:lost,strut5:lost -o",
                                    "capacity_unstable.svg");
   CHECK(Has(unstable, "With faults, unstable"));
+  CHECK(!Has(unstable, "none is held here"));  // the rate set alone
   CHECK(Has(unstable, "no rate is reached: the task motion is not all actuated"));
   CHECK(Has(unstable, "the required rates are not reached"));
+
+  const std::string unheld = Svg("plot mechanisms/mirror_octopod.yaml --capacity wrench --fail strut3:lost,strut5:lost -o",
+                                 "capacity_unheld.svg");
+  CHECK(Has(unheld, "none is held here: each pushes along the free motion<"));
 
   // Velocity limits and no force limits (no load): the rate set alone, rather than failing.
   const std::string file = Variant("mirror_octopod.yaml", "limits: {force: 2000, velocity: 0.01}", "limits: {velocity: 0.01}",
@@ -329,6 +333,16 @@ TEST_CASE("plot --capacity: the rate-set slice under the wrench set, nominal and
   const std::string only = Svg("plot " + file + " --capacity -o", "capacity_rates_only.svg");
   CHECK(!Has(only, "Available wrench set"));
   CHECK(Count(only, "class=\"rate-set\"") == 2);
+
+  // A task mixing a rotation and a translation: each axis its own scale, said under the legend.
+  const std::string mixed_file = Variant("mirror_octopod.yaml", "task: {required: [rx, ry], rates: [1.146, 1.146]}",
+                                         "task: {required: [rx, z], rates: [1.146, 0.004]}", "mirror_rx_z.yaml");
+  const std::string mixed = Svg("plot " + mixed_file + " --capacity --fail strut2-actuator:torque -o", "capacity_mixed.svg");
+  CHECK(Count(mixed, "The axes have scales of their own") == 2);
+  CHECK(Has(mixed, "ω_x (rx) [deg/s]"));
+  CHECK(Has(mixed, "v_z (z) [×10⁻³ m/s]"));
+  CHECK(Has(mixed, "moment m_x (rx) [×10³ N·m]"));  // ±2.2 kN·m: kept to short tick labels
+  CHECK(Has(mixed, "force f_z (z) [×10³ N]"));
 
   const auto outside = Run("plot mechanisms/mirror_octopod.yaml --capacity rates --coords rx,z -o /dev/null");
   CHECK(outside.code == 2);

@@ -1,6 +1,7 @@
 // `ocmb plot --capacity`: the slices of the available wrench set and of the
 // reachable task rates by the plane of two task rows, nominal and faulted, each
-// set on one scale (README "Capacity after faults"), with the load the
+// set on one scale (one per axis when the rows' units differ; README "Capacity
+// after faults"), with the load the
 // mechanism must apply and the required rates marked.
 #include <cmath>
 #include <functional>
@@ -23,16 +24,25 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kDirections = 360;
 constexpr double kWidth = 900, kSize = 330;
 constexpr double kPanelTop = 128;      // from the section's top to its panels
-constexpr double kSectionHeight = 598;  // one set: titles, two panels, legend
+constexpr double kSectionGap = 14;      // below a section's last line
+
+// The radii of one state's slice along directions in data units (WrenchSliceRadii, RateSliceRadii).
+using RadiiOf = std::function<std::vector<double>(const std::vector<Vector2d>&)>;
 
 struct Slice {
-  std::vector<Vector2d> directions;  // unit, displayed units
-  std::vector<double> radius;        // displayed units; +inf: held by the structure
+  std::vector<Vector2d> directions;  // data units; not unit when the axes are scaled apart
+  std::vector<double> radius;        // the boundary at radius · direction; +inf: held by the structure
   double largest_finite() const {
     double r = 0;
-    for (double x : radius)
-      if (std::isfinite(x)) r = std::max(r, x);
+    for (size_t i = 0; i < radius.size(); ++i)
+      if (std::isfinite(radius[i])) r = std::max(r, radius[i] * directions[i].norm());
     return r;
+  }
+  Vector2d extent() const {  // the largest |x| and |y| of the finite boundary
+    Vector2d e = Vector2d::Zero();
+    for (size_t i = 0; i < radius.size(); ++i)
+      if (std::isfinite(radius[i])) e = e.cwiseMax((radius[i] * directions[i]).cwiseAbs());
+    return e;
   }
   bool unbounded() const {
     for (double x : radius)
@@ -42,55 +52,85 @@ struct Slice {
   bool empty() const { return largest_finite() == 0 && !unbounded(); }
 };
 
-std::vector<Vector2d> Directions() {
+// kDirections directions evenly spaced on a page whose axes span x_span and y_span data units.
+std::vector<Vector2d> Directions(double x_span = 1, double y_span = 1) {
   std::vector<Vector2d> d;
   for (int i = 0; i < kDirections; ++i) {
     const double t = 2 * kPi * i / kDirections;
-    d.emplace_back(std::cos(t), std::sin(t));
+    d.push_back(Vector2d(std::cos(t) * x_span, std::sin(t) * y_span).normalized());
   }
   return d;
 }
 
-Slice WrenchSlice(const Mechanism& m, const FaultSet& faults, const Analysis& a, const std::array<int, 2>& c) {
+Slice Sample(const RadiiOf& radii, const std::vector<Vector2d>& directions) {
   Slice s;
-  s.directions = Directions();
-  s.radius = WrenchSliceRadii(m, faults, a.dimensionless, c, s.directions);
-  return s;
-}
-
-// Rotation rates per second in the file's angle unit: the directions are unit
-// there, so a radius along d (rad/s, length unit/s) is the displayed radius.
-Slice RateSlice(const Mechanism& m, const FaultSet& faults, const Analysis& a, const std::array<int, 2>& c,
-                double rad_per_angle_unit) {
-  Slice s;
-  s.directions = Directions();
-  std::vector<Vector2d> in_rad;
-  for (const Vector2d& d : s.directions)
-    in_rad.emplace_back(c[0] < 3 ? d.x() * rad_per_angle_unit : d.x(), c[1] < 3 ? d.y() * rad_per_angle_unit : d.y());
-  s.radius = RateSliceRadii(m, faults, a.dimensionless, a.task.available, c, in_rad);
+  s.directions = directions;
+  s.radius = radii(directions);
   return s;
 }
 
 // The slice as a polygon in the panel, radii past the panel cut at its edge.
 std::vector<Vector2d> Boundary(const Panel& p, const Slice& s) {
-  const double far = 3 * p.range * p.factor;
+  const double far_x = 3 * p.range * p.factor, far_y = 3 * p.YRange() * p.YFactor();
   std::vector<Vector2d> points;
-  for (size_t i = 0; i < s.directions.size(); ++i)
-    points.push_back(p.P(std::min(s.radius[i], far) * s.directions[i]));
+  for (size_t i = 0; i < s.directions.size(); ++i) {
+    const Vector2d& d = s.directions[i];
+    double r = s.radius[i];
+    if (std::abs(d.x()) > 0) r = std::min(r, far_x / std::abs(d.x()));
+    if (std::abs(d.y()) > 0) r = std::min(r, far_y / std::abs(d.y()));
+    points.push_back(p.P(r * d));
+  }
   return points;
 }
 
-// One set's two panels (nominal, with faults) on one scale.
+// One set's two panels (nominal, with faults) on one scale (per axis when the rows' units differ).
 struct Section {
   double top = 0;
   int first_id = 0;  // clip ids first_id, first_id + 1
   std::string title, subtitle, set_class, x_label, y_label;
-  const Slice* slices[2] = {nullptr, nullptr};
+  Slice slices[2];  // nominal, with faults
   std::string summaries[2];
   std::string empty_note[2];  // said in a panel whose slice is the origin alone
-  Scale scale;
+  Scale x_scale, y_scale;
+  bool shared_scale = true;  // one scale for both axes
   std::function<void(const Panel&)> marks;  // drawn in each panel, inside its clip
 };
+
+// ChooseScale for one axis of its own, its tick labels kept to four characters
+// (×10³ from 1000 on) so that they do not run into each other.
+Scale AxisScale(double extent) {
+  Scale s = ChooseScale(extent);
+  if (s.factor == 1 && extent >= 1000) {
+    s = ChooseScale(extent / 1000);
+    s.factor = 1000;
+    s.prefix = "×10³ ";
+  }
+  return s;
+}
+
+// The slices of a section and their scales: one for both axes when the rows
+// share a unit (the set's true shape), else one per axis, the directions then
+// resampled evenly on the page. `marks`: points the panels must show too.
+void Fit(Section& s, bool same_unit, const RadiiOf& nominal, const RadiiOf& faulted,
+         const std::vector<Vector2d>& marks) {
+  s.slices[0] = Sample(nominal, Directions());
+  s.slices[1] = Sample(faulted, Directions());
+  s.shared_scale = same_unit;
+  if (same_unit) {
+    double extent = std::max(s.slices[0].largest_finite(), s.slices[1].largest_finite());
+    for (const Vector2d& m : marks) extent = std::max(extent, m.norm());
+    s.x_scale = s.y_scale = ChooseScale(extent);
+    return;
+  }
+  Vector2d extent = s.slices[0].extent().cwiseMax(s.slices[1].extent());
+  for (const Vector2d& m : marks) extent = extent.cwiseMax(m.cwiseAbs());
+  s.x_scale = AxisScale(extent.x());
+  s.y_scale = AxisScale(extent.y());
+  const std::vector<Vector2d> even =
+      Directions(s.x_scale.range * s.x_scale.factor, s.y_scale.range * s.y_scale.factor);
+  s.slices[0] = Sample(nominal, even);
+  s.slices[1] = Sample(faulted, even);
+}
 
 void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Analysis& faulted) {
   svg.Text(kWidth / 2, s.top + 26, s.title, 16, "middle", "font-weight=\"bold\"");
@@ -103,8 +143,12 @@ void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Anal
     p.x0 = 110 + i * (kSize + 110);
     p.y0 = y0;
     p.size = kSize;
-    p.range = s.scale.range;
-    p.factor = s.scale.factor;
+    p.range = s.x_scale.range;
+    p.factor = s.x_scale.factor;
+    if (!s.shared_scale) {
+      p.y_range = s.y_scale.range;
+      p.y_factor = s.y_scale.factor;
+    }
     p.id = s.first_id + i;
     const char* colour = i == 0 ? kNominalColour : kFaultedColour;
     const bool stable = i == 0 ? nominal.stable : faulted.stable;
@@ -112,17 +156,17 @@ void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Anal
              14, "middle", std::string("font-weight=\"bold\" fill=\"") + colour + "\"");
     svg.Text(p.x0 + kSize / 2, y0 - 24, i == 0 ? "no faults" : faults_text, 12, "middle");
     svg.Text(p.x0 + kSize / 2, y0 - 8, s.summaries[i], 12, "middle");
-    DrawAxes(svg, p, s.scale.step, s.x_label, s.y_label);
+    DrawAxes(svg, p, s.x_scale.step, s.x_label, s.y_label, s.shared_scale ? 0 : s.y_scale.step);
     svg.Raw(ClipOpen(p));
     if (i == 1)
-      svg.Poly(Boundary(p, *s.slices[0]), true, "class=\"nominal-outline\" " + Stroke(kNominalColour, 1.6, "7,5"));
-    svg.Poly(Boundary(p, *s.slices[i]), true,
+      svg.Poly(Boundary(p, s.slices[0]), true, "class=\"nominal-outline\" " + Stroke(kNominalColour, 1.6, "7,5"));
+    svg.Poly(Boundary(p, s.slices[i]), true,
              "class=\"" + s.set_class + "\" " + Stroke(colour, 2.2, "", colour) + " fill-opacity=\"0.14\"");
     if (s.marks) s.marks(p);
     svg.Raw("</g>");
-    if (s.slices[i]->empty() && !s.empty_note[i].empty())
+    if (s.slices[i].empty() && !s.empty_note[i].empty())
       svg.Text(p.x0 + kSize / 2, y0 + 22, s.empty_note[i], 12, "middle", std::string("fill=\"") + colour + "\"");
-    if (s.slices[i]->unbounded())
+    if (s.slices[i].unbounded())
       svg.Text(p.x0 + kSize / 2, y0 + kSize + 58, "unbounded where the structure holds it (no actuator force)", 11,
                "middle", std::string("fill=\"") + colour + "\"");
   }
@@ -134,7 +178,12 @@ double Legend(Svg& svg, const Section& s) {
   LegendItem(svg, x, y, kNominalColour, "", "nominal");
   LegendItem(svg, x, y, kFaultedColour, "", "with faults");
   LegendItem(svg, x, y, kNominalColour, "7,5", "nominal outline, for comparison");
-  return y + 22;
+  y += 22;
+  if (!s.shared_scale) {
+    svg.Text(110, y, "The axes have scales of their own: the two rows' units differ.", 12);
+    y += 20;
+  }
+  return y;
 }
 
 std::string Utilization(const CapacityResult* cap, bool nominal, bool load) {
@@ -147,9 +196,9 @@ std::string Utilization(const CapacityResult* cap, bool nominal, bool load) {
 
 std::string RowName(int c) { return kTaskCoordinateNames[c]; }
 
-void WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Analysis& nominal,
+// Each section returns the y of its last line.
+double WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Analysis& nominal,
                    const Analysis& faulted, const std::array<int, 2>& c, double top) {
-  const Slice before = WrenchSlice(m, {}, nominal, c), after = WrenchSlice(m, faults, faulted, c);
   // What the mechanism must apply, f = −w (README "Capacity after faults").
   std::optional<Vector2d> load;
   double off_plane = 0;
@@ -159,12 +208,17 @@ void WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const A
     for (int i = 0; i < 6; ++i)
       if (i != c[0] && i != c[1]) off_plane = std::max(off_plane, std::abs(f[i]));
   }
-  double extent = std::max(before.largest_finite(), after.largest_finite());
-  if (load) extent = std::max(extent, load->norm());
   Section s;
   s.top = top;
   s.first_id = 0;
-  s.scale = ChooseScale(extent);
+  const auto radii = [&](const FaultSet& set, const Analysis& a) -> RadiiOf {
+    return [m = &m, set = &set, k = &a.dimensionless, c](const std::vector<Vector2d>& d) {
+      return WrenchSliceRadii(*m, *set, *k, c, d);
+    };
+  };
+  const FaultSet none;
+  Fit(s, (c[0] < 3) == (c[1] < 3), radii(none, nominal), radii(faults, faulted),
+      load ? std::vector<Vector2d>{*load} : std::vector<Vector2d>{});
   s.title = "Available wrench set: " + m.name;
   s.subtitle = "slice by the plane " + RowName(c[0]) + ", " + RowName(c[1]) +
                " through the origin (other components 0): every f there that some actuator forces within their "
@@ -173,14 +227,13 @@ void WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const A
   const auto unit = [&](int coordinate) {
     return coordinate < 3 ? m.force_unit + "·" + m.length_unit : m.force_unit;
   };
-  s.x_label = RateSymbol(c[0], EllipseKind::kForce) + " (" + RowName(c[0]) + ") [" + s.scale.prefix + unit(c[0]) + "]";
-  s.y_label = RateSymbol(c[1], EllipseKind::kForce) + " (" + RowName(c[1]) + ") [" + s.scale.prefix + unit(c[1]) + "]";
-  s.slices[0] = &before;
-  s.slices[1] = &after;
+  s.x_label = RateSymbol(c[0], EllipseKind::kForce) + " (" + RowName(c[0]) + ") [" + s.x_scale.prefix + unit(c[0]) + "]";
+  s.y_label = RateSymbol(c[1], EllipseKind::kForce) + " (" + RowName(c[1]) + ") [" + s.y_scale.prefix + unit(c[1]) + "]";
   const Analysis* cases[2] = {&nominal, &faulted};
   for (int i = 0; i < 2; ++i) {
     const CapacityResult* cap = cases[i]->capacity ? &*cases[i]->capacity : nullptr;
     s.summaries[i] = "DOF " + std::to_string(cases[i]->dof) + Utilization(cap, i == 0, true);
+    if (!cases[i]->stable) s.empty_note[i] = "none is held here: each pushes along the free motion";
   }
   s.marks = [&](const Panel& p) {
     if (!load) return;
@@ -202,12 +255,12 @@ void WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const A
            "Force limits from the file; boundary at 1/t* (the gauge, eq. 17–19) in " + std::to_string(kDirections) +
                " directions; utilization: the load box's worst vertex",
            11);
+  return y;
 }
 
-void RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Analysis& nominal,
+double RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Analysis& nominal,
                  const Analysis& faulted, const std::array<int, 2>& c, const std::string& angle_unit, double top) {
   const double rad_per_unit = angle_unit == "deg" ? kPi / 180 : 1.0;
-  const Slice before = RateSlice(m, {}, nominal, c, rad_per_unit), after = RateSlice(m, faults, faulted, c, rad_per_unit);
   // The required ± rates of the two rows (displayed units); the task's other rows at 0 in this slice.
   std::optional<Vector2d> required;
   bool other_rows = false;
@@ -222,22 +275,30 @@ void RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Ana
     }
     required = r;
   }
-  double extent = std::max(before.largest_finite(), after.largest_finite());
-  if (required) extent = std::max(extent, required->norm());
   Section s;
   s.top = top;
   s.first_id = 2;
-  s.scale = ChooseScale(extent);
+  // Directions in displayed units (rotation per second in the file's angle unit) to rad/s: the
+  // boundary point radius · d is the same point in both.
+  const auto radii = [&](const FaultSet& set, const Analysis& a) -> RadiiOf {
+    return [m = &m, set = &set, a = &a, c, rad_per_unit](const std::vector<Vector2d>& shown) {
+      std::vector<Vector2d> d;
+      for (const Vector2d& v : shown)
+        d.emplace_back(c[0] < 3 ? v.x() * rad_per_unit : v.x(), c[1] < 3 ? v.y() * rad_per_unit : v.y());
+      return RateSliceRadii(*m, *set, a->dimensionless, a->task.available, c, d);
+    };
+  };
+  const FaultSet none;
+  Fit(s, (c[0] < 3) == (c[1] < 3), radii(none, nominal), radii(faults, faulted),
+      required ? std::vector<Vector2d>{*required} : std::vector<Vector2d>{});
   s.title = "Reachable task rates: " + m.name;
   s.subtitle = "slice by the plane " + RowName(c[0]) + ", " + RowName(c[1]) +
                " (the task's other rows 0, coordinates outside the task free): every rate there that actuator rates "
                "within their limits reach";
   s.set_class = "rate-set";
   const auto unit = [&](int coordinate) { return (coordinate < 3 ? angle_unit : m.length_unit) + "/s"; };
-  s.x_label = RateSymbol(c[0], EllipseKind::kVelocity) + " (" + RowName(c[0]) + ") [" + s.scale.prefix + unit(c[0]) + "]";
-  s.y_label = RateSymbol(c[1], EllipseKind::kVelocity) + " (" + RowName(c[1]) + ") [" + s.scale.prefix + unit(c[1]) + "]";
-  s.slices[0] = &before;
-  s.slices[1] = &after;
+  s.x_label = RateSymbol(c[0], EllipseKind::kVelocity) + " (" + RowName(c[0]) + ") [" + s.x_scale.prefix + unit(c[0]) + "]";
+  s.y_label = RateSymbol(c[1], EllipseKind::kVelocity) + " (" + RowName(c[1]) + ") [" + s.y_scale.prefix + unit(c[1]) + "]";
   const Analysis* cases[2] = {&nominal, &faulted};
   for (int i = 0; i < 2; ++i) {
     const CapacityResult* cap = cases[i]->capacity ? &*cases[i]->capacity : nullptr;
@@ -267,6 +328,7 @@ void RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Ana
            "Velocity limits from the file; boundary at 1/t* (the gauge of [ẋ; 0]) in " + std::to_string(kDirections) +
                " directions; utilization: the rate box's worst vertex",
            11);
+  return y;
 }
 
 }  // namespace
@@ -275,14 +337,11 @@ void WriteCapacitySvg(const Mechanism& mechanism, const FaultSet& faults, const 
                       const Analysis& faulted, const std::array<int, 2>& c, const CapacityPlot& what,
                       std::ostream& out) {
   OCMB_DEMAND(what.wrench || what.rates);
-  const int sections = (what.wrench ? 1 : 0) + (what.rates ? 1 : 0);
-  Svg svg(kWidth, sections * kSectionHeight);
+  Svg svg(kWidth, 0);
   double top = 0;
-  if (what.wrench) {
-    WrenchSection(svg, mechanism, faults, nominal, faulted, c, top);
-    top += kSectionHeight;
-  }
-  if (what.rates) RateSection(svg, mechanism, faults, nominal, faulted, c, what.angle_unit, top);
+  if (what.wrench) top = WrenchSection(svg, mechanism, faults, nominal, faulted, c, top) + kSectionGap;
+  if (what.rates) top = RateSection(svg, mechanism, faults, nominal, faulted, c, what.angle_unit, top) + kSectionGap;
+  svg.GrowTo(top);
   svg.Write(out);
 }
 

@@ -122,14 +122,18 @@ inline std::string TickLabel(double value, double step) {
   return buffer;
 }
 
-// Square plot area [−range, range]² (data units, already divided by `factor`).
+// Square plot area [−range, range]² (data units, already divided by `factor`);
+// the vertical axis has a range and factor of its own when y_range > 0.
 struct Panel {
   double x0 = 0, y0 = 0, size = 300;  // top-left corner and side, px
   double range = 1;                   // half-width in displayed units
   double factor = 1;                  // displayed = data / factor
+  double y_range = 0, y_factor = 1;   // the vertical axis's, when y_range > 0
   int id = 0;                         // for the clip path
+  double YRange() const { return y_range > 0 ? y_range : range; }
+  double YFactor() const { return y_range > 0 ? y_factor : factor; }
   double X(double u) const { return x0 + (u / factor + range) / (2 * range) * size; }
-  double Y(double v) const { return y0 + size - (v / factor + range) / (2 * range) * size; }
+  double Y(double v) const { return y0 + size - (v / YFactor() + YRange()) / (2 * YRange()) * size; }
   Vector2d P(const Vector2d& data) const { return Vector2d(X(data.x()), Y(data.y())); }
 };
 
@@ -154,22 +158,27 @@ inline Scale ChooseScale(double extent) {
 }
 
 
-inline void DrawAxes(Svg& svg, const Panel& p, double step, const std::string& x_label, const std::string& y_label) {
+// `y_step`: the vertical axis's tick step when it has a range of its own (Panel::y_range).
+inline void DrawAxes(Svg& svg, const Panel& p, double step, const std::string& x_label, const std::string& y_label,
+                     double y_step = 0) {
   svg.Raw("<defs><clipPath id=\"clip" + std::to_string(p.id) + "\"><rect x=\"" + Px(p.x0) + "\" y=\"" +
           Px(p.y0) + "\" width=\"" + Px(p.size) + "\" height=\"" + Px(p.size) + "\"/></clipPath></defs>");
   svg.Rect(p.x0, p.y0, p.size, p.size, "fill=\"#fbfbfb\" stroke=\"none\"");
-  const int ticks = static_cast<int>(std::round(p.range / step));
-  for (int i = -ticks; i <= ticks; ++i) {
-    const double v = i * step;
-    const double x = p.x0 + (v + p.range) / (2 * p.range) * p.size;
-    const double y = p.y0 + p.size - (v + p.range) / (2 * p.range) * p.size;
+  // Tick i of each axis in turn: with one range for both, the order of the elements does not depend on y_step.
+  const double sy = y_step > 0 ? y_step : step, ry = p.YRange();
+  const int nx = static_cast<int>(std::round(p.range / step)), ny = static_cast<int>(std::round(ry / sy));
+  for (int i = -std::max(nx, ny); i <= std::max(nx, ny); ++i) {
+    const bool on_x = std::abs(i) <= nx, on_y = std::abs(i) <= ny;
+    const double u = i * step, v = i * sy;
+    const double x = p.x0 + (u + p.range) / (2 * p.range) * p.size;
+    const double y = p.y0 + p.size - (v + ry) / (2 * ry) * p.size;
     const std::string grid = i == 0 ? Stroke("#9a9a9a", 1) : Stroke("#e2e2e2", 1);
-    svg.Line(x, p.y0, x, p.y0 + p.size, grid);
-    svg.Line(p.x0, y, p.x0 + p.size, y, grid);
-    svg.Line(x, p.y0 + p.size, x, p.y0 + p.size + 5, Stroke("#333333", 1));
-    svg.Line(p.x0 - 5, y, p.x0, y, Stroke("#333333", 1));
-    svg.Text(x, p.y0 + p.size + 18, TickLabel(v, step), 11, "middle");
-    svg.Text(p.x0 - 8, y + 4, TickLabel(v, step), 11, "end");
+    if (on_x) svg.Line(x, p.y0, x, p.y0 + p.size, grid);
+    if (on_y) svg.Line(p.x0, y, p.x0 + p.size, y, grid);
+    if (on_x) svg.Line(x, p.y0 + p.size, x, p.y0 + p.size + 5, Stroke("#333333", 1));
+    if (on_y) svg.Line(p.x0 - 5, y, p.x0, y, Stroke("#333333", 1));
+    if (on_x) svg.Text(x, p.y0 + p.size + 18, TickLabel(u, step), 11, "middle");
+    if (on_y) svg.Text(p.x0 - 8, y + 4, TickLabel(v, sy), 11, "end");
   }
   svg.Rect(p.x0, p.y0, p.size, p.size, Stroke("#333333", 1));
   svg.Text(p.x0 + p.size / 2, p.y0 + p.size + 38, x_label, 13, "middle");
