@@ -48,6 +48,11 @@ target_link_libraries(capacity_cases PRIVATE ocmb_core nlohmann_json::nlohmann_j
 target_include_directories(capacity_cases PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME capacity_matches_linear_programmes
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/capacity_lp_test.py $<TARGET_FILE:capacity_cases> 320)
+# The rate-set picture of plot --capacity read back from the SVG against linprog
+# from the analyze report's T and J̄ (the mirror platform, four fault sets).
+add_test(NAME capacity_rate_picture_matches_linear_programmes
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/capacity_picture_lp.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+          ${OCMB_TEST_TMP})
 
 # CLI tests: the real executable on the shipped files.
 foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test)
