@@ -2,7 +2,6 @@
 //           [--overlay | --capacity [wrench|rates|both]] [--rank-tol TOL] [--method fast|dense] -o OUT.svg
 // The paper's Fig. 2: the task ellipse of the nominal and the faulted mechanism;
 // --capacity: the slices of the available wrench set and the reachable task rates.
-#include <algorithm>
 #include <iostream>
 
 #include "common.hpp"
@@ -24,23 +23,10 @@ struct PlotArgs {
   AnalysisArgs analysis;
 };
 
-bool EveryActiveJointHas(const Mechanism& m, bool force) {
-  for (const Chain& c : m.chains)
-    for (const Joint& j : c.joints)
-      for (const Axis& a : j.axes)
-        if (a.active && !(force ? a.force_limit : a.velocity_limit)) return false;
-  return true;
-}
-
-bool InTask(const Mechanism& m, int row) {
-  return std::find(m.task_required.begin(), m.task_required.end(), row) != m.task_required.end();
-}
-
 // The sets --capacity draws: those asked for, or (auto) those the file's limits
 // and task give; with --coords outside the task, auto leaves the rates out and says so.
 io::CapacityPlot CapacitySets(const io::LoadedMechanism& loaded, const std::string& asked,
                               const std::array<int, 2>& c) {
-  const Mechanism& m = loaded.mechanism;
   io::CapacityPlot what;
   what.angle_unit = loaded.angle_unit;
   if (asked != "auto") {
@@ -48,17 +34,14 @@ io::CapacityPlot CapacitySets(const io::LoadedMechanism& loaded, const std::stri
     what.rates = asked != "wrench";
     return what;
   }
-  what.wrench = EveryActiveJointHas(m, true);
-  what.rates = EveryActiveJointHas(m, false) && !m.task_required.empty();
-  if (what.rates && !(InTask(m, c[0]) && InTask(m, c[1]))) {
-    if (what.wrench) {
-      what.rates = false;
-      std::cerr << "plot: note: --capacity draws the available wrench set only: the reachable task rates are "
-                   "defined on the task's rows, and "
-                << kTaskCoordinateNames[InTask(m, c[0]) ? c[1] : c[0]]
-                << " is not one; choose two task rows with --coords for both, or say --capacity wrench\n";
-    }
-    // else the rate set alone: it throws with what to do.
+  std::string left_out;
+  what = io::CapacitySetsFor(loaded.mechanism, c, loaded.angle_unit, &left_out);
+  if (!left_out.empty()) {
+    if (what.wrench)
+      std::cerr << "plot: note: --capacity draws the available wrench set only: " << left_out
+                << "; choose two task rows with --coords for both, or say --capacity wrench\n";
+    else
+      what.rates = true;  // the rate set alone: it throws with what to do
   }
   if (!what.wrench && !what.rates)
     throw InputError("no set to draw: the available wrench set needs a force limit on every active joint and the "

@@ -1,7 +1,8 @@
 // ocmb report FILE [--fail F]… [--scenario NAME]… [scan options] [--coords rx,ry]
 //             [--map-axes x,y] [--map-grid N] -o report.html
 // One self-contained HTML page: the verdict, the tables, the drawing, the
-// ellipses, the scan and a map (README "The HTML report").
+// ellipses, the capacity sets when the file gives limits, the scan and a map
+// (README "The HTML report").
 #include <sstream>
 
 #include "common.hpp"
@@ -68,6 +69,14 @@ void RegisterReport(CLI::App& app, int& exit_code) {
     r.ellipse_svg = ToString([&](std::ostream& s) {
       io::WriteEllipseSvg(nominal, faulted, coordinates, EllipseKind::kVelocity, io::EllipseLayout::kSideBySide, s);
     });
+    std::string left_out;
+    const io::CapacityPlot sets = io::CapacitySetsFor(loaded.mechanism, coordinates, loaded.angle_unit, &left_out);
+    if (sets.wrench || sets.rates) {
+      r.capacity_svg = ToString([&](std::ostream& s) {
+        io::WriteCapacitySvg(loaded.mechanism, faults, nominal, faulted, coordinates, sets, s);
+      });
+      if (!left_out.empty()) r.capacity_note = "No rate set: " + left_out + " (see --coords).";
+    }
     const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
     Progress progress("sets");
     r.scan = io::ScanReportTree(Scan(loaded.mechanism, scan_options, nullptr, std::ref(progress)), scan_options, units,

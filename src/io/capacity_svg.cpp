@@ -3,6 +3,7 @@
 // set on one scale (one per axis when the rows' units differ; README "Capacity
 // after faults"), with the load the
 // mechanism must apply and the required rates marked.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -331,7 +332,34 @@ double RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const A
   return y;
 }
 
+bool EveryActiveJointHas(const Mechanism& m, bool force) {
+  for (const Chain& c : m.chains)
+    for (const Joint& j : c.joints)
+      for (const Axis& a : j.axes)
+        if (a.active && !(force ? a.force_limit : a.velocity_limit)) return false;
+  return true;
+}
+
 }  // namespace
+
+CapacityPlot CapacitySetsFor(const Mechanism& m, const std::array<int, 2>& c, const std::string& angle_unit,
+                             std::string* left_out) {
+  CapacityPlot what;
+  what.angle_unit = angle_unit;
+  what.wrench = EveryActiveJointHas(m, true);
+  what.rates = EveryActiveJointHas(m, false) && !m.task_required.empty();
+  if (left_out) left_out->clear();
+  const auto in_task = [&](int row) {
+    return std::find(m.task_required.begin(), m.task_required.end(), row) != m.task_required.end();
+  };
+  if (what.rates && !(in_task(c[0]) && in_task(c[1]))) {
+    what.rates = false;
+    if (left_out)
+      *left_out = std::string("the reachable task rates are defined on the task's rows, and ") +
+                  kTaskCoordinateNames[in_task(c[0]) ? c[1] : c[0]] + " is not one";
+  }
+  return what;
+}
 
 void WriteCapacitySvg(const Mechanism& mechanism, const FaultSet& faults, const Analysis& nominal,
                       const Analysis& faulted, const std::array<int, 2>& c, const CapacityPlot& what,

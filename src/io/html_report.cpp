@@ -125,6 +125,12 @@ void WriteHtmlReport(const HtmlReport& r, std::ostream& out) {
   Figure(out, r.drawing_svg, "draw", "The mechanism at its pose, the faults marked (ocmb draw).");
   out << "<h2>Task ellipses</h2>\n";
   Figure(out, r.ellipse_svg, "ellipse", "The velocity ellipse of the task rows, nominal and faulted (ocmb plot).");
+  if (!r.capacity_svg.empty()) {
+    out << "<h2>Capacity after faults</h2>\n";
+    Figure(out, r.capacity_svg, "capacity",
+           "Slices of the available wrench set and of the reachable task rates within the file's limits, nominal and "
+           "faulted (ocmb plot --capacity)." + (r.capacity_note.empty() ? "" : " " + r.capacity_note));
+  }
   out << "<h2>Fault scan</h2>\n";
   ScanTable(out, r.scan);
   Figure(out, r.scan_svg, "scan", "Tolerated fraction and worst manipulability per number of faults (ocmb scan --plot).");

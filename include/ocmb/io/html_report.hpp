@@ -16,6 +16,8 @@ struct HtmlReport {
   std::string scan_text;            ///< WriteScanText of it
   /// Whole SVG documents, as the writers make them; an empty map gets `map_note` instead.
   std::string drawing_svg, ellipse_svg, scan_svg, map_svg, map_note;
+  /// WriteCapacitySvg of the sets the file's limits give (CapacitySetsFor); empty: none.
+  std::string capacity_svg, capacity_note;
 };
 
 /// Writes the page. Each SVG goes inline (its XML declaration dropped, its ids

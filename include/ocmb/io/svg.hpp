@@ -38,6 +38,14 @@ struct CapacityPlot {
   std::string angle_unit = "rad";  ///< the file's: rotation rates are shown per second in it ("rad" or "deg")
 };
 
+/// The sets plain `ocmb plot --capacity` draws and `ocmb report` shows: the
+/// wrench set when every active joint has a force limit, the rates when every
+/// one has a velocity limit and the task names both `coordinates`. When the
+/// limits and a task would give the rates but a coordinate is not a task row,
+/// `left_out` (if given) gets the sentence why; else it is cleared.
+CapacityPlot CapacitySetsFor(const Mechanism& mechanism, const std::array<int, 2>& coordinates,
+                             const std::string& angle_unit, std::string* left_out = nullptr);
+
 /// `ocmb plot --capacity`: slices by the plane of the task rows `coordinates`,
 /// nominal and with `faults` side by side, each set on one scale. The wrench
 /// set {f : Tᵀτ = J̄ᵀf for some τ within the force limits} through the origin
