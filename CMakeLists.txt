@@ -62,6 +62,13 @@ add_library(ocmb_core
   src/core/task.cpp
   src/core/track.cpp
   src/core/workspace_map.cpp)
+# The small files, whose compile time is mostly Eigen's headers, in one batch
+# (a unity build, as ocmb_io below); the large ones, with the hot paths, alone.
+set_source_files_properties(src/core/error.cpp src/core/exact_sum.cpp src/core/manipulability.cpp
+  src/core/mechanism.cpp src/core/hexapod.cpp src/core/fault.cpp src/core/strut_basis.cpp src/core/capacity_slice.cpp
+  src/core/statics.cpp src/core/verdict.cpp src/core/scan.cpp src/core/task.cpp src/core/workspace_map.cpp
+  PROPERTIES UNITY_GROUP core_small)
+set_target_properties(ocmb_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 add_library(ocmb::core ALIAS ocmb_core)
 set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_core)
 target_include_directories(ocmb_core PUBLIC
@@ -101,10 +108,10 @@ target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers shared with the core (names.hpp)
 target_link_libraries(ocmb_io PUBLIC ocmb_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_compile_options(ocmb_io PRIVATE ${OCMB_WARNINGS})
-# The file readers and writers and the command line are off the hot path: -O2
+# The file readers and writers and the command line are off the hot path: -O1
 # instead of Release's -O3 compiles them faster (the first run builds them).
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  target_compile_options(ocmb_io PRIVATE -O2)
+  target_compile_options(ocmb_io PRIVATE -O1)
 endif()
 # Compiled in batches of files (a unity build): the shared headers (Eigen,
 # nlohmann-json, CLI11, about 5 s a file) are then compiled once per batch.
@@ -143,7 +150,7 @@ target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design CLI11::CLI11)
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  target_compile_options(ocmb PRIVATE -O2)
+  target_compile_options(ocmb PRIVATE -O1)
 endif()
 set_target_properties(ocmb PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)  # as ocmb_io
 

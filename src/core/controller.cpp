@@ -122,7 +122,7 @@ const CycleMaps& Controller::Evaluate() {
     TQ.noalias() = T_file.lazyProduct(Q);
     K.noalias() = TQ.lazyProduct(R_inverse.transpose());
   } else if (n_bar > 0 && maps_.task_rank > 0) {  // rank-deficient: the truncated SVD
-    const Eigen::JacobiSVD<small::SixRows> svd(SJbar, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const small::Svd svd(small::Matrix(SJbar), Eigen::ComputeThinU | Eigen::ComputeThinV);
     const Index r = std::min<Index>(maps_.task_rank, svd.singularValues().size());
     small::Matrix pseudo_inverse(n_bar, task);
     pseudo_inverse.noalias() = svd.matrixV().leftCols(r) *

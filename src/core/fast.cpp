@@ -163,7 +163,7 @@ void FastAnalyzer::Impl::FactorVariant(int chain, Variant& v) const {
     v.B = v.W * J_a;
     v.active_norm = J_a.cols() == 1 ? J_a.norm()
                     : J_a.cols() == 0 ? 0.0
-                                      : Eigen::JacobiSVD<small::SixRows>(small::SixRows(J_a)).singularValues()(0);
+                                      : small::Svd(small::Matrix(J_a)).singularValues()(0);
   } else {
     const MatrixXd J_a = Columns(J_i, v.active_axes);
     v.B = v.W * J_a;

@@ -198,7 +198,7 @@ bool ClearTask(const ClearSteps& c, const TaskReference& reference, double activ
   f.dof = ClearRank<small::SixCols>(c.Jbar, keep * scale_J, drop * scale_J_lower, &f.velocity_volume);
   if (f.dof < 0) return false;
   if (f.dof < std::min<Index>(6, n_bar))  // rank-deficient: |det R11| is not Π σ
-    f.velocity_volume = Eigen::JacobiSVD<small::SixRows>(c.Jbar).singularValues().head(f.dof).prod();
+    f.velocity_volume = small::Svd(small::Matrix(c.Jbar)).singularValues().head(f.dof).prod();
   small::SixRows SJbar(task_rows, n_bar);
   for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = c.Jbar.row(reference.rows[static_cast<size_t>(i)]);
   double product = 0;
@@ -208,7 +208,7 @@ bool ClearTask(const ClearSteps& c, const TaskReference& reference, double activ
   if (f.task_rank == reference.nominal_rank && full) {
     *manipulability = product;
   } else if (f.task_rank >= reference.nominal_rank) {  // the first nominal_rank semi-axes only
-    const Eigen::JacobiSVD<small::SixRows> svd(SJbar);
+    const small::Svd svd{small::Matrix(SJbar)};
     *manipulability = svd.singularValues().head(reference.nominal_rank).prod();
   }
   return true;

@@ -1,4 +1,3 @@
 #include "small_svd.hpp"
 
-template class Eigen::JacobiSVD<ocmb::small::SixRows>;
 template class Eigen::JacobiSVD<ocmb::small::Matrix>;
