@@ -12,15 +12,28 @@
 
 namespace ocmb {
 
-std::vector<double> WrenchSliceRadii(const Mechanism& m, const FaultSet& faults, const Kinematics& k,
-                                     const std::array<int, 2>& rows, const std::vector<Eigen::Vector2d>& directions) {
+namespace {
+
+// The active joints of `faults` (T's rows); each that still acts must have its
+// `limit` on both sides of 0, else InputError(`missing`).
+std::vector<ActuatorSlot> LimitedSlots(const Mechanism& m, const FaultSet& faults, const Kinematics& k,
+                                       Range ActuatorSlot::*limit, const char* missing) {
   std::vector<ActuatorSlot> slots;
   ActuatorSlots(m, ApplyFaults(m, faults), slots);
   OCMB_DEMAND(slots.size() == static_cast<size_t>(k.T.rows()));
   for (const ActuatorSlot& s : slots)
-    if (!s.stuck && !(s.force.min < 0 && s.force.max > 0))
-      throw InputError("the available wrench set needs a force limit on every active joint: add 'limits: {force: …}' "
-                       "(README \"Capacity after faults\")");
+    if (!s.stuck && !((s.*limit).min < 0 && (s.*limit).max > 0)) throw InputError(missing);
+  return slots;
+}
+
+}  // namespace
+
+std::vector<double> WrenchSliceRadii(const Mechanism& m, const FaultSet& faults, const Kinematics& k,
+                                     const std::array<int, 2>& rows, const std::vector<Eigen::Vector2d>& directions) {
+  const std::vector<ActuatorSlot> slots =
+      LimitedSlots(m, faults, k, &ActuatorSlot::force,
+                   "the available wrench set needs a force limit on every active joint: add 'limits: {force: …}' "
+                   "(README \"Capacity after faults\")");
   const double L = m.characteristic_length;
   CapacityProblem p;
   p.load = true;
@@ -57,13 +70,10 @@ std::vector<double> RateSliceRadii(const Mechanism& m, const FaultSet& faults, c
     at[i] = found - task.begin();
   }
   OCMB_DEMAND(at[0] != at[1]);
-  std::vector<ActuatorSlot> slots;
-  ActuatorSlots(m, ApplyFaults(m, faults), slots);
-  OCMB_DEMAND(slots.size() == static_cast<size_t>(k.T.rows()));
-  for (const ActuatorSlot& s : slots)
-    if (!s.stuck && !(s.velocity.min < 0 && s.velocity.max > 0))
-      throw InputError("the reachable task rates need a velocity limit on every active joint: add "
-                       "'limits: {velocity: …}' (README \"Capacity after faults\")");
+  const std::vector<ActuatorSlot> slots =
+      LimitedSlots(m, faults, k, &ActuatorSlot::velocity,
+                   "the reachable task rates need a velocity limit on every active joint: add "
+                   "'limits: {velocity: …}' (README \"Capacity after faults\")");
   const double L = m.characteristic_length;
   CapacityProblem p;
   p.rates = true;
