@@ -92,6 +92,22 @@ TEST_CASE("map: each cell's order is what ocmb scan says at that cell's pose", "
   CHECK(centre["pose"]["position"][2].get<double>() == Approx(1.443376));
 }
 
+TEST_CASE("map: the threads take cells in turn, and the map does not depend on their number", "[map]") {
+  const std::string file = ThresholdFile();
+  const std::string args = "'" + file + "' --axes x,y --grid 9 --span 0.03 --kinds stuck --only '*-actuator' --max-faults 2";
+  const json one = MapJson(args + " --threads 1");
+  int ones = 0, zeros = 0, blank = 0;
+  for (const json& c : one["cells"]) {
+    if (!c["within_stroke"].get<bool>()) ++blank;
+    else (c["fault_tolerance_order"].get<int>() > 0 ? ones : zeros) += 1;
+  }
+  CHECK(ones > 0);  // a map with every kind of cell
+  CHECK(zeros > 0);
+  CHECK(blank > 0);
+  for (const char* threads : {" --threads 2", " --threads 3", " --threads 200"})
+    CHECK(MapJson(args + threads).dump() == one.dump());
+}
+
 TEST_CASE("map: blank cells are exactly the poses that put a strut outside its stroke", "[map]") {
   const ocmb::test::UwHexapod h = ocmb::test::ReadUwHexapod();
   const json map = MapJson("mechanisms/uw_hexapod.yaml --axes x,y --grid 15 --span 0.04 --kinds torque --max-faults 1");

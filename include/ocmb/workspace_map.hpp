@@ -48,8 +48,10 @@ double DefaultMapSpan(const HexapodSpec& spec, const Pose& pose, int axis);
 
 /// Scans `mechanism` (a hexapod built from `spec`) at every pose of the grid,
 /// as `ocmb scan --workspace` does at each of its poses; cells whose pose puts
-/// a strut outside its stroke are left unscanned. `progress` gets (cells done,
-/// cells). Throws InputError for bad options (axes, grid, span).
+/// a strut outside its stroke are left unscanned. `options.scan.threads`
+/// threads take the cells in turn (each cell's scan on one thread); the map
+/// does not depend on their number. `progress` gets (cells done, cells), one
+/// call at a time. Throws InputError for bad options (axes, grid, span).
 WorkspaceMap MapWorkspace(const Mechanism& mechanism, const HexapodSpec& spec, const Pose& pose,
                           const MapOptions& options, const std::function<void(int, int)>& progress = nullptr);
 

@@ -1,8 +1,12 @@
 #include "ocmb/workspace_map.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "ocmb/analysis.hpp"
 #include "ocmb/error.hpp"
@@ -59,6 +63,30 @@ double Largest(double now, double value) { return std::isnan(value) ? now : std:
 
 }  // namespace
 
+namespace {
+
+// Scans `cell` (its pose set) unless its pose puts a strut outside its stroke.
+// Returns the scan's capacity criteria {load, rates} when it scanned.
+std::array<bool, 2> ScanCell(const Mechanism& mechanism, const HexapodSpec& spec, const ScanOptions& options,
+                             MapCell& cell) {
+  const Mechanism at = RebuildHexapod(mechanism, spec, cell.pose);
+  const Analysis nominal = Analyze(at, {}, options.analysis);
+  cell.within_stroke = !nominal.hexapod || nominal.hexapod->within_stroke;
+  if (!cell.within_stroke) return {false, false};
+  const ScanSummary s = Scan(at, options);
+  cell.fault_tolerance_order = s.fault_tolerance_order;
+  cell.worst_load_utilization = s.nominal_load_utilization;
+  cell.worst_rate_utilization = s.nominal_rate_utilization;
+  for (const SizeSummary& z : s.by_size) {
+    cell.worst_manipulability_ratio = std::min(cell.worst_manipulability_ratio, z.worst_manipulability_ratio);
+    if (z.worst_load.found()) cell.worst_load_utilization = Largest(cell.worst_load_utilization, z.worst_load.value);
+    if (z.worst_rate.found()) cell.worst_rate_utilization = Largest(cell.worst_rate_utilization, z.worst_rate.value);
+  }
+  return {s.load, s.rates};
+}
+
+}  // namespace
+
 WorkspaceMap MapWorkspace(const Mechanism& mechanism, const HexapodSpec& spec, const Pose& pose,
                           const MapOptions& options, const std::function<void(int, int)>& progress) {
   Check(options);
@@ -77,25 +105,42 @@ WorkspaceMap MapWorkspace(const Mechanism& mechanism, const HexapodSpec& spec, c
         cell.offset[k] = options.span[k] * (2.0 * index[k] / (n - 1) - 1);
         Move(cell.pose, options.axes[k], cell.offset[k]);
       }
-      const Mechanism at = RebuildHexapod(mechanism, spec, cell.pose);
-      const Analysis nominal = Analyze(at, {}, options.scan.analysis);
-      cell.within_stroke = !nominal.hexapod || nominal.hexapod->within_stroke;
-      if (cell.within_stroke) {
-        const ScanSummary s = Scan(at, options.scan);
-        map.load = s.load;
-        map.rates = s.rates;
-        cell.fault_tolerance_order = s.fault_tolerance_order;
-        cell.worst_load_utilization = s.nominal_load_utilization;
-        cell.worst_rate_utilization = s.nominal_rate_utilization;
-        for (const SizeSummary& z : s.by_size) {
-          cell.worst_manipulability_ratio = std::min(cell.worst_manipulability_ratio, z.worst_manipulability_ratio);
-          if (z.worst_load.found()) cell.worst_load_utilization = Largest(cell.worst_load_utilization, z.worst_load.value);
-          if (z.worst_rate.found()) cell.worst_rate_utilization = Largest(cell.worst_rate_utilization, z.worst_rate.value);
-        }
-      }
       map.cells.push_back(cell);
-      if (progress) progress(static_cast<int>(map.cells.size()), cells);
     }
+  }
+  // The threads take cells in turn, each cell scanned on one thread: a cell's
+  // scan is small, and its own threads would cost more than they save. The
+  // cells do not depend on the number of threads.
+  ScanOptions one_thread = options.scan;
+  one_thread.threads = 1;
+  std::vector<std::array<bool, 2>> criteria(static_cast<size_t>(cells), {false, false});
+  std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex lock;  // guards done, error and the progress callback
+  int done = 0;
+  std::exception_ptr error;
+  const auto run = [&] {
+    for (int i; !failed && (i = next++) < cells;) {
+      try {
+        criteria[static_cast<size_t>(i)] = ScanCell(mechanism, spec, one_thread, map.cells[static_cast<size_t>(i)]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> guard(lock);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+      const std::lock_guard<std::mutex> guard(lock);
+      ++done;
+      if (progress && !failed) progress(done, cells);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(std::max(1, options.scan.threads), cells); ++t) pool.emplace_back(run);
+  run();
+  for (std::thread& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  for (const std::array<bool, 2>& c : criteria) {
+    map.load = map.load || c[0];
+    map.rates = map.rates || c[1];
   }
   if (!map.load && !map.rates) {  // no cell scanned: the file still says what it asks for
     map.load = mechanism.load.has_value();
