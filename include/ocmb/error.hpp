@@ -34,5 +34,13 @@ class InternalError : public std::logic_error {
 
 }  // namespace ocmb
 
+// The file's name without its folder where the compiler gives it (GCC 12,
+// Clang 9): the same text wherever the tree is checked out, so a file compiled
+// in a unity batch is still a compiler-cache hit in another clone.
+#ifdef __FILE_NAME__
+#define OCMB_SOURCE_FILE __FILE_NAME__
+#else
+#define OCMB_SOURCE_FILE __FILE__
+#endif
 #define OCMB_DEMAND(condition) \
-  ((condition) ? (void)0 : ::ocmb::DemandFailed(#condition, __FILE__, __LINE__))
+  ((condition) ? (void)0 : ::ocmb::DemandFailed(#condition, OCMB_SOURCE_FILE, __LINE__))
