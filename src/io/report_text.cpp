@@ -14,9 +14,7 @@ namespace {
 std::string G(double x, int digits = 4) {
   if (!std::isfinite(x)) return "unbounded";
   if (std::abs(x) < 1e-13) x = 0;
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
+  return Significant(x, digits);
 }
 
 // Small numbers (residuals, margins) in exponent form; below 1e-13 rounding

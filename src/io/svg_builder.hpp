@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ocmb/mechanism.hpp"
+#include "number_text.hpp"
 #include "ocmb/track.hpp"
 #include "svg_text.hpp"
 #include "xml_escape.hpp"
@@ -32,9 +33,7 @@ inline std::string Px(double value) {
 inline std::string Short(double value, int digits = 4) {
   if (!std::isfinite(value)) return "unbounded";
   if (std::abs(value) < 1e-300) return "0";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-  return buffer;
+  return Significant(value, digits);
 }
 
 inline std::string Superscript(int exponent) {
