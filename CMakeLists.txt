@@ -41,39 +41,46 @@ set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conve
 # --- core: the mathematics, Eigen only, no I/O ---------------------------------
 add_library(ocmb_core
   src/core/error.cpp
-  src/core/linalg.cpp
-  src/core/exact_sum.cpp
-  src/core/manipulability.cpp
-  src/core/mechanism.cpp
-  src/core/hexapod.cpp
-  src/core/fault.cpp
-  src/core/kinematics.cpp
-  src/core/fast.cpp
-  src/core/fast_evaluate.cpp
-  src/core/small_svd.cpp
-  src/core/strut_basis.cpp
-  src/core/capacity.cpp
-  src/core/capacity_slice.cpp
-  src/core/controller.cpp
-  src/core/statics.cpp
-  src/core/verdict.cpp
-  src/core/scan.cpp
   src/core/analysis.cpp
-  src/core/task.cpp
-  src/core/track.cpp
-  src/core/workspace_map.cpp)
+  # kinematics/: the mechanism, chain Jacobians, the dense and fast paths, small QR/SVD
+  src/core/kinematics/linalg.cpp
+  src/core/kinematics/manipulability.cpp
+  src/core/kinematics/mechanism.cpp
+  src/core/kinematics/hexapod.cpp
+  src/core/kinematics/kinematics.cpp
+  src/core/kinematics/fast.cpp
+  src/core/kinematics/fast_evaluate.cpp
+  src/core/kinematics/small_svd.cpp
+  src/core/kinematics/strut_basis.cpp
+  # faults/: faults, the task reference, the verdict, scans
+  src/core/faults/exact_sum.cpp
+  src/core/faults/fault.cpp
+  src/core/faults/task.cpp
+  src/core/faults/verdict.cpp
+  src/core/faults/scan.cpp
+  # capacity/: static forces, capacity after faults, its slices
+  src/core/capacity/statics.cpp
+  src/core/capacity/capacity.cpp
+  src/core/capacity/capacity_slice.cpp
+  # workspace/: maps over poses
+  src/core/workspace/workspace_map.cpp
+  # control/: the per-cycle controller, tracking
+  src/core/control/controller.cpp
+  src/core/control/track.cpp)
 # The small files, whose compile time is mostly Eigen's headers, in one batch
 # (a unity build, as ocmb_io below); the large ones, with the hot paths, alone.
-set_source_files_properties(src/core/error.cpp src/core/exact_sum.cpp src/core/manipulability.cpp
-  src/core/mechanism.cpp src/core/hexapod.cpp src/core/fault.cpp src/core/strut_basis.cpp src/core/capacity_slice.cpp
-  src/core/statics.cpp src/core/verdict.cpp src/core/scan.cpp src/core/task.cpp src/core/workspace_map.cpp
+set_source_files_properties(src/core/error.cpp src/core/faults/exact_sum.cpp src/core/kinematics/manipulability.cpp
+  src/core/kinematics/mechanism.cpp src/core/kinematics/hexapod.cpp src/core/faults/fault.cpp
+  src/core/kinematics/strut_basis.cpp src/core/capacity/capacity_slice.cpp src/core/capacity/statics.cpp
+  src/core/faults/verdict.cpp src/core/faults/scan.cpp src/core/faults/task.cpp src/core/workspace/workspace_map.cpp
   PROPERTIES UNITY_GROUP core_small)
 set_target_properties(ocmb_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 add_library(ocmb::core ALIAS ocmb_core)
 set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_core)
 target_include_directories(ocmb_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers across the core's folders
 target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
 target_compile_definitions(ocmb_core PUBLIC OCMB_VERSION="${PROJECT_VERSION}")

@@ -3,7 +3,7 @@
 // rx, ry. Each cycle: move the model to the measured pose, evaluate, command
 // the actuators with θ̇_a = T (S J̄)⁺ ẋ; the payload then moves with V = J̄ Tᵀ θ̇_a.
 // Usage: controller_loop [mechanisms/uw_hexapod.yaml]
-#include <ocmb/controller.hpp>
+#include <ocmb/control/controller.hpp>
 #include <ocmb/io/load.hpp>
 
 #include <cmath>

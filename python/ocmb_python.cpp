@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "ocmb/analysis.hpp"
-#include "ocmb/controller.hpp"
+#include "ocmb/control/controller.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/load.hpp"
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
-#include "ocmb/scan.hpp"
+#include "ocmb/faults/scan.hpp"
 
 namespace py = pybind11;
 

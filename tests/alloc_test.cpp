@@ -8,8 +8,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "ocmb/controller.hpp"
-#include "ocmb/fast.hpp"
+#include "ocmb/control/controller.hpp"
+#include "ocmb/kinematics/fast.hpp"
 #include "test_util.hpp"
 
 namespace {

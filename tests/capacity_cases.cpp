@@ -15,7 +15,7 @@
 #include <iostream>
 #include <random>
 
-#include "ocmb/fast.hpp"
+#include "ocmb/kinematics/fast.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;

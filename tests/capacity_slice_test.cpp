@@ -7,7 +7,7 @@
 #include <string>
 
 #include "ocmb/analysis.hpp"
-#include "ocmb/capacity.hpp"
+#include "ocmb/capacity/capacity.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/load.hpp"
 #include "test_paths.hpp"

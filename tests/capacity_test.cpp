@@ -6,8 +6,8 @@
 // tests/capacity_lp_test.py.
 #include <catch2/catch.hpp>
 
-#include "ocmb/fast.hpp"
-#include "ocmb/hexapod.hpp"
+#include "ocmb/kinematics/fast.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;

@@ -1,7 +1,7 @@
 // The per-cycle API (model apart from data) against a mechanism rebuilt from
 // scratch at every pose and analysed by Analyze (dense and fast): the moved
 // joints, T, J̄, the command map and M agree, basis-free; and M J̄ = T (eq. 32).
-#include "ocmb/controller.hpp"
+#include "ocmb/control/controller.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,11 +1,11 @@
 // The fast per-chain path against the paper's dense form on seeded random
 // mechanisms and fault sets, near-singular ones included (README "Conventions and choices": invariants
 // agree to 1e-9 relative).
-#include "ocmb/fast.hpp"
+#include "ocmb/kinematics/fast.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "ocmb/scan.hpp"
+#include "ocmb/faults/scan.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;

@@ -1,4 +1,4 @@
-#include "ocmb/fault.hpp"
+#include "ocmb/faults/fault.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // The paper's §4 example on a cubic (mutually orthogonal) hexapod, each figure
 // checked against an independent computation: M from strut-length finite
 // differences, the faulted mobility from rigid-body geometry, M J̄ = T.
-#include "ocmb/hexapod.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 
 #include <catch2/catch.hpp>
 

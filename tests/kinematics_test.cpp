@@ -1,7 +1,7 @@
 // The dense paper form against independent computations: finite differences of
 // forward kinematics, the constraint equation solved directly, the virtual-work
 // balance of eq. (11), chain order and length unit.
-#include "ocmb/kinematics.hpp"
+#include "ocmb/kinematics/kinematics.hpp"
 
 #include <catch2/catch.hpp>
 

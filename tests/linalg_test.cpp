@@ -1,4 +1,4 @@
-#include "ocmb/linalg.hpp"
+#include "ocmb/kinematics/linalg.hpp"
 
 #include <catch2/catch.hpp>
 #include <random>

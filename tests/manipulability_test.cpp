@@ -2,15 +2,15 @@
 // independent computations: the ellipsoids' semi-axes, Ukidve, McInroy &
 // Jafari's determinant r = sqrt(det(M_fᵀM_f)/det(MᵀM)) from the inverse
 // Jacobian (paper eq. 29), and Cauchy–Binet's mean r² over all k-sets.
-#include "ocmb/manipulability.hpp"
+#include "ocmb/kinematics/manipulability.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <numeric>
 
 #include "ocmb/analysis.hpp"
-#include "ocmb/exact_sum.hpp"
-#include "ocmb/scan.hpp"
+#include "ocmb/faults/exact_sum.hpp"
+#include "ocmb/faults/scan.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;

@@ -1,4 +1,4 @@
-#include "ocmb/mechanism.hpp"
+#include "ocmb/kinematics/mechanism.hpp"
 
 #include <catch2/catch.hpp>
 

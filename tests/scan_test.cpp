@@ -1,7 +1,7 @@
 // ocmb scan: per-set figures equal Analyze() on the same sets, thread counts and
 // shards do not change the result, and the cubic hexapod's actuator scan is
 // explained by its geometry.
-#include "ocmb/scan.hpp"
+#include "ocmb/faults/scan.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
-// The fast path's stack QR (src/core/small_qr.hpp) against Eigen's
+// The fast path's stack QR (src/core/kinematics/small_qr.hpp) against Eigen's
 // factorisations and the properties the certificates rely on.
-#include "small_qr.hpp"
+#include "kinematics/small_qr.hpp"
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>

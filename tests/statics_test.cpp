@@ -2,11 +2,11 @@
 // virtual-work equation (11) on seeded random mechanisms and fault sets, the
 // closed form eq. (22) of the internal force, and τ = M⁻ᵀ f for a nominal
 // 6-strut hexapod (M the inverse Jacobian, eq. 29).
-#include "ocmb/statics.hpp"
+#include "ocmb/capacity/statics.hpp"
 
 #include <catch2/catch.hpp>
 
-#include "ocmb/hexapod.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;

@@ -1,15 +1,15 @@
-// The strut's closed-form constraint (src/core/strut_basis.hpp): the σ_5 bound
+// The strut's closed-form constraint (src/core/kinematics/strut_basis.hpp): the σ_5 bound
 // holds against the SVD on random geometry and is not vacuous; W is the left
 // null space of J_ip; the certificate refuses what it cannot decide.
-#include "strut_basis.hpp"
+#include "kinematics/strut_basis.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "ocmb/hexapod.hpp"
-#include "ocmb/kinematics.hpp"
-#include "ocmb/linalg.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/kinematics/kinematics.hpp"
+#include "ocmb/kinematics/linalg.hpp"
 #include "test_util.hpp"
 
 using namespace ocmb;

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "ocmb/analysis.hpp"
-#include "ocmb/hexapod.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 
 namespace ocmb::test {
 

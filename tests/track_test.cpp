@@ -10,7 +10,7 @@
 
 #include "ocmb/error.hpp"
 #include "ocmb/io/load.hpp"
-#include "ocmb/track.hpp"
+#include "ocmb/control/track.hpp"
 #include "test_paths.hpp"
 #include "track_args.hpp"
 #include "test_util.hpp"

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/capacity.hpp"
-#include "ocmb/fault.hpp"
-#include "ocmb/kinematics.hpp"
-#include "ocmb/manipulability.hpp"
-#include "ocmb/mechanism.hpp"
-#include "ocmb/task.hpp"
-#include "ocmb/verdict.hpp"
+#include "ocmb/capacity/capacity.hpp"
+#include "ocmb/faults/fault.hpp"
+#include "ocmb/kinematics/kinematics.hpp"
+#include "ocmb/kinematics/manipulability.hpp"
+#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/faults/task.hpp"
+#include "ocmb/faults/verdict.hpp"
 
 namespace ocmb {
 

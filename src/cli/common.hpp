@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "ocmb/io/load.hpp"
-#include "ocmb/kinematics.hpp"
+#include "ocmb/kinematics/kinematics.hpp"
 
 namespace ocmb::cli {
 

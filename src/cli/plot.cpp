@@ -9,7 +9,7 @@
 #include "ocmb/analysis.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/svg.hpp"
-#include "ocmb/track.hpp"
+#include "ocmb/control/track.hpp"
 
 namespace ocmb::cli {
 

@@ -11,7 +11,7 @@
 #include "ocmb/io/map_report.hpp"
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/svg.hpp"
-#include "ocmb/track.hpp"
+#include "ocmb/control/track.hpp"
 #include "scan_args.hpp"
 #include "track_args.hpp"
 

@@ -9,7 +9,7 @@
 #include "ocmb/error.hpp"
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
-#include "ocmb/scan.hpp"
+#include "ocmb/faults/scan.hpp"
 
 namespace ocmb::cli {
 

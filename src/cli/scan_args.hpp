@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common.hpp"
-#include "ocmb/scan.hpp"
+#include "ocmb/faults/scan.hpp"
 
 namespace ocmb::cli {
 

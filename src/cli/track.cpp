@@ -11,7 +11,7 @@
 #include "ocmb/error.hpp"
 #include "ocmb/io/svg.hpp"
 #include "ocmb/io/track_report.hpp"
-#include "ocmb/track.hpp"
+#include "ocmb/control/track.hpp"
 
 namespace ocmb::cli {
 

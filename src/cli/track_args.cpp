@@ -8,8 +8,8 @@
 
 #include "names.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/fault.hpp"
-#include "ocmb/mechanism.hpp"
+#include "ocmb/faults/fault.hpp"
+#include "ocmb/kinematics/mechanism.hpp"
 
 namespace ocmb::cli {
 

@@ -3,7 +3,7 @@
 #include <array>
 #include <string>
 
-#include "ocmb/track.hpp"
+#include "ocmb/control/track.hpp"
 
 namespace ocmb::cli {
 

@@ -1,14 +1,14 @@
 #include "ocmb/analysis.hpp"
 
-#include "kinematics_internal.hpp"
+#include "kinematics/kinematics_internal.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "ocmb/error.hpp"
-#include "ocmb/fast.hpp"
-#include "ocmb/hexapod.hpp"
-#include "ocmb/statics.hpp"
+#include "ocmb/kinematics/fast.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/capacity/statics.hpp"
 
 namespace ocmb {
 

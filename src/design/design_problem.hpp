@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/hexapod.hpp"
-#include "ocmb/scan.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/faults/scan.hpp"
 
 namespace ocmb::design {
 

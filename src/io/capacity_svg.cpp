@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/capacity.hpp"
+#include "ocmb/capacity/capacity.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/svg.hpp"
 #include "svg_builder.hpp"

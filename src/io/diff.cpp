@@ -13,10 +13,10 @@
 #include <utility>
 
 #include "ocmb/error.hpp"
-#include "ocmb/exact_sum.hpp"
+#include "ocmb/faults/exact_sum.hpp"
 #include "line_column.hpp"
 #include "number_text.hpp"
-#include "ocmb/linalg.hpp"
+#include "ocmb/kinematics/linalg.hpp"
 
 namespace ocmb::io {
 

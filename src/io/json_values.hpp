@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "ocmb/mechanism.hpp"
+#include "ocmb/kinematics/mechanism.hpp"
 
 namespace ocmb::io {
 

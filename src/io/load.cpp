@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "ocmb/hexapod.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 #include "line_column.hpp"
 #include "yaml_node.hpp"
 

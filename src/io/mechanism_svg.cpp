@@ -8,9 +8,9 @@
 #include <functional>
 #include <set>
 
-#include "ocmb/hexapod.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/io/svg.hpp"
-#include "ocmb/linalg.hpp"
+#include "ocmb/kinematics/linalg.hpp"
 #include "svg_builder.hpp"
 
 namespace ocmb::io {

@@ -8,7 +8,7 @@
 
 #include "number_text.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/manipulability.hpp"
+#include "ocmb/kinematics/manipulability.hpp"
 
 namespace ocmb::io {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/verdict.hpp"
+#include "ocmb/faults/verdict.hpp"
 #include "svg_builder.hpp"
 
 namespace ocmb::io {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/mechanism.hpp"
+#include "ocmb/kinematics/mechanism.hpp"
 #include "number_text.hpp"
-#include "ocmb/track.hpp"
+#include "ocmb/control/track.hpp"
 #include "svg_text.hpp"
 #include "xml_escape.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "ocmb/fault.hpp"
+#include "ocmb/faults/fault.hpp"
 
 namespace ocmb::io {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <thread>
 
-#include "ocmb/controller.hpp"
-#include "ocmb/fast.hpp"
-#include "ocmb/hexapod.hpp"
-#include "ocmb/scan.hpp"
+#include "ocmb/control/controller.hpp"
+#include "ocmb/kinematics/fast.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/faults/scan.hpp"
 
 using namespace ocmb;
 
@@ -107,7 +107,7 @@ void BM_Capacity(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
 }
 
-// One control cycle (include/ocmb/controller.hpp): pose update, fault-state
+// One control cycle (include/ocmb/control/controller.hpp): pose update, fault-state
 // evaluation, T, J̄ and the command map T (S J̄)⁺ in file units, strut 4's top stuck.
 void BM_ControllerCycle(benchmark::State& state) {
   const HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kSpherical, JointType::kSpherical);

@@ -11,8 +11,8 @@ set(OCMB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
 # instrumentation and sanitizers, then linked into each fuzzer.
 set(src ${PROJECT_SOURCE_DIR}/src)
 add_library(ocmb_fuzz_lib OBJECT
-  ${src}/core/error.cpp ${src}/core/linalg.cpp ${src}/core/mechanism.cpp
-  ${src}/core/hexapod.cpp ${src}/core/fault.cpp ${src}/core/kinematics.cpp
+  ${src}/core/error.cpp ${src}/core/kinematics/linalg.cpp ${src}/core/kinematics/mechanism.cpp
+  ${src}/core/kinematics/hexapod.cpp ${src}/core/faults/fault.cpp ${src}/core/kinematics/kinematics.cpp
   ${src}/io/yaml_node.cpp ${src}/io/load.cpp)
 target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${src}/core)  # names.hpp
 target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp)

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "ocmb/error.hpp"
-#include "ocmb/fault.hpp"
+#include "ocmb/faults/fault.hpp"
 #include "ocmb/io/load.hpp"
 
 namespace {

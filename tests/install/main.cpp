@@ -1,7 +1,7 @@
 // Embeds ocmb as a controller would: loads the UW hexapod from its file
 // (ocmb::io), analyses strut 4's top stuck (ocmb::core) and runs one cycle.
 #include <ocmb/analysis.hpp>
-#include <ocmb/controller.hpp>
+#include <ocmb/control/controller.hpp>
 #include <ocmb/io/load.hpp>
 
 #include <iostream>

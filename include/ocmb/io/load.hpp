@@ -5,9 +5,9 @@
 #include <utility>
 #include <vector>
 
-#include "ocmb/fault.hpp"
-#include "ocmb/hexapod.hpp"
-#include "ocmb/mechanism.hpp"
+#include "ocmb/faults/fault.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/kinematics/mechanism.hpp"
 
 namespace ocmb::io {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "ocmb/io/scan_report.hpp"
-#include "ocmb/workspace_map.hpp"
+#include "ocmb/workspace/workspace_map.hpp"
 
 namespace ocmb::io {
 

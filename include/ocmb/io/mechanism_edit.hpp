@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "ocmb/hexapod.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 
 namespace ocmb::io {
 

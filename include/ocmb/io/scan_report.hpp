@@ -5,8 +5,8 @@
 #include <ostream>
 #include <vector>
 
-#include "ocmb/hexapod.hpp"
-#include "ocmb/scan.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/faults/scan.hpp"
 
 namespace ocmb::io {
 

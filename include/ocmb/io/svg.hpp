@@ -8,9 +8,9 @@
 #include <ostream>
 
 #include "ocmb/analysis.hpp"
-#include "ocmb/fault.hpp"
-#include "ocmb/mechanism.hpp"
-#include "ocmb/track.hpp"
+#include "ocmb/faults/fault.hpp"
+#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/control/track.hpp"
 
 namespace ocmb::io {
 

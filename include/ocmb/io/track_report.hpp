@@ -8,7 +8,7 @@
 #include <string>
 
 #include "ocmb/analysis.hpp"
-#include "ocmb/track.hpp"
+#include "ocmb/control/track.hpp"
 
 namespace ocmb::io {
 

@@ -1,0 +1,126 @@
+#pragma once
+/// Fault-tolerance scans: every combination of up to K single faults, at one
+/// pose or over a workspace, with the fault-tolerance order, the minimal
+/// failing sets and the worst-case manipulability (Roberts & Maciejewski).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ocmb/analysis.hpp"
+#include "ocmb/faults/exact_sum.hpp"
+#include "ocmb/faults/fault.hpp"
+
+namespace ocmb {
+
+enum class Granularity { kJoint, kAxis };
+
+struct ScanOptions {
+  int max_faults = 2;
+  bool stuck = true, torque = true, lost = true;  ///< kinds in the universe
+  Granularity granularity = Granularity::kJoint;
+  std::vector<std::string> only;  ///< glob patterns on fault names; empty: all
+  int threads = 1;
+  int shard_index = 0, shard_count = 1;  ///< this shard owns set i iff i mod count = index
+  Options analysis;
+};
+
+/// Selects the fault kinds a scan combines by name (stuck, torque, lost; the
+/// others off). Throws InputError "WHAT: unknown kind 'x'; valid kinds: …" at `where`.
+void SelectKinds(ScanOptions& options, const std::vector<std::string>& kinds, const std::string& what,
+                 const std::string& where);
+
+/// The single faults a scan combines, in a fixed order (chain by chain: each
+/// joint's stuck fault(s) and torque failure, then the chain's loss).
+std::vector<Fault> FaultUniverse(const Mechanism& mechanism, const ScanOptions& options);
+
+/// One fault set's figures (a CSV row).
+struct SetResult {
+  std::uint64_t index = 0;            ///< position in the enumeration (size, then lexicographic)
+  std::vector<int> faults;            ///< indices into the universe
+  bool skipped = false;               ///< contradictory or subsumed: not analysed
+  bool stable = false;
+  int dof = 0, redundant_constraints = 0, task_rank = 0;
+  double manipulability_ratio = 0;
+  /// Whole-ellipsoid ratios (manipulability.hpp); 0 when unstable or the DOF drops.
+  double velocity_ratio = 0, force_ratio = 0;
+  double load_utilization = 0, rate_utilization = 0;  ///< when the file asks (+inf: unbounded)
+  VerdictStatus status = VerdictStatus::kNotTolerated;
+  bool tolerated = false;  ///< status == kTolerated
+  bool ill_conditioned = false;
+};
+
+/// The largest (or smallest) figure over a size's sets and the first set, in
+/// enumeration order, that attains it.
+struct Extreme {
+  double value = 0;
+  std::vector<int> set;
+  std::uint64_t index = 0;
+  bool found() const { return !set.empty(); }
+};
+
+/// One figure over a size's analysed (not skipped) sets: least, greatest and
+/// the exact sum, from which merged shards give the unsharded mean.
+struct FigureStats {
+  std::uint64_t count = 0;
+  double min = 0, max = 0;
+  ExactSum sum;
+  void Add(double x);
+  /// Another part of the same size (a shard): counts and sums add, extremes combine.
+  void Add(const FigureStats& other);
+  /// sum / count, rounded to the reported digits; NaN when count is 0.
+  double Mean() const;
+};
+
+struct SizeSummary {
+  int k = 0;
+  /// sets = tolerated + indeterminate + failing (not tolerated) + skipped.
+  std::uint64_t sets = 0, tolerated = 0, indeterminate = 0, failing = 0, skipped = 0, ill_conditioned = 0;
+  double worst_manipulability_ratio = 1;   ///< over analysed sets; 1 when there is none
+  std::vector<int> worst_set;              ///< the first set (in enumeration order) attaining it
+  std::uint64_t worst_index = 0;
+  Extreme worst_tolerated;                 ///< the smallest ratio over the tolerated sets only
+  Extreme worst_load, worst_rate;          ///< the largest load and rate utilization (capacity only)
+  /// README "Designing for fault tolerance": r2 = force_ratio², unstable sets counting 0.
+  FigureStats velocity_ratio, force_ratio, r2;
+};
+
+struct ScanSummary {
+  std::string mechanism;
+  std::vector<std::string> universe;       ///< fault names
+  std::vector<SizeSummary> by_size;        ///< k = 1..K
+  int fault_tolerance_order = 0;           ///< largest k with every set of size ≤ k tolerated
+  std::vector<std::vector<int>> minimal_failing_sets;  ///< not tolerated (or indeterminate), owned by this shard
+  int shard_index = 0, shard_count = 1;
+  bool nominal_tolerated = true;           ///< the empty set (stroke at the pose, threshold, capacity)
+  bool load = false, rates = false;        ///< the capacity criteria the file asks for
+  double nominal_load_utilization = 0, nominal_rate_utilization = 0;
+  /// n for a lost- or free-strut universe of an n-strut platform (CauchyBinetStruts),
+  /// whose mean r² per k is ExpectedMeanR2(n, k); 0 otherwise.
+  int cauchy_binet_struts = 0;
+};
+
+/// Called with every owned set, in enumeration order, from the calling thread.
+using RowSink = std::function<void(const SetResult&)>;
+/// Called now and then with (sets done, sets in all) for a progress bar.
+using ProgressSink = std::function<void(std::uint64_t, std::uint64_t)>;
+
+/// Scans `mechanism` at its pose. Results do not depend on `threads`. Memory is
+/// flat in the number of sets: rows are streamed, only the minimal failing sets
+/// are kept. Throws InputError when the universe is empty.
+ScanSummary Scan(const Mechanism& mechanism, const ScanOptions& options, const RowSink& rows = nullptr,
+                 const ProgressSink& progress = nullptr);
+
+/// The order from the per-size counts (used by merge): the largest k such that
+/// no set of size ≤ k fails or is indeterminate; −1 when the nominal set is not tolerated.
+int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated);
+
+/// `x` rounded to the 12 significant digits that reports carry. The scan ranks
+/// worst cases on this value (ties: first in enumeration order), so that merged
+/// shards and an unsharded run pick the same set.
+double RoundToReported(double x);
+
+/// Shell-style glob: `*` any run, `?` one character.
+bool GlobMatch(const std::string& pattern, const std::string& text);
+
+}  // namespace ocmb

@@ -1,0 +1,325 @@
+// Capacity after faults: the gauges of two zonotopes by hyperplane shifting.
+//
+// A zonotope Z = {G x : lo ≤ x ≤ hi} in R^d (lo < 0 < hi, G spanning R^d) is
+// {y : c·y ≤ h(c)} over the unit normals c of the hyperplanes spanned by d − 1
+// independent generators (both signs), with h(c) = Σ_i max(lo_i c·g_i, hi_i c·g_i).
+// So its gauge is max_c c·y / h(c), and for y = y0 + D δ over a box |δ_k| ≤ 1
+// the worst vertex of each facet is c·y0 + Σ_k |c·D_k|: the box costs one
+// term per half-width, not one pass per vertex. Any unit c gives a lower bound
+// (Z lies in its half-space), the facet normals give the exact value.
+#include "ocmb/capacity/capacity.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "ocmb/error.hpp"
+#include "kinematics/small_qr.hpp"
+
+namespace ocmb {
+
+using small::Index;
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kDependent = 1e-12;  // relative residual below which generators are dependent
+constexpr double kAtLimit = 1e-9;     // |c·g_i| / |g_i| above which generator i is at a bound of a facet
+constexpr double kTie = 1e-10;        // relative: facets closer than this are tied, and so are vertex signs
+
+// The sign of x with a tie (|x| ≤ kTie·scale) going to +1, so that a vertex does not
+// depend on rounding.
+double SignOf(double x, double scale) { return x < -kTie * scale ? -1.0 : 1.0; }
+
+inline double Dot(const double* a, const double* b, Index n) {
+  double sum = 0;
+  for (Index k = 0; k < n; ++k) sum += a[k] * b[k];
+  return sum;
+}
+
+// v ← v − Σ_j q_j (q_j·v) over the first `count` columns of Q, twice (Kahan–Parlett:
+// twice is enough for orthogonality to working precision).
+inline void Orthogonalize(const small::Matrix& Q, Index count, double* v) {
+  const Index d = Q.rows();
+  for (int pass = 0; pass < 2; ++pass)
+    for (Index j = 0; j < count; ++j) {
+      const double* q = &Q(0, j);
+      const double p = Dot(q, v, d);
+      for (Index k = 0; k < d; ++k) v[k] -= p * q[k];
+    }
+}
+
+// Calls visit(c) with the unit normal c of every hyperplane spanned by d − 1
+// linearly independent columns of G (d × n), subsets in lexicographic order; a
+// dependent prefix prunes every subset that extends it. d = 1: c = [1], once.
+// Plain loops: d and n are small, and this is a scan's inner loop.
+template <class Visit>
+void ForEachFacetNormal(const small::Matrix& G, Visit&& visit) {
+  const Index d = G.rows(), n = G.cols();
+  small::Vector c(d);
+  if (d == 1) {
+    c[0] = 1;
+    visit(c);
+    return;
+  }
+  small::Matrix Q(d, d - 1);  // orthonormal basis of the chosen generators' span
+  Index candidate[small::kMax];
+  Index depth = 0;
+  candidate[0] = 0;
+  while (depth >= 0) {
+    const Index i = candidate[depth];
+    if (i > n - (d - 1 - depth)) {  // too few generators left for this depth: back up
+      --depth;
+      continue;
+    }
+    ++candidate[depth];
+    const double* g = &G(0, i);
+    double* v = &Q(0, depth);
+    for (Index k = 0; k < d; ++k) v[k] = g[k];
+    Orthogonalize(Q, depth, v);
+    const double residual = std::sqrt(Dot(v, v, d));
+    if (!(residual > kDependent * std::sqrt(Dot(g, g, d)))) continue;
+    for (Index k = 0; k < d; ++k) v[k] /= residual;
+    if (depth < d - 2) {
+      ++depth;
+      candidate[depth] = i + 1;
+      continue;
+    }
+    // The normal: the coordinate axis farthest from span(Q), made orthogonal to it.
+    Index axis = 0;
+    double farthest = -1;
+    for (Index r = 0; r < d; ++r) {
+      double near = 0;
+      for (Index j = 0; j < d - 1; ++j) near += Q(r, j) * Q(r, j);
+      if (1 - near > farthest) {
+        farthest = 1 - near;
+        axis = r;
+      }
+    }
+    for (Index k = 0; k < d; ++k) c[k] = k == axis ? 1 : 0;
+    Orthogonalize(Q, d - 1, c.data());
+    const double norm = std::sqrt(Dot(c.data(), c.data(), d));
+    for (Index k = 0; k < d; ++k) c[k] /= norm;
+    visit(c);
+  }
+}
+
+// h(c) and h(−c) of the zonotope {G x : lo ≤ x ≤ hi}, with s_i = c·g_i kept.
+struct Support {
+  double plus = 0, minus = 0;
+};
+Support SupportOf(const small::Matrix& G, const small::Vector& c, const Range* bounds, small::Vector& s) {
+  Support h;
+  const Index d = G.rows();
+  for (Index i = 0; i < G.cols(); ++i) {
+    const double si = s[i] = Dot(&G(0, i), c.data(), d);
+    h.plus += si > 0 ? bounds[i].max * si : bounds[i].min * si;
+    h.minus += si > 0 ? -bounds[i].min * si : -bounds[i].max * si;
+  }
+  return h;
+}
+
+// z = J̄ c (6 × d times d), column by column.
+inline void TwistOf(const Eigen::Ref<const Eigen::MatrixXd>& Jbar, const small::Vector& c, Vector6d& z) {
+  z.setZero();
+  for (Index j = 0; j < Jbar.cols(); ++j)
+    for (Index k = 0; k < 6; ++k) z[k] += Jbar(k, j) * c[j];
+}
+
+// The best facet so far: t = value / support on side `sign` of normal c.
+struct Best {
+  double t = 0;
+  small::Vector c;
+  double sign = 1;
+  bool found = false;
+  void Offer(double value, double support, const small::Vector& normal, double side) {
+    if (!(support > 0)) return;  // cannot happen for a full-dimensional Z; guards rounding
+    const double candidate = std::max(0.0, value / support);
+    // Ties (symmetric mechanisms) go to the first facet, whatever the rounding.
+    if (!found || candidate > t * (1 + kTie)) {
+      t = candidate;
+      c = normal;
+      sign = side;
+      found = true;
+    }
+  }
+};
+
+// The generators at a bound on the best facet: bit i of at_max (at_min) when
+// x_i must sit at hi_i (lo_i) for G x to reach it. `index[i]` is generator i's slot.
+void AtLimits(const small::Matrix& G, const Best& best, const Index* index, std::uint64_t* at_max,
+              std::uint64_t* at_min) {
+  *at_max = *at_min = 0;
+  if (!best.found || best.t == 0) return;
+  for (Index i = 0; i < G.cols(); ++i) {
+    const double s = best.sign * G.col(i).dot(best.c), norm = G.col(i).norm();
+    if (!(std::abs(s) > kAtLimit * norm) || index[i] >= 64) continue;
+    (s > 0 ? *at_max : *at_min) |= std::uint64_t{1} << index[i];
+  }
+}
+
+// The free actuators' rows of T as generators (columns), their bounds and slots.
+struct FreeActuators {
+  small::Matrix T_free;  // n_free × n̄
+  Range force[small::kMax], velocity[small::kMax];
+  Index slot[small::kMax];
+  Index count = 0;
+};
+void GatherFree(const Eigen::Ref<const Eigen::MatrixXd>& T, const ActuatorSlot* slots, FreeActuators& out) {
+  out.count = 0;
+  for (Index i = 0; i < T.rows(); ++i) {
+    if (slots[i].stuck) continue;
+    out.force[out.count] = slots[i].force;
+    out.velocity[out.count] = slots[i].velocity;
+    out.slot[out.count] = i;
+    ++out.count;
+  }
+  out.T_free.resize(out.count, T.cols());
+  for (Index j = 0; j < out.count; ++j) out.T_free.row(j) = T.row(out.slot[j]);
+}
+
+// Load: t* of every vertex of f + f_half_width box in {Tᵀ τ : τ ∈ Box}, eq. (19).
+void LoadGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
+               const CapacityProblem& p, CapacityFigures& out) {
+  const Index n_bar = Jbar.cols();
+  if (n_bar == 0) return;  // no DOF: the structure holds every load
+  const small::Matrix G = free.T_free.transpose();  // n̄ × n_free
+  Best best;
+  small::Vector s(free.count);
+  Vector6d z;
+  ForEachFacetNormal(G, [&](const small::Vector& c) {
+    TwistOf(Jbar, c, z);                         // c·J̄ᵀf = (J̄ c)·f
+    const double a = z.dot(p.f), e = z.cwiseAbs().dot(p.f_half_width);
+    const Support h = SupportOf(G, c, free.force, s);
+    best.Offer(a + e, h.plus, c, 1);
+    best.Offer(e - a, h.minus, c, -1);
+  });
+  out.load_utilization = best.t;
+  if (!best.found) return;
+  TwistOf(Jbar, best.c, z);  // the vertex: f − J̄-worst δ, i.e. w + δ with δ_k = −sign·sign(z_k)·hw_k
+  const double scale = z.cwiseAbs().maxCoeff();
+  for (int k = 0; k < 6; ++k) out.worst_load_sign[k] = SignOf(-best.sign * z[k], scale);
+  AtLimits(G, best, free.slot, &out.at_max, &out.at_min);
+}
+
+// Rates: t* of every vertex of the rate box (centre ± half-widths) in
+// {[S J̄ T_freeᵀ; N_freeᵀ] θ̇ : θ̇ ∈ VBox}: the box [ẋ; 0] sits in the first `task` rows.
+void RateGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
+               const CapacityProblem& p, const std::vector<int>& rows, CapacityFigures& out) {
+  const Index n_bar = Jbar.cols(), n = free.count, task = static_cast<Index>(rows.size());
+  // N_free: the last n − n̄ columns of Q in T_free = Q R.
+  small::Matrix X = free.T_free;
+  small::Vector tau;
+  small::FactorColumns(X, n_bar, tau);
+  small::Matrix N = small::Matrix::Zero(n, n - n_bar);
+  N.bottomRows(n - n_bar).setIdentity();
+  small::MultiplyQ(X, n_bar, tau, N);
+  small::Matrix G(task + n - n_bar, n);
+  for (Index i = 0; i < n; ++i) {  // generator i: [S J̄ (row i of T_free)ᵀ; row i of N_free]
+    for (Index k = 0; k < task; ++k) {
+      double sum = 0;
+      for (Index j = 0; j < n_bar; ++j) sum += Jbar(rows[k], j) * free.T_free(i, j);
+      G(k, i) = sum;
+    }
+    for (Index k = 0; k < n - n_bar; ++k) G(task + k, i) = N(i, k);
+  }
+  Best best;
+  small::Vector s(n);
+  ForEachFacetNormal(G, [&](const small::Vector& c) {
+    const double a = p.rate_centre.size() == 0 ? 0.0 : c.head(task).dot(p.rate_centre.head(task));
+    const double e = c.head(task).cwiseAbs().dot(p.rate_half_width.head(task));
+    const Support h = SupportOf(G, c, free.velocity, s);
+    best.Offer(a + e, h.plus, c, 1);
+    best.Offer(e - a, h.minus, c, -1);
+  });
+  out.rate_utilization = best.t;
+  if (!best.found) return;
+  const double scale = best.c.head(task).cwiseAbs().maxCoeff();
+  for (Index k = 0; k < task; ++k) out.worst_rate_sign[k] = SignOf(best.sign * best.c[k], scale);
+  AtLimits(G, best, free.slot, &out.rate_at_max, &out.rate_at_min);
+}
+
+}  // namespace
+
+Vector6d LoadWrench(const Mechanism& m) {
+  Vector6d w = Vector6d::Zero();
+  if (!m.load) return w;
+  const PayloadLoad& l = *m.load;
+  const Vector3d F_B = l.mass * l.force_per_newton * l.g_B;
+  const Vector3d p_OC_B = m.R_BP * l.p_PC_P;
+  w.head<3>() = p_OC_B.cross(F_B);
+  w.tail<3>() = F_B;
+  return w + l.wrench_B;
+}
+
+CapacityProblem MakeCapacityProblem(const Mechanism& m) {
+  CapacityProblem p;
+  const double L = m.characteristic_length;
+  Vector6d D_V;  // f' = D_V f
+  D_V << 1, 1, 1, L, L, L;
+  if (m.load) {
+    p.load = true;
+    p.f = -D_V.cwiseProduct(LoadWrench(m));
+    p.f_half_width = D_V.cwiseProduct(m.load->disturbance);
+  }
+  if (m.task_rates.size() > 0) {
+    OCMB_DEMAND(m.task_rates.size() == static_cast<Eigen::Index>(m.task_required.size()));
+    p.rates = true;
+    p.rate_half_width.resize(m.task_rates.size());
+    for (Eigen::Index k = 0; k < m.task_rates.size(); ++k)
+      p.rate_half_width[k] = m.task_required[k] < 3 ? m.task_rates[k] : m.task_rates[k] / L;
+  }
+  return p;
+}
+
+void ActuatorSlots(const Mechanism& m, const FaultedState& state, std::vector<ActuatorSlot>& slots) {
+  slots.clear();
+  const double L = m.characteristic_length;
+  for (size_t c = 0; c < m.chains.size(); ++c) {
+    if (state.chain_lost[c]) continue;
+    int axis = 0;
+    for (const Joint& joint : m.chains[c].joints) {
+      for (const Axis& a : joint.axes) {
+        if (state.active[c][axis]) {
+          const double scale = a.kind == AxisKind::kPrismatic ? L : 1.0;
+          ActuatorSlot s;
+          if (a.force_limit) s.force = Range{a.force_limit->min * scale, a.force_limit->max * scale};
+          if (a.velocity_limit) s.velocity = Range{a.velocity_limit->min / scale, a.velocity_limit->max / scale};
+          s.stuck = state.stuck[c][axis];
+          slots.push_back(s);
+        }
+        ++axis;
+      }
+    }
+  }
+}
+
+CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& unactuated, const ActuatorSlot* slots,
+                                 const CapacityProblem& p, const std::vector<int>& task_rows, bool task_available) {
+  OCMB_DEMAND(T.rows() <= small::kMax && T.cols() == Jbar.cols());
+  CapacityFigures out;
+  out.worst_rate_sign.setOnes(static_cast<Index>(task_rows.size()));
+  FreeActuators free;
+  GatherFree(T, slots, free);
+  if (p.load) {
+    // Eq. (13): a load with a component along the unactuated motion cannot be resisted.
+    const double scale = p.f.norm() + p.f_half_width.sum();
+    for (Index j = 0; j < unactuated.cols(); ++j) {
+      const double along = std::abs(unactuated.col(j).dot(p.f)) + unactuated.col(j).cwiseAbs().dot(p.f_half_width);
+      if (along > 1e-9 * scale) out.load_along_unactuated_motion = true;
+    }
+    if (out.load_along_unactuated_motion) out.load_utilization = kInfinity;
+    else LoadGauge(free, Jbar, p, out);
+  }
+  if (p.rates) {
+    OCMB_DEMAND(p.rate_half_width.size() == static_cast<Index>(task_rows.size()) &&
+                (p.rate_centre.size() == 0 || p.rate_centre.size() == p.rate_half_width.size()));
+    // Only actuated motion counts: an unstable set does not control its task motion.
+    if (!task_available || unactuated.cols() > 0) out.rate_utilization = kInfinity;
+    else RateGauge(free, Jbar, p, task_rows, out);
+  }
+  return out;
+}
+
+}  // namespace ocmb

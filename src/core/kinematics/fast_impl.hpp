@@ -1,0 +1,108 @@
+#pragma once
+// FastAnalyzer's insides (include/ocmb/kinematics/fast.hpp): per-chain variants cached
+// per local fault state, and the stack scratch Evaluate works on.
+#include <algorithm>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "ocmb/kinematics/fast.hpp"
+
+namespace ocmb {
+
+/// The present chains stacked for Solve: W V = B θ̇_a (each chain's W_i (V − J_ia θ̇_ia) = 0),
+/// the stuck actuators' columns, and W_all (rows spanning N(J_i'ᵀ)) for resolvability.
+struct StackedChains {
+  MatrixXd W, B, W_all;
+  std::vector<int> stuck_actives;
+  RankDecision passive;   ///< the worst chain's J_ip margins
+  int free_dims = 0;      ///< Σ dim N(J_i')
+  int chains = 0;
+  double active_norm = 0; ///< max ‖J_ia‖: the scale of B = W J_a
+};
+
+/// At most six orthonormal rows of R⁶, without a heap allocation: a chain's W_i.
+using PassiveBasis = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
+
+class FastAnalyzer::Impl {
+ public:
+  Impl(const Mechanism& mechanism, const Options& options);
+  Kinematics Solve(const FaultedState& state);
+  Figures Evaluate(const FaultedState& state, const TaskReference& reference, Route route = Route::kAuto,
+                   Maps* maps = nullptr);
+  TaskReference Reference();
+  using Basis = PassiveBasis;
+
+  /// After the mechanism moved in place (SetHexapodPose, or a chain's axes and
+  /// points edited where its configuration changed): recomputes the chain
+  /// Jacobians; cached chain variants are redone in place when next used. No
+  /// heap allocation for chains of one active joint (hexapod struts).
+  void Refresh();
+
+  /// One chain under one local fault state.
+  struct Variant {
+    Basis W;                        ///< (6−r)×6, orthonormal rows spanning N(J_ipᵀ)
+    MatrixXd B;                     ///< W J_ia, columns: the chain's actives in order
+    double active_norm = 0;         ///< ‖J_ia‖: with ‖W‖ = 1, the scale of B (product rule)
+    std::vector<int> active_axes;   ///< chain-local indices of the (still) active axes
+    std::vector<int> stuck_slots;   ///< positions in active_axes of the stuck actuators
+    std::vector<int> passive_axes;  ///< non-stuck passive axes: the columns of J_ip
+    /// Rank of J_ip; when a QR certificate decided it (clear of the ill-conditioned
+    /// band), the margins are the SVD's only once Complete has run.
+    RankDecision rank_passive;
+    bool exact_margins = false;
+    // Solve only (Complete): the resolvability pieces.
+    bool complete = false;
+    std::uint64_t generation = 0;   ///< the pose (Refresh count) it was computed at
+    MatrixXd W_all;                 ///< rows spanning N(J_i'ᵀ), J_i' = every non-stuck column
+    int free_axes = 0;              ///< non-stuck axes
+    int free_rank = 0;              ///< rank J_i'
+    bool IsStuck(int slot) const {
+      return std::find(stuck_slots.begin(), stuck_slots.end(), slot) != stuck_slots.end();
+    }
+  };
+  Variant& ChainVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active);
+  Variant MakeVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active) const;
+  void FillVariant(int chain, const std::vector<bool>& stuck, const std::vector<bool>& active, Variant& v) const;
+  /// The pose-dependent part of a variant (W, B, the rank of J_ip) from J_i, its axes kept.
+  void FactorVariant(int chain, Variant& v) const;
+  StackedChains Stack(const FaultedState& state);
+  /// Fills what only Solve reports: the SVD's passive margins and J_i'.
+  void Complete(int chain, Variant& variant) const;
+
+  /// Gathers the present chains' variants into WB_ = [W B] (and the stuck
+  /// actuators); false when the mechanism is too large for the stack matrices.
+  bool Assemble(const FaultedState& state);
+  // The routes of Evaluate (fast_evaluate.cpp), on the assembled WB_.
+  bool EvaluateClear(const TaskReference& reference, Figures& figures, Maps* maps) const;
+  Figures EvaluateBySvd(const TaskReference& reference, Maps* maps) const;
+  /// The verdict (and capacity when asked) from the decided ranks and the
+  /// dimensionless T, J̄ and unactuated motion of either route.
+  void Finish(Figures& f, double manipulability, const TaskReference& reference,
+              const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
+              const Eigen::Ref<const MatrixXd>& unactuated, Maps* maps) const;
+  Figures EvaluateLarge(const FaultedState& state, const TaskReference& reference, Maps* maps);
+
+  const Mechanism& mechanism_;
+  Options options_;
+  // Scratch reused across calls (a scan calls Evaluate millions of times).
+  std::vector<const Variant*> variants_;
+  std::vector<int> stuck_actives_;
+  std::vector<std::vector<ActuatorSlot>> chain_slots_;  ///< per chain, per axis: limits (dimensionless)
+  std::vector<ActuatorSlot> slots_;                     ///< the assembled actives, T's rows
+  double active_norm_ = 0;
+  bool passive_ill_ = false;
+  static constexpr int kMaxStack = 48;  ///< rows and columns of the fixed-capacity matrices
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStack, kMaxStack> WB_;
+  int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)
+  std::vector<MatrixXd> J_;  ///< per chain, dimensionless
+  std::vector<bool> strut_shape_;  ///< per chain: HasStrutShape (strut_basis.hpp)
+  std::vector<std::unordered_map<std::uint64_t, Variant>> cache_;
+  std::vector<Variant> uncached_;  ///< per chain: the variant of a chain of more than 32 axes
+  std::vector<std::uint64_t> last_key_;  ///< per chain: the last cached variant looked up
+  std::vector<Variant*> last_variant_;
+  std::uint64_t clear_evaluations_ = 0, svd_evaluations_ = 0;
+  std::uint64_t generation_ = 0;  ///< Refresh count
+};
+
+}  // namespace ocmb

@@ -1,0 +1,173 @@
+#include "ocmb/kinematics/kinematics.hpp"
+
+#include "kinematics_internal.hpp"
+
+#include "ocmb/error.hpp"
+
+namespace ocmb {
+
+std::string ToString(Method method) { return method == Method::kFast ? "fast" : "dense"; }
+
+bool StringToMethod(const std::string& text, Method* method) {
+  if (text != "fast" && text != "dense") return false;
+  *method = text == "fast" ? Method::kFast : Method::kDense;
+  return true;
+}
+
+MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L) {
+  MatrixXd J_i(6, chain.AxisCount());
+  ChainJacobian(chain, p_BO_B, L, J_i);
+  return J_i;
+}
+
+void ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L, MatrixXd& J_i) {
+  OCMB_DEMAND(J_i.rows() == 6 && J_i.cols() == chain.AxisCount());
+  int c = 0;
+  for (const Joint& joint : chain.joints) {
+    for (const Axis& a : joint.axes) {
+      if (a.kind == AxisKind::kRevolute) {
+        J_i.col(c).head<3>() = a.u_B;
+        J_i.col(c).tail<3>() = a.u_B.cross(p_BO_B - a.p_BQ_B) / L;
+      } else {
+        J_i.col(c).head<3>().setZero();
+        J_i.col(c).tail<3>() = a.u_B;
+      }
+      ++c;
+    }
+  }
+}
+
+void CanonicalBasis(MatrixXd& T, MatrixXd& Jbar) {
+  if (Jbar.cols() == 0) return;
+  const Svd svd = FullSvd(Jbar);
+  T = T * svd.V;
+  Jbar = Jbar * svd.V;
+  for (Eigen::Index j = 0; j < T.cols(); ++j) {
+    if (NeedsSignFlip(T.col(j))) {
+      T.col(j) *= -1;
+      Jbar.col(j) *= -1;
+    }
+  }
+}
+
+std::vector<int> ListAxes(const Mechanism& m, const FaultedState& state, Kinematics& k) {
+  std::vector<int> stuck_ids;
+  int n = 0;
+  for (size_t c = 0; c < m.chains.size(); ++c) {
+    if (state.chain_lost[c]) continue;
+    const Chain& chain = m.chains[c];
+    int axis = 0;
+    for (const Joint& joint : chain.joints) {
+      for (size_t a = 0; a < joint.axes.size(); ++a, ++axis, ++n) {
+        k.joint_names.push_back(chain.name + "-" + joint.AxisName(static_cast<int>(a)));
+        if (state.active[c][axis]) {
+          k.active_ids.push_back(n);
+          k.active_is_prismatic.push_back(joint.axes[a].kind == AxisKind::kPrismatic);
+        } else {
+          k.passive_ids.push_back(n);
+        }
+        if (state.stuck[c][axis]) stuck_ids.push_back(n);
+      }
+    }
+  }
+  return stuck_ids;
+}
+
+namespace {
+
+MatrixXd Columns(const MatrixXd& A, const std::vector<int>& ids) {
+  MatrixXd out(A.rows(), ids.size());
+  for (size_t j = 0; j < ids.size(); ++j) out.col(j) = A.col(ids[j]);
+  return out;
+}
+
+// Wen & Wilfinger: J_T = [J_1 0 … 0]; J_C block rows [J_1 … −J_i …], i = 2..k,
+// then one row e_jᵀ per stuck one-axis joint.
+void Assemble(const Mechanism& m, const FaultedState& state, Kinematics& k) {
+  const double L = m.characteristic_length;
+  const std::vector<int> stuck_ids = ListAxes(m, state, k);
+  std::vector<MatrixXd> blocks;
+  std::vector<int> offsets;
+  int n = 0;
+  for (size_t c = 0; c < m.chains.size(); ++c) {
+    if (state.chain_lost[c]) continue;
+    blocks.push_back(ChainJacobian(m.chains[c], m.p_BO_B, L));
+    offsets.push_back(n);
+    n += static_cast<int>(blocks.back().cols());
+  }
+  const int chains = static_cast<int>(blocks.size());
+  const int m_rows = 6 * std::max(chains - 1, 0) + static_cast<int>(stuck_ids.size());
+  k.J_T = MatrixXd::Zero(6, n);
+  k.J_C = MatrixXd::Zero(m_rows, n);
+  if (chains == 0) return;
+  k.J_T.block(0, 0, 6, blocks[0].cols()) = blocks[0];
+  for (int i = 1; i < chains; ++i) {
+    k.J_C.block(6 * (i - 1), 0, 6, blocks[0].cols()) = blocks[0];
+    k.J_C.block(6 * (i - 1), offsets[i], 6, blocks[i].cols()) = -blocks[i];
+  }
+  for (size_t s = 0; s < stuck_ids.size(); ++s) k.J_C(6 * (chains - 1) + s, stuck_ids[s]) = 1.0;
+}
+
+}  // namespace
+
+Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, const Options& options) {
+  OCMB_DEMAND(mechanism.characteristic_length > 0);
+  const double tol = options.rank_tol;
+  Kinematics k;
+  Assemble(mechanism, state, k);
+  const MatrixXd J_Ta = Columns(k.J_T, k.active_ids), J_Tp = Columns(k.J_T, k.passive_ids);
+  const MatrixXd J_Ca = Columns(k.J_C, k.active_ids), J_Cp = Columns(k.J_C, k.passive_ids);
+  const int n_a = static_cast<int>(k.active_ids.size());
+
+  // eq. (5): ᴸJ̃_Cp, ᴿJ̃_Cp and J_Cp⁺ from one SVD.
+  const Svd svd_Cp = FullSvd(J_Cp);
+  k.rank_J_Cp = DecideRank("passive_mobility", "J_Cp", svd_Cp.s, SpectralNorm(J_Cp), tol);
+  const MatrixXd L_Cp = LeftAnnihilator(svd_Cp, k.rank_J_Cp.rank);
+  const MatrixXd R_Cp = RightAnnihilator(svd_Cp, k.rank_J_Cp.rank);
+
+  // eq. (6): unactuated task motion J_Tp ᴿJ̃_Cp; scale by its factors' norms.
+  const MatrixXd unactuated = J_Tp * R_Cp;
+  const Svd svd_U = FullSvd(unactuated);
+  k.rank_unactuated = DecideRank("unactuated_motion", "J_Tp*R(J_Cp)", svd_U.s, SpectralNorm(J_Tp), tol);
+  k.unactuated_task_motion = RangeBasis(svd_U, k.rank_unactuated.rank);
+  if (k.active_ids.empty() && k.passive_ids.empty()) {
+    k.unactuated_task_motion = MatrixXd::Identity(6, 6);  // nothing holds the payload
+    k.rank_unactuated.rank = 6;
+  }
+  FixSigns(k.unactuated_task_motion);
+  k.stable = k.unactuated_task_motion.cols() == 0;
+
+  // eq. (6): J = J_Ta − J_Tp J_Cp⁺ J_Ca.
+  k.J = J_Ta - J_Tp * PseudoInverse(svd_Cp, k.rank_J_Cp.rank) * J_Ca;
+
+  // eq. (7), (9), (25): constrained active joints T = ᴿ(ᴸJ̃_Cp J_Ca).
+  const MatrixXd A = L_Cp * J_Ca;
+  const Svd svd_A = FullSvd(A);
+  k.rank_constrained = DecideRank("constrained_actuators", "L(J_Cp)*J_Ca", svd_A.s, A.rows() > 0 ? SpectralNorm(J_Ca) : 0, tol);
+  k.redundant_constraints = k.rank_constrained.rank;
+  k.case_number = k.redundant_constraints == 0 ? 1 : 2;
+  k.T = k.redundant_constraints == 0 ? MatrixXd::Identity(n_a, n_a)
+                                     : RightAnnihilator(svd_A, k.redundant_constraints);
+  k.tau_eta_directions = svd_A.V.leftCols(k.redundant_constraints);
+  FixSigns(k.tau_eta_directions);
+
+  // eq. (10): J̄ = J T and DOF = rank J̄. With unactuated motion, J̄ depends on
+  // the metric of J_Cp⁺; its part orthogonal to that motion does not, so keep that.
+  k.Jbar = k.J * k.T;
+  if (!k.stable)
+    k.Jbar -= k.unactuated_task_motion * (k.unactuated_task_motion.transpose() * k.Jbar);
+  CanonicalBasis(k.T, k.Jbar);
+  const Svd svd_Jbar = FullSvd(k.Jbar);
+  k.scale_J = SpectralNorm(k.J);
+  k.rank_Jbar = DecideRank("dof", "Jbar", svd_Jbar.s, k.scale_J, tol);
+  k.dof = k.rank_Jbar.rank;
+
+  // eq. (11), (20): internal force is resolvable iff N(J_Cᵀ) = {0}.
+  const Svd svd_C = FullSvd(k.J_C);
+  k.rank_J_C = DecideRank("resolvability", "J_C", svd_C.s, SpectralNorm(k.J_C), tol);
+  k.constraint_rows = static_cast<int>(k.J_C.rows());
+  k.dependent_constraints = k.constraint_rows - k.rank_J_C.rank;
+  return k;
+}
+
+}  // namespace ocmb
