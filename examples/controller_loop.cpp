@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     const ocmb::CycleMaps& c = controller.Evaluate();
     if (!c.stable) return 1;
     const Eigen::VectorXd theta_dot = c.command_map * rate;         // actuator rates
-    const Eigen::VectorXd V = c.Jbar * (c.T.transpose() * theta_dot);  // the payload's twist
+    const Eigen::VectorXd V = c.Jbar_file * (c.T_file.transpose() * theta_dot);  // the payload's twist
     pose.rpy += dt * V.head<3>();   // small rotations: rpy ≈ the integrated angular velocity
     pose.p_BP_B += dt * V.tail<3>();
     if (i > cycles / 2) worst = std::max(worst, (target - pose.rpy.head<2>()).norm());

@@ -23,6 +23,7 @@
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/units.hpp"
 
 namespace py = pybind11;
 
@@ -30,7 +31,6 @@ namespace ocmb::python {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------- conversions
 
@@ -115,7 +115,7 @@ Vector3d ReadVector3(const py::handle& value, const char* what, const char* wher
   return v;
 }
 
-double ToRad(const io::LoadedMechanism& m) { return m.angle_unit == "deg" ? kPi / 180 : 1.0; }
+double ToRad(const io::LoadedMechanism& m) { return RadiansPer(m.angle_unit); }
 
 // A matrix as a new numpy array (C order): what Python code keeps after the next cycle.
 py::array_t<double> NewArray(const Eigen::MatrixXd& M) {
@@ -552,7 +552,8 @@ void BindAnalysis(py::module_& m) {
   rd.def_readonly("rank", &RankDecision::rank, "The decided rank.");
   rd.def_readonly("smallest_kept", &RankDecision::smallest_kept, "Relative; inf when the rank is 0.");
   rd.def_readonly("largest_dropped", &RankDecision::largest_dropped, "Relative; 0 at full rank.");
-  rd.def_readonly("ill_conditioned", &RankDecision::ill_conditioned, "Within 1e3 x rank_tol of the threshold.");
+  static const std::string kBandDoc = "Within 1e" + std::to_string(static_cast<int>(std::lround(std::log10(kIllConditionedBand)))) + " x rank_tol of the threshold.";
+  rd.def_readonly("ill_conditioned", &RankDecision::ill_conditioned, kBandDoc.c_str());
   rd.def("__repr__", [](const RankDecision& d) { return "<ocmb.RankDecision " + d.matrix + ": rank " + std::to_string(d.rank) + ">"; });
 
   py::class_<PyVerdict> v(m, "Verdict", "The fault-tolerance verdict with its reasons in words.");
@@ -583,9 +584,9 @@ void BindAnalysis(py::module_& m) {
   a.def_readonly("redundant_constraints", &Analysis::redundant_constraints, "Active joints minus columns of T.");
   a.def_readonly("case_number", &Analysis::case_number, "1: the actuators are unconstrained (T = I), 2: otherwise.");
   a.def_readonly("active_joints", &Analysis::active_names, "The rows of T.");
-  Matrix(a, "T", &Analysis::T, "theta_a = T theta_bar (n_a x n_bar, orthonormal columns), file units.");
+  Matrix(a, "T", &Analysis::T_file, "theta_a = T theta_bar (n_a x n_bar, orthonormal columns), file units.");
   Matrix(a, "T_projector", &Analysis::T_projector, "T T^T: basis-free.");
-  Matrix(a, "Jbar", &Analysis::Jbar, "V = Jbar theta_bar (6 x n_bar; rows rx ry rz in rad, x y z in length).");
+  Matrix(a, "Jbar", &Analysis::Jbar_file, "V = Jbar theta_bar (6 x n_bar; rows rx ry rz in rad, x y z in length).");
   a.def_readonly("velocity_ellipsoid", &Analysis::velocity, "Velocity ellipsoid {Jbar q : |q| = 1}, dimensionless.");
   a.def_readonly("force_ellipsoid", &Analysis::force, "Force ellipsoid, dimensionless.");
   a.def_readonly("manipulability", &Analysis::manipulability,
@@ -620,7 +621,7 @@ void BindAnalysis(py::module_& m) {
   a.def_readonly("counting_estimate", &Analysis::counting, "The paper's counting estimate (CountingEstimate).");
   a.def_property_readonly(
       "verdict",
-      [](const Analysis& x) { return PyVerdict{ToString(x.verdict.status), x.verdict.tolerated, io::VerdictReasons(x)}; },
+      [](const Analysis& x) { return PyVerdict{ToString(x.verdict.status), x.verdict.tolerated(), io::VerdictReasons(x)}; },
       "The verdict (Verdict): status, tolerated, reasons in words.");
   a.def("to_dict", [](const Analysis& x) { return ToPython(io::ReportTree(x)); },
         "The JSON report (`ocmb analyze … --format json`) as a dict, equal to json.loads of it.");
@@ -655,9 +656,9 @@ void BindController(py::module_& m) {
   maps.def_property_readonly("status", [](const CycleMaps& c) { return ToString(c.status); },
                              "Kinematic verdict (without stroke, load or rates): 'tolerated', 'not_tolerated' or "
                              "'indeterminate'.");
-  Matrix(maps, "T", &CycleMaps::T, "n_a x n_bar, orthonormal columns; rows: Controller.active_joints.");
-  Matrix(maps, "Jbar", &CycleMaps::Jbar, "6 x n_bar; rows rx ry rz (rad) x y z (length unit).");
-  Matrix(maps, "SJbar", &CycleMaps::SJbar, "The task rows of Jbar, in Controller.task_rows order.");
+  Matrix(maps, "T", &CycleMaps::T_file, "n_a x n_bar, orthonormal columns; rows: Controller.active_joints.");
+  Matrix(maps, "Jbar", &CycleMaps::Jbar_file, "6 x n_bar; rows rx ry rz (rad) x y z (length unit).");
+  Matrix(maps, "SJbar", &CycleMaps::SJbar_file, "The task rows of Jbar, in Controller.task_rows order.");
   Matrix(maps, "command_map", &CycleMaps::command_map,
          "T (S Jbar)^+: n_a x |task_rows|, theta_dot_a = command_map @ x_dot.");
   maps.def_property_readonly(

@@ -25,14 +25,14 @@ TEST_CASE("verdict reasons are codes, and a lost DOF without a task fails", "[an
   const Mechanism m = test::CubicHexapod();
   const Analysis a = Analyze(m, ParseFaultList(m, "strut4-top"));
   CHECK_FALSE(a.task.given);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
   REQUIRE(a.verdict.reasons.size() >= 2);
   CHECK(a.verdict.reasons[1] == Reason::kDofDropped);
   CHECK(a.dof == 4);
   CHECK(a.verdict.status == VerdictStatus::kNotTolerated);
   Mechanism with_task = m;
   with_task.task_required = {2};  // rz only
-  CHECK(Analyze(with_task, ParseFaultList(m, "strut4-top")).verdict.tolerated);
+  CHECK(Analyze(with_task, ParseFaultList(m, "strut4-top")).verdict.tolerated());
 }
 
 TEST_CASE("a manipulability threshold adds a failing reason", "[analysis]") {
@@ -41,7 +41,7 @@ TEST_CASE("a manipulability threshold adds a failing reason", "[analysis]") {
   m.min_manipulability_ratio = 0.99;
   const Analysis a = Analyze(m, ParseFaultList(m, "strut4-top"));
   CHECK(a.task.available);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
   CHECK(a.verdict.reasons.back() == Reason::kManipulabilityTooLow);
 }
 
@@ -51,7 +51,7 @@ TEST_CASE("task semi-axes in physical units for homogeneous rows and actuators",
   const Analysis a = Analyze(m, {});
   CHECK(a.task.physical_unit == "rad/mm");
   // Independent: rows rx, ry of the physical J̄ (rad per mm of strut motion).
-  const MatrixXd SJ = a.Jbar.topRows(2);
+  const MatrixXd SJ = a.Jbar_file.topRows(2);
   const VectorXd s = SJ.jacobiSvd().singularValues();
   CHECK(a.task.semi_axes_physical[0] == Approx(s[0]).epsilon(1e-9));
   CHECK(a.task.semi_axes_physical[1] == Approx(s[1]).epsilon(1e-9));
@@ -65,7 +65,7 @@ TEST_CASE("strut stroke is checked at the pose", "[analysis]") {
   pose.p_BP_B.z() += 2;  // every strut lengthens by about 2/√3
   const Analysis a = Analyze(BuildHexapod(spec, pose), {});
   CHECK_FALSE(a.hexapod->within_stroke);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
   CHECK(a.hexapod->out_of_stroke.size() == 6);
 }
 
@@ -74,13 +74,13 @@ TEST_CASE("random mechanisms never produce non-finite results", "[analysis]") {
   for (int trial = 0; trial < 100; ++trial) {
     const Mechanism m = test::RandomMechanism(rng);
     const Analysis a = Analyze(m, test::RandomFaults(m, rng));
-    CHECK(a.T.allFinite());
-    CHECK(a.Jbar.allFinite());
+    CHECK(a.T_file.allFinite());
+    CHECK(a.Jbar_file.allFinite());
     CHECK(a.velocity.semi_axes.allFinite());
     CHECK(a.force.semi_axes.allFinite());
     CHECK(a.task.semi_axes.allFinite());
     CHECK(std::isfinite(a.task.manipulability_ratio));
-    CHECK(a.redundant_constraints == a.active - a.T.cols());
+    CHECK(a.redundant_constraints == a.active - a.T_file.cols());
     CHECK_FALSE(a.verdict.reasons.empty());
   }
 }
@@ -91,12 +91,12 @@ TEST_CASE("mixed actuators: T is orthonormal in physical rates and spans the sam
   for (int trial = 0; trial < 40; ++trial) {
     const Mechanism m = test::RandomMechanism(rng);
     const Analysis a = Analyze(m, {});
-    const Eigen::Index n = a.T.cols();
-    CHECK((a.T.transpose() * a.T - MatrixXd::Identity(n, n)).norm() < 1e-10);
+    const Eigen::Index n = a.T_file.cols();
+    CHECK((a.T_file.transpose() * a.T_file - MatrixXd::Identity(n, n)).norm() < 1e-10);
     // Physical ⇄ dimensionless: range(T_phys) = D_a range(T).
     VectorXd D_a(a.active);
     for (int i = 0; i < a.active; ++i) D_a[i] = a.dimensionless.active_is_prismatic[i] ? m.characteristic_length : 1;
-    CHECK(test::Gap(a.T, D_a.asDiagonal() * a.dimensionless.T) < 1e-8);
+    CHECK(test::Gap(a.T_file, D_a.asDiagonal() * a.dimensionless.T) < 1e-8);
   }
 }
 
@@ -106,7 +106,7 @@ TEST_CASE("no chains left: unstable in every direction", "[analysis]") {
   CHECK_FALSE(a.stable);
   CHECK(a.dimensionless.unactuated_task_motion.cols() == 6);
   CHECK(a.dof == 0);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
 }
 
 TEST_CASE("lost motion: one basis for the subspace, whichever method or chain order found it", "[analysis]") {

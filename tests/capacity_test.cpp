@@ -145,7 +145,7 @@ TEST_CASE("verdict: the UW hexapod's strut1-base, strut3-top is indeterminate, a
   const Analysis a = Analyze(m, faults);
   CHECK(a.ill_conditioned);
   CHECK(a.verdict.status == VerdictStatus::kIndeterminate);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
   // With required rates the near-singular rotation needs huge strut speeds: rejected.
   for (Chain& c : m.chains) c.joints[1].axes[0].velocity_limit = Range{-1, 1};
   m.task_rates.setConstant(2, 0.01);

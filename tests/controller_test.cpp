@@ -15,14 +15,14 @@ namespace {
 void CheckSameMaps(const CycleMaps& c, const Analysis& a, const std::vector<int>& rows) {
   REQUIRE(c.stable == a.stable);
   REQUIRE(c.dof == a.dof);
-  REQUIRE(c.T.rows() == a.T.rows());
-  REQUIRE(c.T.cols() == a.T.cols());
-  CHECK((c.T * c.T.transpose() - a.T_projector).norm() < 1e-9);
-  CHECK((c.Jbar * c.T.transpose() - a.Jbar * a.T.transpose()).norm() < 1e-9 * (1 + a.Jbar.norm()));
-  MatrixXd SJbar(rows.size(), a.Jbar.cols());
-  for (size_t k = 0; k < rows.size(); ++k) SJbar.row(static_cast<Eigen::Index>(k)) = a.Jbar.row(rows[k]);
+  REQUIRE(c.T_file.rows() == a.T_file.rows());
+  REQUIRE(c.T_file.cols() == a.T_file.cols());
+  CHECK((c.T_file * c.T_file.transpose() - a.T_projector).norm() < 1e-9);
+  CHECK((c.Jbar_file * c.T_file.transpose() - a.Jbar_file * a.T_file.transpose()).norm() < 1e-9 * (1 + a.Jbar_file.norm()));
+  MatrixXd SJbar(rows.size(), a.Jbar_file.cols());
+  for (size_t k = 0; k < rows.size(); ++k) SJbar.row(static_cast<Eigen::Index>(k)) = a.Jbar_file.row(rows[k]);
   const Svd svd = FullSvd(SJbar);
-  const MatrixXd K = a.T * PseudoInverse(svd, a.task.rank.rank);
+  const MatrixXd K = a.T_file * PseudoInverse(svd, a.task.rank.rank);
   CHECK((c.command_map - K).norm() < 1e-8 * (1 + K.norm()));
   if (a.hexapod) CHECK((c.M - a.hexapod->M).norm() < 1e-9 * (1 + c.M.norm()));
 }
@@ -50,9 +50,9 @@ TEST_CASE("controller: moved in place = rebuilt and analysed, along a path, with
         CheckSameMaps(c, a, {1, 0});
       }
       // Eq. (32), independently of the analysis.
-      CHECK((c.M * c.Jbar - c.T).norm() < 1e-9 * (1 + c.M.norm()));
+      CHECK((c.M * c.Jbar_file - c.T_file).norm() < 1e-9 * (1 + c.M.norm()));
       // The task rows: S J̄ is J̄'s rows ry, rx.
-      CHECK((c.SJbar.row(0) - c.Jbar.row(1)).norm() == 0);
+      CHECK((c.SJbar_file.row(0) - c.Jbar_file.row(1)).norm() == 0);
       ++checked;
     }
   }
@@ -67,7 +67,7 @@ TEST_CASE("controller: a general mechanism moved by editing its axes, then Refre
   // Turn every axis and point by a small rotation about z, and move the payload origin with it.
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.05, Vector3d::UnitZ()).toRotationMatrix();
   Mechanism moved = m;
-  for (Mechanism* target : {&moved, &controller.mechanism()}) {
+  for (Mechanism* target : {&moved, &controller.configuration()}) {
     target->p_BO_B = R * target->p_BO_B;
     for (Chain& c : target->chains)
       for (Joint& j : c.joints)

@@ -92,7 +92,7 @@ TEST_CASE("a platform coplanar with its base is unstable, never tolerated", "[ed
   const Mechanism m = Build(Ring(0, 0.6, 0.8));
   const Analysis a = Analyze(m, {});
   CHECK_FALSE(a.stable);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
   CHECK(a.dimensionless.rank_unactuated.rank == 3);
   RequireFiniteReport(a);
 }
@@ -102,7 +102,7 @@ TEST_CASE("parallel struts are unstable, never tolerated", "[edge][singular]") {
   const Mechanism m = Build(Ring(0.8, 1.0, 0));
   const Analysis a = Analyze(m, {});
   CHECK_FALSE(a.stable);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
   CHECK(a.dimensionless.rank_unactuated.rank == 3);
   RequireFiniteReport(a);
 }
@@ -114,12 +114,12 @@ TEST_CASE("a nearly singular pose is unstable or flagged, never a clean tolerate
     INFO("height " << h);
     const Analysis a = Analyze(Build(Ring(h, 0.6, 0.8)), {});
     CHECK((!a.stable || a.ill_conditioned));
-    if (a.verdict.tolerated) CHECK(a.ill_conditioned);
+    if (a.verdict.tolerated()) CHECK(a.ill_conditioned);
     RequireFiniteReport(a);
   }
   const Analysis clear = Analyze(Build(Ring(0.8, 0.6, 0.8)), {});
   CHECK(clear.stable);
-  CHECK(clear.verdict.tolerated);
+  CHECK(clear.verdict.tolerated());
   CHECK_FALSE(clear.ill_conditioned);
 }
 
@@ -152,7 +152,7 @@ TEST_CASE("a nearly repeated strut line is flagged ill_conditioned", "[edge][ill
   same.struts[5].p_PT_P = spec.struts[4].p_PT_P;
   const Analysis a = Analyze(Build(same), {});
   CHECK_FALSE(a.stable);
-  CHECK_FALSE(a.verdict.tolerated);
+  CHECK_FALSE(a.verdict.tolerated());
 }
 
 TEST_CASE("no NaN or inf reaches the report, whatever the faults", "[edge][report]") {
@@ -182,7 +182,7 @@ TEST_CASE("lengths times 1e6 and times 1e-6 give the same verdicts", "[edge][uni
         INFO("mechanism " << i << ", scale " << scale << ", faults '" << text << "'");
         const Analysis a = Analyze(m, ParseFaultList(m, text));
         const Analysis b = Analyze(s, ParseFaultList(s, text));
-        CHECK(a.verdict.tolerated == b.verdict.tolerated);
+        CHECK(a.verdict.tolerated() == b.verdict.tolerated());
         CHECK(a.stable == b.stable);
         CHECK(a.dof == b.dof);
         CHECK(a.redundant_constraints == b.redundant_constraints);
@@ -205,7 +205,7 @@ TEST_CASE("a 1000-strut platform is analysed by the default fast method", "[edge
   CHECK(a.stable);
   CHECK(a.dof == 6);
   CHECK(a.redundant_constraints == 994);
-  CHECK(a.verdict.tolerated);
+  CHECK(a.verdict.tolerated());
   const Analysis lost = Analyze(m, ParseFaultList(m, "strut17:lost"));
   CHECK(lost.dof == 6);
   CHECK(lost.redundant_constraints == 993);

@@ -234,7 +234,7 @@ TEST_CASE("Evaluate: both routes agree on every fault set of size ≤ 2 of the c
       CHECK(a.dof == b.dof);
       CHECK(a.redundant_constraints == b.redundant_constraints);
       CHECK(a.task_rank == b.task_rank);
-      CHECK(a.tolerated == b.tolerated);
+      CHECK(a.tolerated() == b.tolerated());
       CHECK(a.ill_conditioned == b.ill_conditioned);
       CHECK(std::abs(a.manipulability_ratio - b.manipulability_ratio) <= 1e-12 * (1 + b.manipulability_ratio));
       ++sets;

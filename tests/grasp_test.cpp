@@ -44,7 +44,7 @@ TEST_CASE("a 3-finger point-contact grasp has 3 redundant internal force directi
   CHECK(a.internal_force_resolvable);
   CHECK(a.actuator_null_directions.cols() == 3);
   // τ_η directions are orthogonal to T: they move nothing and only squeeze.
-  CHECK((a.T.transpose() * a.actuator_null_directions).norm() < 1e-10);
+  CHECK((a.T_file.transpose() * a.actuator_null_directions).norm() < 1e-10);
 }
 
 TEST_CASE("k-finger grasps have 3k − 6 internal force directions", "[grasp]") {

@@ -68,8 +68,8 @@ TEST_CASE("cubic hexapod nominal: 6 DOF, T = I, J̄ = M⁻¹ (eq. 30)", "[hexapo
   REQUIRE(a.hexapod);
   CHECK(a.hexapod->residual_M_Jbar_minus_T < test::kTight);
   // eq. (30): M = T J̄⁻¹; with T = I, J̄ M = I as well.
-  CHECK((a.Jbar * (a.T.transpose() * a.hexapod->M) - MatrixXd::Identity(6, 6)).norm() < 1e-9);
-  CHECK(a.verdict.tolerated);
+  CHECK((a.Jbar_file * (a.T_file.transpose() * a.hexapod->M) - MatrixXd::Identity(6, 6)).norm() < 1e-9);
+  CHECK(a.verdict.tolerated());
 }
 
 TEST_CASE("cubic S-P-S hexapod with strut 4's top joint stuck (paper §4, Fig. 2)", "[hexapod]") {
@@ -81,12 +81,12 @@ TEST_CASE("cubic S-P-S hexapod with strut 4's top joint stuck (paper §4, Fig. 2
   CHECK(a.dof == 4);
   CHECK(a.redundant_constraints == 2);
   CHECK(a.case_number == 2);
-  REQUIRE(a.T.rows() == 6);
-  REQUIRE(a.T.cols() == 4);
-  CHECK((a.T.transpose() * a.T - MatrixXd::Identity(4, 4)).norm() < test::kTight);
+  REQUIRE(a.T_file.rows() == 6);
+  REQUIRE(a.T_file.cols() == 4);
+  CHECK((a.T_file.transpose() * a.T_file - MatrixXd::Identity(4, 4)).norm() < test::kTight);
   CHECK(a.hexapod->residual_M_Jbar_minus_T < test::kTight);  // eq. (32)
   CHECK(a.task.available);
-  CHECK(a.verdict.tolerated);
+  CHECK(a.verdict.tolerated());
   CHECK_FALSE(a.ill_conditioned);
 
   // Independent: stuck top ⇒ strut 4 is rigid with the payload, which can only
@@ -144,7 +144,7 @@ TEST_CASE("stuck top axes: the strut's idle spin absorbs one, then DOF drop", "[
   }
   // The stuck actuator's row of T is zero: it cannot move.
   const Analysis a = Analyze(m, Faults(m, "strut4-actuator"));
-  CHECK(a.T.row(3).norm() < test::kTight);
+  CHECK(a.T_file.row(3).norm() < test::kTight);
 }
 
 TEST_CASE("finite differences: moving along J̄ changes the struts by T and keeps strut 4 rigid",
@@ -153,8 +153,8 @@ TEST_CASE("finite differences: moving along J̄ changes the struts by T and keep
   const Mechanism m = BuildHexapod(spec, spec.home);
   const Analysis a = Analyze(m, Faults(m, "strut4-top"));
   const double h = 1e-6;
-  for (Eigen::Index c = 0; c < a.Jbar.cols(); ++c) {
-    const Vector3d w = a.Jbar.col(c).head<3>(), v = a.Jbar.col(c).tail<3>();  // file units
+  for (Eigen::Index c = 0; c < a.Jbar_file.cols(); ++c) {
+    const Vector3d w = a.Jbar_file.col(c).head<3>(), v = a.Jbar_file.col(c).tail<3>();  // file units
     auto moved = [&](double t) {
       HexapodSpec s = spec;
       const Eigen::Matrix3d R = Eigen::AngleAxisd(t * w.norm(), w.normalized()).toRotationMatrix();
@@ -165,7 +165,7 @@ TEST_CASE("finite differences: moving along J̄ changes the struts by T and keep
     };
     const auto [plus, R_plus] = moved(h);
     const auto [minus, R_minus] = moved(-h);
-    CHECK(((plus - minus) / (2 * h) - a.T.col(c)).norm() < 1e-6);
+    CHECK(((plus - minus) / (2 * h) - a.T_file.col(c)).norm() < 1e-6);
     // Strut 4's direction seen from the payload does not change (top joint stuck).
     auto strut4_in_payload = [&](double t, const Eigen::Matrix3d& R) {
       HexapodSpec s = spec;
@@ -192,12 +192,12 @@ TEST_CASE("torque failure and lost strut: unstable on 6 struts, tolerated on 8",
     const Analysis a6 = Analyze(m6, Faults(m6, f));
     CHECK_FALSE(a6.stable);
     CHECK(a6.dimensionless.unactuated_task_motion.cols() == 1);
-    CHECK_FALSE(a6.verdict.tolerated);
+    CHECK_FALSE(a6.verdict.tolerated());
     CHECK_FALSE(a6.counting.stable);  // n = 0 < m1 + m2 = 1
     const Analysis a8 = Analyze(m8, Faults(m8, f));
     CHECK(a8.stable);
     CHECK(a8.dof == 6);
-    CHECK(a8.verdict.tolerated);
+    CHECK(a8.verdict.tolerated());
     CHECK(a8.counting.stable);
     CHECK(a8.redundant_constraints == 1);
     CHECK(a8.hexapod->residual_M_Jbar_minus_T < test::kTight);

@@ -45,7 +45,7 @@ TEST_CASE("scan rows agree with Analyze on the same fault sets", "[scan]") {
       CHECK(r.manipulability_ratio == Approx(a.task.manipulability_ratio).margin(1e-12));
       CHECK(r.velocity_ratio == Approx(a.manipulability.velocity_ratio).epsilon(1e-9).margin(1e-12));
       CHECK(r.force_ratio == Approx(a.manipulability.force_ratio).epsilon(1e-9).margin(1e-12));
-      CHECK(r.tolerated == a.verdict.tolerated);
+      CHECK(r.tolerated() == a.verdict.tolerated());
       ++compared;
     });
     CHECK(compared > 50);
@@ -66,7 +66,7 @@ TEST_CASE("one and two threads, dense and fast, give identical summaries", "[sca
   REQUIRE(rows1.size() == rows2.size());
   for (size_t i = 0; i < rows1.size(); ++i) {
     CHECK(rows1[i].index == rows2[i].index);
-    CHECK(rows1[i].tolerated == rows2[i].tolerated);
+    CHECK(rows1[i].tolerated() == rows2[i].tolerated());
     CHECK(rows1[i].manipulability_ratio == rows2[i].manipulability_ratio);
   }
   CHECK(a.minimal_failing_sets == b.minimal_failing_sets);

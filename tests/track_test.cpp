@@ -85,7 +85,7 @@ TEST_CASE("track and the controller export need a hexapod where they need one", 
   CHECK_THROWS_WITH(HexapodSpecOf(grasp), Catch::Contains("hexapod"));
   // The controller maps work for any mechanism.
   const ControllerMaps c = ControllerFor(Analyze(grasp, {}));
-  CHECK((c.SJbar * c.T.transpose() * c.command_map - MatrixXd::Identity(c.task_rank, c.task_rank)).norm() < 1e-9);
+  CHECK((c.SJbar_file * c.T_file.transpose() * c.command_map - MatrixXd::Identity(c.task_rank, c.task_rank)).norm() < 1e-9);
 }
 
 TEST_CASE("option parsing: coordinates and spiral", "[track]") {
@@ -164,18 +164,18 @@ TEST_CASE("controller maps: T (S J̄)⁺ realises the task, T·N(S J̄) is feasi
   const ControllerMaps c = ControllerFor(a);
   REQUIRE(c.coordinates == std::vector<int>{0, 1});
   CHECK(c.task_rank == 2);
-  const MatrixXd I_na = MatrixXd::Identity(c.T.rows(), c.T.rows());
+  const MatrixXd I_na = MatrixXd::Identity(c.T_file.rows(), c.T_file.rows());
   // The command is feasible and produces exactly the task velocity.
   CHECK(((I_na - c.T_projector) * c.command_map).norm() < 1e-12);
-  CHECK((c.SJbar * c.T.transpose() * c.command_map - Eigen::Matrix2d::Identity()).norm() < 1e-9);
+  CHECK((c.SJbar_file * c.T_file.transpose() * c.command_map - Eigen::Matrix2d::Identity()).norm() < 1e-9);
   // Null motions: 4 DOF − 2 task = 2, orthonormal, feasible, no task motion.
   REQUIRE(c.task_null_motions.cols() == 2);
   CHECK((c.task_null_motions.transpose() * c.task_null_motions - Eigen::Matrix2d::Identity()).norm() < 1e-12);
   CHECK(((I_na - c.T_projector) * c.task_null_motions).norm() < 1e-12);
-  CHECK((c.SJbar * c.T.transpose() * c.task_null_motions).norm() < 1e-12);
+  CHECK((c.SJbar_file * c.T_file.transpose() * c.task_null_motions).norm() < 1e-12);
   // Through the independent inverse Jacobian: M V = θ̇ for the realised twist (eq. 32).
   const VectorXd theta = c.command_map * Eigen::Vector2d(0.3, -0.7);
-  const VectorXd V = c.Jbar * c.T.transpose() * theta;
+  const VectorXd V = c.Jbar_file * c.T_file.transpose() * theta;
   CHECK((a.hexapod->M * V - theta).norm() < 1e-9);
   CHECK((c.S * V - Eigen::Vector2d(0.3, -0.7)).norm() < 1e-9);
 }

@@ -107,7 +107,10 @@ struct Analysis {
   bool stable = true;
   int dof = 0, nominal_dof = 0, redundant_constraints = 0, case_number = 1;
   std::vector<std::string> active_names;  ///< rows of T
-  MatrixXd T, T_projector, Jbar;          ///< file units (angles in rad); dimensionless.T is the dimensionless T
+  /// T and J̄ in file units (angles in rad), canonical basis; `dimensionless` holds
+  /// the dimensionless T and J̄ every rank decision is made on (units.hpp).
+  MatrixXd T_file, Jbar_file;
+  MatrixXd T_projector;                   ///< T_file T_fileᵀ: basis-free
   Ellipsoid velocity, force;              ///< dimensionless
   ManipulabilityRatios manipulability;    ///< the whole ellipsoids over nominal (README "Designing for fault tolerance")
   /// Orthonormal basis (dimensionless twists) of the nominal mobility range(J̄₀)

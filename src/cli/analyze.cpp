@@ -52,7 +52,7 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
       io::WriteControllerJson(analysis, controller.stream());
       controller.Close();
     }
-    exit_code = args->require_tolerated && !analysis.verdict.tolerated ? kCheckFailed : kOk;
+    exit_code = args->require_tolerated && !analysis.verdict.tolerated() ? kCheckFailed : kOk;
   });
 }
 

@@ -7,6 +7,7 @@
 #include "common.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/map_report.hpp"
+#include "ocmb/units.hpp"
 #include "scan_args.hpp"
 
 namespace ocmb::cli {
@@ -49,7 +50,7 @@ void RegisterMap(CLI::App& app, int& exit_code) {
     options.axes = axes;
     options.grid = a->grid;
     options.scan = ToScanOptions(a->set);
-    const double to_radians = loaded.angle_unit == "deg" ? 3.14159265358979323846 / 180 : 1.0;
+    const double to_radians = RadiansPer(loaded.angle_unit);
     for (int k = 0; k < 2; ++k) {
       const double per_unit = axes[k] < 3 ? to_radians : 1.0;
       if (a->span.empty()) {

@@ -1,5 +1,6 @@
 #include "ocmb/analysis.hpp"
 
+#include "file_units.hpp"
 #include "kinematics/kinematics_internal.hpp"
 
 #include <algorithm>
@@ -19,23 +20,14 @@ Kinematics Solve(const Mechanism& mechanism, const FaultedState& state, const Op
 
 namespace {
 
-// Physical units: D_V = diag(1,1,1,L,L,L) on V, D_a = L on prismatic actuator rates.
+// File units (units.hpp): T_file, J̄_file in a canonical basis, and the τ_η directions.
 void ToPhysical(const Mechanism& m, const Kinematics& k, Analysis& a) {
-  const double L = m.characteristic_length;
-  const Eigen::Index n_a = k.J.cols();
-  VectorXd D_a(n_a);
-  for (Eigen::Index i = 0; i < n_a; ++i) D_a[i] = k.active_is_prismatic[i] ? L : 1.0;
-  VectorXd D_V(6);
-  D_V << 1, 1, 1, L, L, L;
-  a.T = Orthonormalize(D_a.asDiagonal() * k.T);
-  // D_a⁻¹ T_phys = T' G with G = T'ᵀ D_a⁻¹ T_phys, so J̄_phys = D_V J̄' G.
-  const MatrixXd G = k.T.transpose() * D_a.cwiseInverse().asDiagonal() * a.T;
-  a.Jbar = D_V.asDiagonal() * k.Jbar * G;
-  CanonicalBasis(a.T, a.Jbar);
-  a.T_projector = a.T * a.T.transpose();
+  ToFileUnits(k.T, k.Jbar, k.active_is_prismatic, m.characteristic_length, a.T_file, a.Jbar_file);
+  CanonicalBasis(a.T_file, a.Jbar_file);
+  a.T_projector = a.T_file * a.T_file.transpose();
   // τ_η directions: the orthogonal complement of range(T) in physical rates.
   a.actuator_null_directions =
-      RightAnnihilator(FullSvd(a.T.transpose()), static_cast<int>(a.T.cols()));
+      RightAnnihilator(FullSvd(a.T_file.transpose()), static_cast<int>(a.T_file.cols()));
   FixSigns(a.actuator_null_directions);
 }
 
@@ -59,8 +51,7 @@ void PhysicalTaskUnits(const Mechanism& m, const Kinematics& k, const std::vecto
   if (rate_unit.empty()) return;
   const bool rotational = rows.empty() || rows[0] < 3, prismatic = k.active_is_prismatic[0];
   const double L = m.characteristic_length;
-  const double row_scale = rotational ? 1.0 : L, column_scale = prismatic ? L : 1.0;
-  physical = semi_axes * (row_scale / column_scale);
+  physical = semi_axes * (TwistScale(L)[rotational ? 0 : 3] / ActuatorRateScale(prismatic, L));
   unit = rate_unit;
 }
 
@@ -72,7 +63,7 @@ void Hexapod(const Mechanism& m, Analysis& a) {
   std::vector<std::string> actuated;
   for (const std::string& name : a.active_names) actuated.push_back(name.substr(0, name.find('-')));
   h.M = InverseJacobian(g, m.p_BO_B, actuated);
-  h.residual_M_Jbar_minus_T = SpectralNorm(h.M * a.Jbar - a.T);
+  h.residual_M_Jbar_minus_T = SpectralNorm(h.M * a.Jbar_file - a.T_file);
   const VectorXd lengths = StrutLengths(g);
   h.strut_lengths = lengths;
   for (size_t i = 0; i < g.struts.size(); ++i) {
@@ -81,8 +72,7 @@ void Hexapod(const Mechanism& m, Analysis& a) {
     h.has_stroke = true;
     const double d = lengths[i] - g.struts[i].home_length;
     const auto [lo, hi] = *g.struts[i].stroke;
-    const double slack = 1e-9 * g.struts[i].home_length;
-    if (d < lo - slack || d > hi + slack) {
+    if (!WithinStroke(d, *g.struts[i].stroke, g.struts[i].home_length)) {
       h.within_stroke = false;
       h.out_of_stroke.push_back(StrokeViolation{g.struts[i].chain, d, lo, hi});
     }
@@ -151,16 +141,14 @@ void AddLimiting(const std::vector<std::string>& names, std::uint64_t at_max, st
 // τ = T J̄ᵀ f in file units, per nominal actuator (NaN: free or lost).
 VectorXd ForcesPerActuator(const Mechanism& m, const Kinematics& k, const std::vector<std::string>& actuators) {
   const double L = m.characteristic_length;
-  Vector6d D_V;
-  D_V << 1, 1, 1, L, L, L;
-  const VectorXd f = -D_V.cwiseProduct(LoadWrench(m));  // what the mechanism applies, dimensionless
+  const VectorXd f = -TwistScale(L).cwiseProduct(LoadWrench(m));  // what the mechanism applies, dimensionless
   const VectorXd tau = ActuatorForces(k, f).tau;
   VectorXd out = VectorXd::Constant(static_cast<Eigen::Index>(actuators.size()), std::nan(""));
   for (size_t i = 0; i < k.active_ids.size(); ++i) {
     const std::string& name = k.joint_names[k.active_ids[i]];
     const auto it = std::find(actuators.begin(), actuators.end(), name);
     OCMB_DEMAND(it != actuators.end());
-    out[it - actuators.begin()] = tau[static_cast<Eigen::Index>(i)] / (k.active_is_prismatic[i] ? L : 1.0);
+    out[it - actuators.begin()] = tau[static_cast<Eigen::Index>(i)] / ActuatorRateScale(k.active_is_prismatic[i], L);
   }
   return out;
 }
@@ -310,10 +298,8 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
     const CapacityFigures before = EvaluateCapacity(m, ApplyFaults(m, {}), nominal, nominal_figures, ref);
     a.capacity = Capacity(m, nominal, k, *capacity, before, ref);
   }
-  VerdictCriteria criteria = Criteria(k, figures, ref, capacity ? &*capacity : nullptr);
-  if (a.hexapod && a.hexapod->has_stroke) criteria.within_stroke = a.hexapod->within_stroke;
+  const VerdictCriteria criteria = Criteria(k, figures, ref, capacity ? &*capacity : nullptr);
   a.verdict.status = DecideVerdict(criteria);
-  a.verdict.tolerated = a.verdict.status == VerdictStatus::kTolerated;
   a.verdict.reasons = Reasons(a, criteria);
   return a;
 }

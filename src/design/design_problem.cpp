@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "ocmb/error.hpp"
+#include "ocmb/units.hpp"
 
 namespace ocmb::design {
 
@@ -54,7 +55,6 @@ bool Maximised(Objective objective) {
 double Reported(Objective objective, double value) { return Maximised(objective) ? 0.0 - value : value; }
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // The angle from a to b in the x-y plane, in (−π, π].
 double AngleBetween(const Vector3d& a, const Vector3d& b) {
   return std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());

@@ -260,7 +260,7 @@ double WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const
 
 double RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Analysis& nominal,
                  const Analysis& faulted, const std::array<int, 2>& c, const std::string& angle_unit, double top) {
-  const double rad_per_unit = angle_unit == "deg" ? kPi / 180 : 1.0;
+  const double rad_per_unit = RadiansPer(angle_unit);
   // The required ± rates of the two rows (displayed units); the task's other rows at 0 in this slice.
   std::optional<Vector2d> required;
   bool other_rows = false;

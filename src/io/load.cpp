@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/units.hpp"
 #include "line_column.hpp"
 #include "yaml_node.hpp"
 
@@ -48,7 +49,7 @@ Units ReadUnits(const Node& root) {
     if (u.angle != "deg" && u.angle != "rad")
       throw n.Error("units.angle '" + u.angle + "' is not supported; use deg or rad");
   }
-  u.to_rad = u.angle == "deg" ? 3.14159265358979323846 / 180 : 1.0;
+  u.to_rad = RadiansPer(u.angle);
   if (units.Has("force")) {
     const Node n = units.Child("force");
     u.force = n.String();
@@ -116,7 +117,7 @@ Pose ReadPose(const Node& n, const Units& units, std::vector<std::string>* warni
   const Node rpy = n.Child("rpy");
   p.rpy = rpy.Vector3() * units.to_rad;
   if (warnings && units.angle == "rad") {
-    constexpr double kTwoPi = 2 * 3.14159265358979323846;
+    constexpr double kTwoPi = 2 * kPi;
     for (const Node& angle : rpy.Items())
       if (std::abs(angle.Number()) > kTwoPi)
         warnings->push_back(angle.Warning(angle.path() + " is " + angle.String() +
@@ -679,7 +680,7 @@ std::vector<Pose> LoadPoses(const std::string& path, const std::string& angle_un
   }
   Units units;
   units.angle = angle_unit;
-  units.to_rad = angle_unit == "deg" ? 3.14159265358979323846 / 180 : 1.0;
+  units.to_rad = RadiansPer(angle_unit);
   std::vector<Pose> poses;
   for (const Node& p : root.Items()) poses.push_back(ReadPose(p, units, nullptr));
   if (poses.empty()) throw root.Error("the pose list is empty; give at least one {position: [x, y, z], rpy: [r, p, y]}");

@@ -11,6 +11,7 @@
 #include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/io/svg.hpp"
 #include "ocmb/kinematics/linalg.hpp"
+#include "ocmb/units.hpp"
 #include "svg_builder.hpp"
 
 namespace ocmb::io {
@@ -383,7 +384,7 @@ void WriteMechanismSvg(const Mechanism& mechanism, const FaultSet& faults, std::
   constexpr double kWidth = kLeft + 2 * kPanelW + kGap + 20;
   Svg svg(kWidth, 0);
   svg.Text(kWidth / 2, 26, "The mechanism: " + mechanism.name, 17, "middle", "font-weight=\"bold\"");
-  const Vector3d rpy = RpyFromRotation(mechanism.R_BP) * (180 / 3.14159265358979323846);
+  const Vector3d rpy = RpyFromRotation(mechanism.R_BP) / kRadiansPerDegree;
   char pose[200];
   std::snprintf(pose, sizeof pose, "payload origin [%s, %s, %s] %s, rpy [%s, %s, %s]°", Short(mechanism.p_BO_B.x()).c_str(),
                 Short(mechanism.p_BO_B.y()).c_str(), Short(mechanism.p_BO_B.z()).c_str(), mechanism.length_unit.c_str(),

@@ -13,6 +13,9 @@ inline std::string Significant(double x, int digits) {
   return buffer;
 }
 
+/// A power of ten as people write it in a formula: 1000 → "1e3".
+inline std::string PowerOfTen(double x) { return "1e" + std::to_string(static_cast<int>(std::lround(std::log10(x)))); }
+
 /// A utilization t* as a percentage of the limits, three significant digits;
 /// "unbounded" when no finite t holds the load or reaches the rates.
 inline std::string PercentText(double utilization) {

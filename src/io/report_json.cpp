@@ -77,9 +77,9 @@ ordered_json ReportTree(const Analysis& a) {
   r["redundant_constraints"] = a.redundant_constraints;
   r["case"] = a.case_number;
   r["active_joints"] = a.active_names;
-  r["T"] = Rows(a.T);
+  r["T"] = Rows(a.T_file);
   r["T_projector"] = Rows(a.T_projector);
-  r["Jbar"] = Rows(a.Jbar);
+  r["Jbar"] = Rows(a.Jbar_file);
   r["ellipsoid_units"] = "dimensionless: V = [w; v/L], prismatic rates / L, L = characteristic_length";
   r["velocity_ellipsoid"] = {{"semi_axes", Vector(a.velocity.semi_axes)},
                              {"axes", Directions(a.velocity.axes)}};
@@ -125,7 +125,7 @@ ordered_json ReportTree(const Analysis& a) {
   r["ill_conditioned"] = a.ill_conditioned;
   r["counting_estimate"] = {{"n", a.counting.n}, {"m1", a.counting.m1}, {"m2", a.counting.m2},
                             {"stable", a.counting.stable}};
-  r["verdict"] = {{"status", ToString(a.verdict.status)}, {"tolerated", a.verdict.tolerated},
+  r["verdict"] = {{"status", ToString(a.verdict.status)}, {"tolerated", a.verdict.tolerated()},
                   {"reasons", VerdictReasons(a)}};
   return r;
 }

@@ -139,7 +139,7 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   out << "Degrees of freedom: " << a.dof << " (nominal " << a.nominal_dof << ")\n";
   out << "Redundant constraints: " << a.redundant_constraints;
   if (a.case_number == 2)
-    out << " (case 2: the actuators are constrained; T is " << a.T.rows() << "x" << a.T.cols() << ")\n";
+    out << " (case 2: the actuators are constrained; T is " << a.T_file.rows() << "x" << a.T_file.cols() << ")\n";
   else
     out << " (case 1: the actuators move freely; T spans every actuator rate, shown below in J̄'s basis)\n";
   out << "Stable: " << (a.stable ? "yes" : "no");
@@ -174,9 +174,9 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   std::vector<std::string> rows = {"rx", "ry", "rz", "x", "y", "z"};
   out << "Constrained active-joint map T (theta_a = T theta_bar; columns orthonormal, any "
          "orthonormal basis of the same span is equally valid):\n";
-  Matrix(out, a.T, a.active_names);
+  Matrix(out, a.T_file, a.active_names);
   out << "Jbar = J T (V = Jbar theta_bar; rows rx ry rz in rad, x y z in " << unit << ", per unit of actuator motion):\n";
-  Matrix(out, a.Jbar, rows);
+  Matrix(out, a.Jbar_file, rows);
   out << "\n";
 
   out << "Velocity ellipsoid (dimensionless, lengths / L):\n";

@@ -9,6 +9,7 @@
 #include "number_text.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/kinematics/manipulability.hpp"
+#include "ocmb/units.hpp"
 
 namespace ocmb::io {
 
@@ -142,7 +143,7 @@ ordered_json ScanOptionsTree(const ScanOptions& o) {
           {"only", o.only}, {"method", ToString(o.analysis.method)}, {"rank_tol", o.analysis.rank_tol}};
 }
 
-double ToFileAngle(const ReportUnits& units) { return units.angle == "deg" ? 180 / 3.14159265358979323846 : 1.0; }
+double ToFileAngle(const ReportUnits& units) { return 1 / RadiansPer(units.angle); }
 
 ordered_json PoseTree(const Pose& pose, const ReportUnits& units) {
   const double to_file_angle = ToFileAngle(units);
@@ -327,7 +328,7 @@ void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bo
     return std::string(b);
   };
   out << (row.stable ? 1 : 0) << "," << row.dof << "," << row.redundant_constraints << "," << row.task_rank << ","
-      << number(row.manipulability_ratio) << "," << (row.tolerated ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0)
+      << number(row.manipulability_ratio) << "," << (row.tolerated() ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0)
       << "," << ToString(row.status) << "," << (load ? number(row.load_utilization) : "") << ","
       << (rates ? number(row.rate_utilization) : "") << "," << number(row.velocity_ratio) << ","
       << number(row.force_ratio) << "," << number(row.force_ratio * row.force_ratio) << "\n";
@@ -346,7 +347,7 @@ void WriteRowJson(const SetResult& row, const std::vector<std::string>& universe
     j["redundant_constraints"] = row.redundant_constraints;
     j["task_rank"] = row.task_rank;
     j["manipulability_ratio"] = Ratio(row.manipulability_ratio);
-    j["tolerated"] = row.tolerated;
+    j["tolerated"] = row.tolerated();
     j["ill_conditioned"] = row.ill_conditioned;
     j["status"] = ToString(row.status);
     if (load) j["load_utilization"] = Ratio(row.load_utilization);

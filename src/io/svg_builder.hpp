@@ -14,6 +14,7 @@
 #include "ocmb/kinematics/mechanism.hpp"
 #include "number_text.hpp"
 #include "ocmb/control/track.hpp"
+#include "ocmb/units.hpp"
 #include "svg_text.hpp"
 #include "xml_escape.hpp"
 
@@ -21,7 +22,6 @@ namespace ocmb::io::svg {
 
 using Eigen::Vector2d;
 
-inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 
 inline std::string Px(double value) {

@@ -88,7 +88,8 @@ std::string Sentence(const Analysis& a, Reason reason) {
       return std::string("note: the counting estimate (n ≥ m1 + m2) says ") +
              (a.counting.stable ? "stable" : "unstable") + "; the numerical test above decides";
     case Reason::kIllConditioned:
-      return "ill-conditioned: a rank decision lies within 1e3 × rank_tol of its threshold, so the kinematic "
+      return "ill-conditioned: a rank decision lies within " + PowerOfTen(kIllConditionedBand) +
+             " × rank_tol of its threshold, so the kinematic "
              "verdict may be decided by rounding (see rank_margins); without a physical criterion that rejects "
              "the set it is indeterminate";
   }

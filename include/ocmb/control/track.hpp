@@ -68,14 +68,14 @@ PlaneEllipse TaskPlaneEllipse(const TaskRows& rows, EllipseKind kind);
 
 /// All in the file's units (angles in rad), for the task coordinates of the
 /// analysis (`analysis.task.required`):
-/// - θ_a = T θ̄ honours the constraints, V = J̄ θ̄;
+/// - θ_a = T_file θ̄ honours the constraints, V = J̄_file θ̄;
 /// - command_map = T (S J̄)⁺: actuator rates for a task velocity ẋ (n_a × |S|);
 /// - task_null_motions: orthonormal basis of T·N(S J̄), the feasible actuator
 ///   motions that leave the task coordinates unchanged (n_a × (n̄ − rank)).
 struct ControllerMaps {
   std::vector<int> coordinates;
   MatrixXd S;                 ///< |S| × 6 selection
-  MatrixXd T, T_projector, Jbar, SJbar;
+  MatrixXd T_file, T_projector, Jbar_file, SJbar_file;
   MatrixXd command_map;
   MatrixXd task_null_motions;
   int task_rank = 0;

@@ -46,7 +46,7 @@ struct SetResult {
   double velocity_ratio = 0, force_ratio = 0;
   double load_utilization = 0, rate_utilization = 0;  ///< when the file asks (+inf: unbounded)
   VerdictStatus status = VerdictStatus::kNotTolerated;
-  bool tolerated = false;  ///< status == kTolerated
+  bool tolerated() const { return status == VerdictStatus::kTolerated; }
   bool ill_conditioned = false;
 };
 

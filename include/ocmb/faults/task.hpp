@@ -3,6 +3,8 @@
 /// set is measured against, the task figures of one fault state, and the
 /// criteria that DecideVerdict (verdict.hpp) judges, built the same way by
 /// Analyze, FastAnalyzer::Evaluate and the scans.
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +25,26 @@ struct TaskReference {
   double nominal_manipulability = 0;
   double min_ratio = 0;         ///< the file's min_manipulability_ratio (0: none)
   CapacityProblem capacity;     ///< the load and rates to check (MakeCapacityProblem)
+  std::optional<bool> within_stroke;  ///< every strut within its stroke at the pose (hexapods with a stroke)
 };
+
+/// The nominal mechanism's figures a reference is completed with.
+struct NominalTaskFigures {
+  int dof = 0;
+  int task_rank = 0;            ///< rank of S J̄
+  double manipulability = 0;    ///< product of the reference's first nominal_rank semi-axes of S J̄
+};
+/// The one rule that builds a task reference: the rows (`rows`, task coordinate
+/// indices ascending; empty: the file's task, or all six when it gives none),
+/// the file's threshold and, when `physical`, its load and rates
+/// (MakeCapacityProblem) and the stroke at the pose (WithinStrokes); then the nominal figures from `evaluate`, called with
+/// a provisional reference (nominal rank |rows|, nominal manipulability 1) and,
+/// when the nominal task rank is lower, again with that rank, so the
+/// manipulability is the product of the kept semi-axes only.
+TaskReference MakeTaskReference(const Mechanism& mechanism,
+                                const std::function<NominalTaskFigures(const TaskReference&)>& evaluate,
+                                const std::vector<int>& rows = {}, bool physical = true);
+/// The same from the dense path's nominal Kinematics.
 TaskReference MakeTaskReference(const Mechanism& mechanism, const Kinematics& nominal, double rank_tol);
 
 /// Rank and singular values of S J̄ for the reference's rows, and availability.
@@ -47,8 +68,8 @@ std::string TaskRateUnit(const std::vector<int>& rows, const std::vector<bool>& 
 /// given, else the nominal DOF kept.
 bool TaskAvailable(const TaskReference& reference, int task_rank, int dof);
 
-/// The verdict's criteria of one fault state (the stroke at the pose is the
-/// caller's: `within_stroke` is left unset), for DecideVerdict. Every path
+/// The verdict's criteria of one fault state, the reference's stroke at the
+/// pose included, for DecideVerdict. Every path
 /// (Analyze, FastAnalyzer::Evaluate, the scans) builds them here.
 VerdictCriteria Criteria(const TaskReference& reference, bool stable, bool task_available,
                          double manipulability_ratio, const CapacityFigures* capacity, bool ill_conditioned);

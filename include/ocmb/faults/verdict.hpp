@@ -59,7 +59,7 @@ enum class Reason {
 
 struct Verdict {
   VerdictStatus status = VerdictStatus::kNotTolerated;
-  bool tolerated = false;  ///< status == kTolerated
+  bool tolerated() const { return status == VerdictStatus::kTolerated; }
   std::vector<Reason> reasons;
 };
 

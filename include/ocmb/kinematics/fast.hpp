@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "ocmb/kinematics/kinematics.hpp"
 #include "ocmb/faults/task.hpp"
@@ -35,8 +36,8 @@ class FastAnalyzer {
     double manipulability_ratio = 0;
     /// When the reference asks for them (README "Capacity after faults"); +inf: unbounded.
     double load_utilization = 0, rate_utilization = 0;
-    VerdictStatus status = VerdictStatus::kNotTolerated;  ///< without the pose's stroke check
-    bool tolerated = false;                               ///< status == kTolerated
+    VerdictStatus status = VerdictStatus::kNotTolerated;  ///< DecideVerdict of the reference's criteria
+    bool tolerated() const { return status == VerdictStatus::kTolerated; }
     bool ill_conditioned = false;
     /// Π of J̄'s `dof` largest singular values (dimensionless; 1 when dof = 0):
     /// VelocityVolume (manipulability.hpp), the whole ellipsoids' ratios.
@@ -55,9 +56,11 @@ class FastAnalyzer {
   Figures Evaluate(const FaultedState& state, const TaskReference& reference, Route route = Route::kAuto,
                    Maps* maps = nullptr);
 
-  /// MakeTaskReference of the nominal mechanism, from Evaluate's figures (the
-  /// nominal DOF, task rank and manipulability) instead of a full Solve.
-  TaskReference Reference();
+  /// MakeTaskReference (task.hpp) of the nominal mechanism, from Evaluate's
+  /// figures (the nominal DOF, task rank and manipulability) instead of a full
+  /// Solve: rows `rows` (empty: the file's task, or all six), with the file's
+  /// load, rates and the stroke at the pose when `physical`.
+  TaskReference Reference(const std::vector<int>& rows = {}, bool physical = true);
 
   /// How many Evaluate calls each route decided (the benchmark reports the share).
   std::uint64_t clear_evaluations() const;

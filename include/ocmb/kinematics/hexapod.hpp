@@ -73,9 +73,16 @@ double LargestStroke(const HexapodSpec& spec);
 /// The largest distance of a payload attachment point from the payload origin, length unit.
 double PayloadRadius(const HexapodSpec& spec);
 
+/// The one stroke rule: a strut `displacement` from its home length (length
+/// unit) is within `stroke` = [min, max] up to kStrokeSlack × `home_length`,
+/// the rounding of a length computed at a stroke's end.
+inline constexpr double kStrokeSlack = 1e-9;
+bool WithinStroke(double displacement, const std::array<double, 2>& stroke, double home_length);
 /// Every strut with a stroke within it at `pose`: length minus its length at
-/// `spec.home` within [min, max].
+/// `spec.home` within [min, max] (WithinStroke).
 bool WithinStrokes(const HexapodSpec& spec, const Pose& pose);
+/// The same at the mechanism's own pose; nullopt when it has no strut with a stroke.
+std::optional<bool> WithinStrokes(const Mechanism& mechanism);
 
 /// `count` poses near home, each within every strut's stroke: translations
 /// within ± the largest stroke, rotations within ± that over the payload

@@ -17,6 +17,15 @@ struct Svd {
 };
 Svd FullSvd(const MatrixXd& A);
 
+/// The ill-conditioned band (README "Conventions and choices"): a rank decision
+/// is fragile when a singular value lies within this factor of its threshold,
+/// rank_tol/kIllConditionedBand < σ/scale < rank_tol·kIllConditionedBand; a
+/// verdict resting on one is indeterminate.
+inline constexpr double kIllConditionedBand = 1e3;
+/// The fast path's certified routes accept a decision only this much further
+/// out of the band, so that it cannot differ from the SVD's.
+inline constexpr double kClearOfBand = 2 * kIllConditionedBand;
+
 /// One rank decision and its margin. Singular values are divided by `scale`
 /// (the product of the norms of the factors, README "Conventions and choices"), so both margins are
 /// relative: `smallest_kept` (+inf when nothing is kept) and
@@ -28,8 +37,8 @@ struct RankDecision {
   double scale = 0;           ///< the norm the singular values are measured against
   double smallest_kept = 0;   ///< relative; +inf when rank is 0
   double largest_dropped = 0; ///< relative; 0 when full rank
-  /// True when a singular value lies within a factor 1e3 of the threshold
-  /// (rank_tol/1e3 < σ/scale < rank_tol·1e3): the decision is fragile.
+  /// True when a singular value lies within the ill-conditioned band
+  /// (kIllConditionedBand) of the threshold: the decision is fragile.
   bool ill_conditioned = false;
 };
 

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "ocmb/error.hpp"
+#include "ocmb/units.hpp"
 #include "kinematics/small_qr.hpp"
 
 namespace ocmb {
@@ -254,8 +255,7 @@ Vector6d LoadWrench(const Mechanism& m) {
 CapacityProblem MakeCapacityProblem(const Mechanism& m) {
   CapacityProblem p;
   const double L = m.characteristic_length;
-  Vector6d D_V;  // f' = D_V f
-  D_V << 1, 1, 1, L, L, L;
+  const Vector6d D_V = TwistScale(L);  // f' = D_V f (units.hpp)
   if (m.load) {
     p.load = true;
     p.f = -D_V.cwiseProduct(LoadWrench(m));
@@ -266,7 +266,7 @@ CapacityProblem MakeCapacityProblem(const Mechanism& m) {
     p.rates = true;
     p.rate_half_width.resize(m.task_rates.size());
     for (Eigen::Index k = 0; k < m.task_rates.size(); ++k)
-      p.rate_half_width[k] = m.task_required[k] < 3 ? m.task_rates[k] : m.task_rates[k] / L;
+      p.rate_half_width[k] = m.task_rates[k] / D_V[m.task_required[k]];  // V' = D_V⁻¹ V
   }
   return p;
 }
@@ -280,7 +280,7 @@ void ActuatorSlots(const Mechanism& m, const FaultedState& state, std::vector<Ac
     for (const Joint& joint : m.chains[c].joints) {
       for (const Axis& a : joint.axes) {
         if (state.active[c][axis]) {
-          const double scale = a.kind == AxisKind::kPrismatic ? L : 1.0;
+          const double scale = ActuatorRateScale(a.kind == AxisKind::kPrismatic, L);
           ActuatorSlot s;
           if (a.force_limit) s.force = Range{a.force_limit->min * scale, a.force_limit->max * scale};
           if (a.velocity_limit) s.velocity = Range{a.velocity_limit->min / scale, a.velocity_limit->max / scale};

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "ocmb/error.hpp"
+#include "file_units.hpp"
 #include "kinematics/small_qr.hpp"
 #include "kinematics/small_svd.hpp"
 
@@ -24,27 +25,42 @@ void QColumns(const small::Matrix& X, Index count, const small::Vector& tau, sma
 
 }  // namespace
 
-Controller::Controller(const Mechanism& mechanism, const FaultSet& faults, std::vector<int> task_rows,
+namespace {
+
+// The task rows as a set: the reference's (the verdict's availability is on them).
+std::vector<int> Sorted(std::vector<int> rows) {
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+std::vector<int> TaskRows(const Mechanism& m, std::vector<int> rows) {
+  if (rows.empty()) rows = m.task_required.empty() ? std::vector<int>{0, 1, 2, 3, 4, 5} : m.task_required;
+  for (int r : rows) OCMB_DEMAND(r >= 0 && r < 6);
+  return rows;
+}
+
+}  // namespace
+
+Controller::Controller(const Mechanism& model, const FaultSet& faults, std::vector<int> task_rows,
                        const Options& options)
-    : mechanism_(std::make_unique<Mechanism>(mechanism)),
-      state_(ApplyFaults(mechanism, faults)),
-      rows_(std::move(task_rows)),
-      analyzer_(*mechanism_, options) {
-  if (mechanism.hexapod) spec_ = HexapodSpecOf(mechanism);
-  if (rows_.empty()) rows_ = mechanism.task_required.empty() ? std::vector<int>{0, 1, 2, 3, 4, 5} : mechanism.task_required;
-  for (int r : rows_) OCMB_DEMAND(r >= 0 && r < 6);
-  // The reference's rows: the task rows as a set (the verdict's availability is on them).
-  std::vector<int> sorted = rows_;
-  std::sort(sorted.begin(), sorted.end());
-  mechanism_->task_required = sorted;
-  // A cycle needs the maps, not the capacity: no load or rates to judge.
-  mechanism_->task_rates.resize(0);
-  mechanism_->load.reset();
-  reference_ = analyzer_.Reference();
-  for (size_t c = 0; c < mechanism.chains.size(); ++c) {
+    : model_(model),
+      spec_(model.hexapod ? std::optional<HexapodSpec>(HexapodSpecOf(model)) : std::nullopt),
+      rows_(TaskRows(model, std::move(task_rows))),
+      configuration_(model),
+      state_(ApplyFaults(model, faults)),
+      analyzer_(configuration_, options),
+      // A cycle needs the maps, not the physical criteria: no stroke, load or rates to judge.
+      reference_(analyzer_.Reference(Sorted(rows_), /*physical=*/false)) {
+  ListActives();
+}
+
+void Controller::ListActives() {
+  prismatic_.clear();
+  active_struts_.clear();
+  for (size_t c = 0; c < model_.chains.size(); ++c) {
     if (state_.chain_lost[c]) continue;
     int axis = 0;
-    for (const Joint& j : mechanism.chains[c].joints)
+    for (const Joint& j : model_.chains[c].joints)
       for (const Axis& a : j.axes) {
         if (state_.active[c][axis++]) {
           prismatic_.push_back(a.kind == AxisKind::kPrismatic);
@@ -54,11 +70,16 @@ Controller::Controller(const Mechanism& mechanism, const FaultSet& faults, std::
   }
 }
 
+void Controller::SetFaults(const FaultSet& faults) {
+  ApplyFaults(model_, faults, state_);
+  ListActives();
+}
+
 void Controller::SetPose(const Pose& pose) {
   if (!spec_)
-    throw InputError("'" + mechanism_->name + "' is not a hexapod: move a general mechanism by editing its "
-                     "joints' axes and points (Controller::mechanism()), then Refresh()");
-  SetHexapodPose(*spec_, pose, *mechanism_);
+    throw InputError("'" + model_.name + "' is not a hexapod: move a general mechanism by editing its "
+                     "joints' axes and points (Controller::configuration()), then Refresh()");
+  SetHexapodPose(*spec_, pose, configuration_);
   analyzer_.Refresh();
 }
 
@@ -71,43 +92,18 @@ const CycleMaps& Controller::Evaluate() {
   maps_.task_rank = f.task_rank;
   maps_.status = f.status;
 
-  // File units: θ̇_a = D_a θ̇'_a (D_a = L on prismatic rates), V = D_V V' (D_V = diag(1, 1, 1, L, L, L)).
-  // T_file spans D_a range(T'), orthonormal: D_a T' = T_file R, so J̄_file = D_V J̄' R⁻¹ = D_V J̄' G
-  // with G = T'ᵀ D_a⁻¹ T_file (T'ᵀ T' = I).
-  const double L = mechanism_->characteristic_length;
-  const FastAnalyzer::Maps::Matrix& T = dimensionless_.T;
-  const Index n_a = T.rows(), n_bar = T.cols();
-  const bool all_prismatic = std::all_of(prismatic_.begin(), prismatic_.end(), [](bool p) { return p; });
-  const bool none_prismatic = std::none_of(prismatic_.begin(), prismatic_.end(), [](bool p) { return p; });
+  const Index n_a = dimensionless_.T.rows(), n_bar = dimensionless_.T.cols();
   small::Matrix T_file;
   small::SixRows Jbar(6, n_bar);
-  if (all_prismatic || none_prismatic) {  // D_a = s I: T' is orthonormal in file units too, G = I / s
-    T_file = T;
-    Jbar = dimensionless_.Jbar;
-    if (all_prismatic) Jbar /= L;
-  } else {
-    small::Matrix X = T;
-    for (Index i = 0; i < n_a; ++i)
-      if (prismatic_[static_cast<size_t>(i)]) X.row(i) *= L;
-    small::Vector tau;
-    small::FactorColumns(X, n_bar, tau);
-    QColumns(X, n_bar, tau, T_file);
-    small::Matrix D_inverse_T = T_file;
-    for (Index i = 0; i < n_a; ++i)
-      if (prismatic_[static_cast<size_t>(i)]) D_inverse_T.row(i) /= L;
-    small::Matrix G(n_bar, n_bar);
-    G.noalias() = T.transpose().lazyProduct(D_inverse_T);
-    Jbar.noalias() = dimensionless_.Jbar.lazyProduct(G);
-  }
-  Jbar.bottomRows(3) *= L;
-  maps_.T = T_file;
-  maps_.Jbar = Jbar;
+  ToFileUnits(dimensionless_.T, dimensionless_.Jbar, prismatic_, configuration_.characteristic_length, T_file, Jbar);
+  maps_.T_file = T_file;
+  maps_.Jbar_file = Jbar;
 
   // The command map T (S J̄)⁺, the pseudo-inverse truncated at the decided task rank.
   const Index task = static_cast<Index>(rows_.size());
   small::SixRows SJbar(task, n_bar);
   for (Index k = 0; k < task; ++k) SJbar.row(k) = Jbar.row(rows_[static_cast<size_t>(k)]);
-  maps_.SJbar = SJbar;
+  maps_.SJbar_file = SJbar;
   small::Matrix K = small::Matrix::Zero(n_a, task);
   if (n_bar > 0 && maps_.task_rank == task && task <= n_bar) {
     // Full row rank: (S J̄)ᵀ = Q R, so (S J̄)⁺ = Q R⁻ᵀ.
@@ -133,12 +129,12 @@ const CycleMaps& Controller::Evaluate() {
   maps_.command_map = K;
 
   // Hexapods: M's rows [((p_T − O) × u)ᵀ, uᵀ] of the struts whose actuator is active (eq. 29).
-  if (mechanism_->hexapod) {
+  if (configuration_.hexapod) {
     maps_.M.resize(n_a, 6);
     for (Index i = 0; i < n_a; ++i) {
-      const StrutGeometry& s = mechanism_->hexapod->struts[static_cast<size_t>(active_struts_[static_cast<size_t>(i)])];
+      const StrutGeometry& s = configuration_.hexapod->struts[static_cast<size_t>(active_struts_[static_cast<size_t>(i)])];
       const Vector3d u = (s.p_BT_B - s.p_BB_B).normalized();
-      maps_.M.row(i) << (s.p_BT_B - mechanism_->p_BO_B).cross(u).transpose(), u.transpose();
+      maps_.M.row(i) << (s.p_BT_B - configuration_.p_BO_B).cross(u).transpose(), u.transpose();
     }
   }
   return maps_;

@@ -8,12 +8,12 @@
 #include <cstdlib>
 
 #include "ocmb/error.hpp"
+#include "ocmb/units.hpp"
 
 namespace ocmb {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
@@ -47,7 +47,7 @@ TaskRows SelectTaskRows(const Analysis& analysis, const std::vector<int>& coordi
   t.unit = TaskRateUnit(coordinates, k.active_is_prismatic, analysis.length_unit);
   t.physical = !t.unit.empty();
   if (t.physical) {
-    t.SJbar = Rows(analysis.Jbar, coordinates);
+    t.SJbar = Rows(analysis.Jbar_file, coordinates);
   } else {
     t.SJbar = SJbar_dimensionless;
     t.unit = "1";
@@ -111,14 +111,14 @@ ControllerMaps ControllerFor(const Analysis& analysis) {
   c.coordinates = analysis.task.required;
   c.S = MatrixXd::Zero(static_cast<Eigen::Index>(c.coordinates.size()), 6);
   for (size_t r = 0; r < c.coordinates.size(); ++r) c.S(static_cast<Eigen::Index>(r), c.coordinates[r]) = 1;
-  c.T = analysis.T;
+  c.T_file = analysis.T_file;
   c.T_projector = analysis.T_projector;
-  c.Jbar = analysis.Jbar;
-  c.SJbar = c.S * c.Jbar;
+  c.Jbar_file = analysis.Jbar_file;
+  c.SJbar_file = c.S * c.Jbar_file;
   c.task_rank = analysis.task.rank.rank;
-  const Svd svd = FullSvd(c.SJbar);
-  c.command_map = c.T * PseudoInverse(svd, c.task_rank);
-  c.task_null_motions = c.T * RightAnnihilator(svd, c.task_rank);
+  const Svd svd = FullSvd(c.SJbar_file);
+  c.command_map = c.T_file * PseudoInverse(svd, c.task_rank);
+  c.task_null_motions = c.T_file * RightAnnihilator(svd, c.task_rank);
   FixSigns(c.task_null_motions);
   return c;
 }
@@ -209,11 +209,11 @@ Rates Evaluate(const Problem& p, TrackCaseKind kind, Controller& controller, con
     for (int i = 0; i < 2; ++i) V_d[coordinates[i]] = rate[i];
     theta_cmd = c.M * V_d;
   }
-  const VectorXd theta_bar = c.T.transpose() * theta_cmd;  // the nearest feasible motion
+  const VectorXd theta_bar = c.T_file.transpose() * theta_cmd;  // the nearest feasible motion
   Rates r;
-  r.V = c.Jbar * theta_bar;
+  r.V = c.Jbar_file * theta_bar;
   r.command = theta_cmd.norm();
-  r.fight = (theta_cmd - c.T * theta_bar).norm();
+  r.fight = (theta_cmd - c.T_file * theta_bar).norm();
   if (r.fight <= 1e-12 * r.command) r.fight = 0;  // rounding of T Tᵀ = I on range(T)
   return r;
 }
@@ -222,7 +222,7 @@ Rates Evaluate(const Problem& p, TrackCaseKind kind, Controller& controller, con
 void StrokeAt(const Problem& p, TrackCaseKind kind, Controller& controller, const State& x, TrackCase& c,
               bool& has_stroke) {
   controller.SetPose(PoseOf(x));
-  const Mechanism& m = controller.mechanism();
+  const Mechanism& m = controller.configuration();
   const VectorXd lengths = StrutLengths(*m.hexapod);
   for (size_t i = 0; i < m.hexapod->struts.size(); ++i) {
     const StrutGeometry& g = m.hexapod->struts[i];
@@ -240,6 +240,7 @@ void StrokeAt(const Problem& p, TrackCaseKind kind, Controller& controller, cons
     if (d > 0) use = hi > 0 ? d / hi : kInf;
     else if (d < 0) use = lo < 0 ? d / lo : kInf;
     c.stroke_use = std::max(c.stroke_use, use);
+    c.within_stroke = c.within_stroke && WithinStroke(d, *g.stroke, g.home_length);
   }
 }
 
@@ -292,7 +293,6 @@ TrackCase Simulate(const Problem& p, TrackCaseKind kind, const std::vector<doubl
   c.rms_error = std::sqrt(error_squares / (n + 1));
   c.internal_fight = std::sqrt(fight_squares / n);
   if (!has_stroke) c.stroke_use = std::numeric_limits<double>::quiet_NaN();
-  c.within_stroke = !has_stroke || c.stroke_use <= 1 + 1e-9;
   return c;
 }
 
@@ -320,7 +320,7 @@ MatrixXd NominalCommand(const Analysis& a, const std::array<int, 2>& coordinates
 MatrixXd CorrectedCommand(const Analysis& a, const std::array<int, 2>& coordinates, const Eigen::Vector2d& weight) {
   const std::vector<int> rows(coordinates.begin(), coordinates.end());
   const int rank = SelectTaskRows(a, rows).rank;
-  return a.T * PseudoInverse(FullSvd(Rows(a.Jbar, rows)), rank) * weight.cwiseInverse().asDiagonal();
+  return a.T_file * PseudoInverse(FullSvd(Rows(a.Jbar_file, rows)), rank) * weight.cwiseInverse().asDiagonal();
 }
 
 // The largest a for which no commanded strut rate, integrated, exceeds half its

@@ -150,7 +150,6 @@ struct Worker {
   const std::vector<Fault>& universe;
   const TaskReference& reference;
   const ScanOptions& options;
-  bool pose_ok;
   double nominal_volume;  // VelocityVolume of the nominal mechanism
   int nominal_dof;
   FastAnalyzer analyzer;
@@ -189,7 +188,7 @@ struct Worker {
         r.load_utilization = capacity->load_utilization;
         r.rate_utilization = capacity->rate_utilization;
       }
-      r.status = DecideVerdict(WithStroke(Criteria(k, t, reference, capacity ? &*capacity : nullptr)));
+      r.status = DecideVerdict(Criteria(k, t, reference, capacity ? &*capacity : nullptr));
       r.ill_conditioned = VerdictIllConditioned(k, t);
       Ratios(k.stable ? VelocityVolume(k.Jbar, k.dof) : 0, k.stable, k.dof, r);
     } else {
@@ -201,23 +200,16 @@ struct Worker {
       r.manipulability_ratio = f.manipulability_ratio;
       r.load_utilization = f.load_utilization;
       r.rate_utilization = f.rate_utilization;
-      // The pose's stroke is the one criterion Evaluate leaves out: a failure there rejects every set.
-      r.status = pose_ok ? f.status : VerdictStatus::kNotTolerated;
+      r.status = f.status;
       r.ill_conditioned = f.ill_conditioned;
       Ratios(f.velocity_volume, f.stable, f.dof, r);
     }
-    r.tolerated = r.status == VerdictStatus::kTolerated;
   }
 
   void Ratios(double volume, bool stable, int dof, SetResult& r) const {
     const ManipulabilityRatios ratios = RatiosOverNominal(volume, stable, dof, nominal_volume, nominal_dof);
     r.velocity_ratio = ratios.velocity_ratio;
     r.force_ratio = ratios.force_ratio;
-  }
-
-  VerdictCriteria WithStroke(VerdictCriteria c) const {
-    if (!pose_ok) c.within_stroke = false;
-    return c;
   }
 };
 
@@ -289,7 +281,6 @@ namespace {
 struct Setup {
   std::vector<Fault> universe;
   TaskReference reference;
-  bool pose_ok = true;  // every strut within its stroke at the pose
   double nominal_volume = 1;
   int nominal_dof = 0;
 };
@@ -307,14 +298,13 @@ Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   s.nominal_volume = nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0;
   summary.cauchy_binet_struts = CauchyBinetStruts(m, s.universe);
   const Analysis nominal_analysis = Analyze(m, {}, o.analysis);
-  summary.nominal_tolerated = nominal_analysis.verdict.tolerated;
+  summary.nominal_tolerated = nominal_analysis.verdict.tolerated();
   summary.load = s.reference.capacity.load;
   summary.rates = s.reference.capacity.rates;
   if (nominal_analysis.capacity) {
     summary.nominal_load_utilization = nominal_analysis.capacity->nominal_load_utilization;
     summary.nominal_rate_utilization = nominal_analysis.capacity->nominal_rate_utilization;
   }
-  s.pose_ok = !nominal_analysis.hexapod || nominal_analysis.hexapod->within_stroke;
   return s;
 }
 
@@ -345,7 +335,7 @@ std::vector<Chunk> EvaluateRound(std::vector<Worker>& workers, const Round& roun
         e.owned = owned;
         e.result.index = index;
         workers[t].Evaluate(c, e.result);
-        const bool failing = !e.result.skipped && !e.result.tolerated;  // indeterminate too
+        const bool failing = !e.result.skipped && !e.result.tolerated();  // indeterminate too
         // `minimal` holds sizes < k only: read-only while size k runs.
         e.newly_minimal = failing && !ContainsKnownFailure(c, minimal, subset);
         if (owned || e.newly_minimal) {
@@ -415,7 +405,7 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
 
   std::vector<Worker> workers;
   for (int t = 0; t < std::max(1, o.threads); ++t)
-    workers.push_back(Worker{m, setup.universe, setup.reference, o, setup.pose_ok, setup.nominal_volume,
+    workers.push_back(Worker{m, setup.universe, setup.reference, o, setup.nominal_volume,
                              setup.nominal_dof, FastAnalyzer(m, o.analysis)});
   for (Worker& w : workers) w.state = w.nominal = ApplyFaults(m, {});
 

@@ -2,6 +2,7 @@
 #include "ocmb/faults/task.hpp"
 
 #include "ocmb/error.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 
 namespace ocmb {
 
@@ -16,19 +17,35 @@ double Manipulability(const VectorXd& semi_axes, int count) {
 
 }  // namespace
 
-TaskReference MakeTaskReference(const Mechanism& m, const Kinematics& nominal, double rank_tol) {
+TaskReference MakeTaskReference(const Mechanism& m,
+                                const std::function<NominalTaskFigures(const TaskReference&)>& evaluate,
+                                const std::vector<int>& rows, bool physical) {
   TaskReference ref;
-  ref.given = !m.task_required.empty();
-  ref.rows = ref.given ? m.task_required : std::vector<int>{0, 1, 2, 3, 4, 5};
-  ref.nominal_dof = nominal.dof;
+  ref.given = !rows.empty() || !m.task_required.empty();
+  ref.rows = !rows.empty() ? rows : !m.task_required.empty() ? m.task_required : std::vector<int>{0, 1, 2, 3, 4, 5};
   ref.min_ratio = m.min_manipulability_ratio;
-  ref.capacity = MakeCapacityProblem(m);
-  // The nominal figures are their own reference: rank first, then manipulability.
+  if (physical) {
+    ref.capacity = MakeCapacityProblem(m);
+    ref.within_stroke = WithinStrokes(m);
+  }
+  // Provisional: every row counts and the ratio is the manipulability itself.
   ref.nominal_rank = static_cast<int>(ref.rows.size());
-  const TaskFigures t = EvaluateTask(nominal, ref, rank_tol);
-  ref.nominal_rank = t.rank.rank;
-  ref.nominal_manipulability = Manipulability(t.semi_axes, ref.nominal_rank);
+  ref.nominal_manipulability = 1;
+  NominalTaskFigures nominal = evaluate(ref);
+  if (nominal.task_rank != ref.nominal_rank) {  // the product of the kept semi-axes only
+    ref.nominal_rank = nominal.task_rank;
+    nominal = evaluate(ref);
+  }
+  ref.nominal_dof = nominal.dof;
+  ref.nominal_manipulability = nominal.manipulability;
   return ref;
+}
+
+TaskReference MakeTaskReference(const Mechanism& m, const Kinematics& nominal, double rank_tol) {
+  return MakeTaskReference(m, [&](const TaskReference& ref) {
+    const TaskFigures t = EvaluateTask(nominal, ref, rank_tol);
+    return NominalTaskFigures{nominal.dof, t.rank.rank, t.manipulability};
+  });
 }
 
 std::string TaskRateUnit(const std::vector<int>& rows, const std::vector<bool>& active_is_prismatic,
@@ -70,6 +87,7 @@ VerdictCriteria Criteria(const TaskReference& ref, bool stable, bool task_availa
   if (ref.min_ratio > 0) c.enough_manipulability = manipulability_ratio >= ref.min_ratio;
   if (capacity && ref.capacity.load) c.load_holds = WithinLimits(capacity->load_utilization);
   if (capacity && ref.capacity.rates) c.rates_reached = WithinLimits(capacity->rate_utilization);
+  c.within_stroke = ref.within_stroke;
   c.ill_conditioned = ill_conditioned;
   return c;
 }

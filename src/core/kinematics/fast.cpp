@@ -45,10 +45,10 @@ bool ClearPassiveBasis(const Work& J_p, double tol, int* rank, PassiveBasis* W) 
     Eigen::Matrix<int, Eigen::Dynamic, 1, 0, small::kMax, 1> order;
     r = small::FactorPivoted(X, tol * largest, tau, order, &rest);
   }
-  if (!(rest < tol / 2e3 * largest)) return false;
+  if (!(rest < tol / kClearOfBand * largest)) return false;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Work::MaxColsAtCompileTime, Work::MaxColsAtCompileTime>
       R_inverse;
-  if (r > 0 && !(small::InvertTriangle(X, r, R_inverse) > 2e3 * tol * upper)) return false;
+  if (r > 0 && !(small::InvertTriangle(X, r, R_inverse) > kClearOfBand * tol * upper)) return false;
   PassiveBasis::PlainObject Q2t = PassiveBasis::Zero(6 - r, 6);  // the last 6 − r columns of Q, transposed
   Q2t.rightCols(6 - r).setIdentity();
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> Q2 = Q2t.transpose();
@@ -374,7 +374,9 @@ FastAnalyzer::Figures FastAnalyzer::Evaluate(const FaultedState& state, const Ta
                                              Maps* maps) {
   return impl_->Evaluate(state, reference, route, maps);
 }
-TaskReference FastAnalyzer::Reference() { return impl_->Reference(); }
+TaskReference FastAnalyzer::Reference(const std::vector<int>& rows, bool physical) {
+  return impl_->Reference(rows, physical);
+}
 void FastAnalyzer::Refresh() { impl_->Refresh(); }
 std::uint64_t FastAnalyzer::clear_evaluations() const { return impl_->clear_evaluations_; }
 std::uint64_t FastAnalyzer::svd_evaluations() const { return impl_->svd_evaluations_; }

@@ -4,7 +4,7 @@
 // chain (W, [ᴸW̃ B; E], J̄, S J̄) from a thin QR factorisation (pivoted where a
 // rank drop is possible) and accepts it only when the kept singular values lie
 // above, and the dropped ones below, the ill-conditioned band [tol/1e3, tol·1e3]
-// (relative to the decision's scale) by a factor 2. Such a decision cannot differ
+// (relative to the decision's scale) by a factor 2 (kClearOfBand, linalg.hpp). Such a decision cannot differ
 // from the SVD's, so the figures are the SVD route's, at a fraction of the cost.
 // When any bound fails (a value near a threshold, or a shape the route does not
 // handle) the SVD route decides.
@@ -90,25 +90,18 @@ FastAnalyzer::Figures FastAnalyzer::Impl::Evaluate(const FaultedState& state, co
   return EvaluateBySvd(reference, maps);
 }
 
-TaskReference FastAnalyzer::Impl::Reference() {
-  const Mechanism& m = mechanism_;
-  const FaultedState nominal = ApplyFaults(m, {});
-  TaskReference ref;
-  ref.given = !m.task_required.empty();
-  ref.rows = ref.given ? m.task_required : std::vector<int>{0, 1, 2, 3, 4, 5};
-  // Provisional: every row counts and the ratio is the manipulability itself.
-  ref.nominal_rank = static_cast<int>(ref.rows.size());
-  ref.nominal_manipulability = 1;
-  Figures f = Evaluate(nominal, ref);
-  if (f.task_rank != ref.nominal_rank) {  // the product of the kept semi-axes only
-    ref.nominal_rank = f.task_rank;
-    f = Evaluate(nominal, ref);
-  }
-  ref.nominal_dof = f.dof;
-  ref.nominal_manipulability = f.manipulability_ratio;
-  ref.min_ratio = m.min_manipulability_ratio;
-  ref.capacity = MakeCapacityProblem(m);
-  return ref;
+TaskReference FastAnalyzer::Impl::Reference(const std::vector<int>& rows, bool physical) {
+  const FaultedState nominal = ApplyFaults(mechanism_, {});
+  return MakeTaskReference(
+      mechanism_,
+      [&](const TaskReference& provisional) {
+        TaskReference ref = provisional;
+        ref.capacity = {};  // the nominal figures need no capacity
+        ref.within_stroke.reset();
+        const Figures f = Evaluate(nominal, ref);
+        return NominalTaskFigures{f.dof, f.task_rank, f.manipulability_ratio};  // over a nominal manipulability of 1
+      },
+      rows, physical);
 }
 
 namespace {
@@ -218,7 +211,7 @@ bool ClearTask(const ClearSteps& c, const TaskReference& reference, double activ
 
 bool FastAnalyzer::Impl::EvaluateClear(const TaskReference& reference, Figures& f, Maps* maps) const {
   const double tol = options_.rank_tol;
-  const double keep = 2e3 * tol, drop = tol / 2e3;  // the ill-conditioned band's edges, with a factor 2
+  const double keep = kClearOfBand * tol, drop = tol / kClearOfBand;  // the ill-conditioned band's edges, with a factor 2
   const Index stuck = static_cast<Index>(stuck_actives_.size());
   ClearSteps c;
   if (!ClearW(WB_, rows_, actives_, stuck, keep, c)) return false;
@@ -252,7 +245,6 @@ FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateLarge(const FaultedState& stat
     f.rate_utilization = capacity->rate_utilization;
   }
   f.status = DecideVerdict(Criteria(k, t, reference, capacity ? &*capacity : nullptr));
-  f.tolerated = f.status == VerdictStatus::kTolerated;
   f.ill_conditioned = VerdictIllConditioned(k, t);
   if (maps) {
     OCMB_DEMAND(k.T.rows() <= 48 && k.T.cols() <= 48);
@@ -344,7 +336,6 @@ void FastAnalyzer::Impl::Finish(Figures& f, double manipulability, const TaskRef
   const VerdictCriteria c = Criteria(reference, f.stable, available, f.manipulability_ratio,
                                      capacity ? &*capacity : nullptr, f.ill_conditioned);
   f.status = DecideVerdict(c);
-  f.tolerated = f.status == VerdictStatus::kTolerated;
   if (maps) {
     maps->T = T;
     maps->Jbar = Jbar;

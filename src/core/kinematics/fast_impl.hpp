@@ -30,7 +30,7 @@ class FastAnalyzer::Impl {
   Kinematics Solve(const FaultedState& state);
   Figures Evaluate(const FaultedState& state, const TaskReference& reference, Route route = Route::kAuto,
                    Maps* maps = nullptr);
-  TaskReference Reference();
+  TaskReference Reference(const std::vector<int>& rows, bool physical);
   using Basis = PassiveBasis;
 
   /// After the mechanism moved in place (SetHexapodPose, or a chain's axes and

@@ -213,13 +213,29 @@ double PayloadRadius(const HexapodSpec& spec) {
   return radius;
 }
 
+bool WithinStroke(double displacement, const std::array<double, 2>& stroke, double home_length) {
+  const double slack = kStrokeSlack * home_length;
+  return displacement >= stroke[0] - slack && displacement <= stroke[1] + slack;
+}
+
+std::optional<bool> WithinStrokes(const Mechanism& m) {
+  if (!m.hexapod) return std::nullopt;
+  std::optional<bool> within;
+  for (const StrutGeometry& g : m.hexapod->struts) {
+    if (!g.stroke) continue;
+    const double d = (g.p_BT_B - g.p_BB_B).norm() - g.home_length;
+    within = within.value_or(true) && WithinStroke(d, *g.stroke, g.home_length);
+  }
+  return within;
+}
+
 bool WithinStrokes(const HexapodSpec& spec, const Pose& pose) {
   const Eigen::Matrix3d R_home = RotationFromRpy(spec.home.rpy), R = RotationFromRpy(pose.rpy);
   for (const StrutSpec& s : spec.struts) {
     if (!s.stroke) continue;
     const double home = (spec.home.p_BP_B + R_home * s.p_PT_P - s.p_BB_B).norm();
     const double d = (pose.p_BP_B + R * s.p_PT_P - s.p_BB_B).norm() - home;
-    if (d < (*s.stroke)[0] || d > (*s.stroke)[1]) return false;
+    if (!WithinStroke(d, *s.stroke, home)) return false;
   }
   return true;
 }

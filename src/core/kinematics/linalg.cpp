@@ -38,7 +38,7 @@ RankDecision DecideRank(const std::string& what, const std::string& matrix, cons
   d.rank = rank;
   d.smallest_kept = rank > 0 ? s[rank - 1] / scale : inf;
   d.largest_dropped = rank < s.size() ? s[rank] / scale : 0.0;
-  d.ill_conditioned = d.smallest_kept < rank_tol * 1e3 || d.largest_dropped > rank_tol / 1e3;
+  d.ill_conditioned = d.smallest_kept < rank_tol * kIllConditionedBand || d.largest_dropped > rank_tol / kIllConditionedBand;
   return d;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ocmb/kinematics/linalg.hpp"
+
 namespace ocmb {
 
 bool HasStrutShape(const Chain& chain) {
@@ -79,7 +81,7 @@ bool StrutLine(const Chain& chain, const Eigen::Vector3d& p_BO_B, double L, cons
     largest2 = std::max(largest2, norm2);
     residual2 += r * r;
   }
-  const double keep = 2e3 * tol * std::sqrt(upper2), drop = tol / 2e3 * std::sqrt(largest2);
+  const double keep = kClearOfBand * tol * std::sqrt(upper2), drop = tol / kClearOfBand * std::sqrt(largest2);
   if (!(StrutSigmaBound(b, t, c, spherical_base) - slack > keep) || !(std::sqrt(residual2) < drop)) return false;
   *W = w;
   return true;
