@@ -94,6 +94,7 @@ add_library(ocmb_io
   src/io/yaml_node.cpp
   src/io/capacity_svg.cpp
   src/io/diff.cpp
+  src/io/fault_sets.cpp
   src/io/html_report.cpp
   src/io/load.cpp
   src/io/map_report.cpp

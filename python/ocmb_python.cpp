@@ -23,6 +23,7 @@
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/workspace/workspace_map.hpp"
 #include "ocmb/units.hpp"
 
 namespace py = pybind11;
@@ -158,42 +159,19 @@ PyMechanism Loads(const std::string& text, bool json, const std::string& name) {
   return m;
 }
 
-// The fault set of scenario names then fault items (each may be comma separated),
-// duplicates dropped: src/cli/common.cpp's CommandLineFaults, errors located at `where`.
+// The fault set of scenario names then fault items (io::AssembleFaultSet, as the
+// command line's), errors located at `where`.
 FaultSet Faults(const io::LoadedMechanism& loaded, const py::handle& faults, const py::handle& scenarios,
                 const std::string& where) {
-  FaultSet out;
-  auto add = [&](const Fault& f) {
-    if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
-  };
-  for (const std::string& s : StringList(scenarios, "scenarios")) {
-    try {
-      for (const Fault& f : io::FindScenario(loaded, s)) add(f);
-    } catch (const InputError& e) {
-      throw InputError(e.message(), where);  // "no scenario 'x'; valid scenarios: …"
-    }
-  }
-  for (const std::string& item : StringList(faults, "faults")) {
-    try {
-      for (const Fault& f : ParseFaultList(loaded.mechanism, item)) add(f);
-    } catch (const InputError& e) {
-      throw InputError(e.message(), where);  // "fault 'x': no chain 'y'; valid chains: …"
-    }
-  }
-  if (const std::string why = Contradiction(loaded.mechanism, out); !why.empty())
-    throw InputError("the faults " + why, where);
-  return out;
+  return io::AssembleFaultSet(loaded, StringList(scenarios, "scenarios"), StringList(faults, "faults"), where);
 }
 
 Options AnalysisOptions(double rank_tol, const std::string& method, const std::string& where) {
   Options o;
-  if (!(rank_tol >= 1e-15 && rank_tol <= 1e-2))
-    throw InputError("rank_tol " + py::str(py::float_(rank_tol)).cast<std::string>() +
-                         " is outside [1e-15, 1e-2]; the default is 1e-9",
-                     where);
   o.rank_tol = rank_tol;
   if (!StringToMethod(method, &o.method))
     throw InputError("method '" + method + "' is not one of: fast, dense", where);
+  RequireValid(o, where);
   return o;
 }
 
@@ -224,8 +202,9 @@ std::vector<Pose> ScanPoses(const io::LoadedMechanism& loaded, const py::object&
     throw InputError("poses need a hexapod file (the platform is rebuilt at each pose)", where);
   if (py::isinstance<py::int_>(poses)) {
     const long count = poses.cast<long>();
-    if (count < 1 || count > 100000)
-      throw InputError("poses=" + std::to_string(count) + ": sample 1 to 100000 workspace poses", where);
+    if (count < 1 || count > kMaxWorkspacePoses)
+      throw InputError("poses=" + std::to_string(count) + ": sample 1 to " + std::to_string(kMaxWorkspacePoses) +
+                           " workspace poses", where);
     return SampleWorkspace(*loaded.hexapod_spec, static_cast<int>(count));
   }
   if (!py::isinstance<py::iterable>(poses) || py::isinstance<py::str>(poses))
@@ -262,27 +241,21 @@ py::object ScanMechanism(const PyMechanism& m, const py::object& kinds, int max_
   const std::string where = "ocmb.scan";
   const io::LoadedMechanism& loaded = m.loaded;
   ScanOptions o;
-  if (max_faults < 1 || max_faults > 8)
-    throw InputError("max_faults " + std::to_string(max_faults) + " is outside 1..8", where);
   o.max_faults = max_faults;
   SelectKinds(o, SplitItems(StringList(kinds, "kinds")), "kinds", where);
-  if (granularity != "joint" && granularity != "axis")
+  if (!StringToGranularity(granularity, &o.granularity))
     throw InputError("granularity '" + granularity + "' is not one of: joint, axis", where);
-  o.granularity = granularity == "axis" ? Granularity::kAxis : Granularity::kJoint;
   o.only = SplitItems(StringList(only, "only"));
-  if (threads < 0 || threads > 256) throw InputError("threads " + std::to_string(threads) + " is outside 0..256", where);
-  o.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.threads = threads;
   o.analysis = AnalysisOptions(rank_tol, method, where);
+  RequireValid(o, where);
   const std::vector<Pose> at = ScanPoses(loaded, poses, where);
   nlohmann::ordered_json report;
   {
     py::gil_scoped_release release;
-    const ScanSummary at_pose = Scan(loaded.mechanism, o);
-    std::vector<ScanSummary> per_pose;
-    for (const Pose& p : at)
-      per_pose.push_back(Scan(RebuildHexapod(loaded.mechanism, *loaded.hexapod_spec, p), o));
+    const PoseScans scans = ScanPoses(loaded.mechanism, loaded.hexapod_spec ? &*loaded.hexapod_spec : nullptr, at, o);
     const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
-    report = io::ScanReportTree(at_pose, o, units, at, per_pose);
+    report = io::ScanReportTree(scans.at_pose, o, units, at, scans.per_pose);
   }
   return ToPython(report);
 }
@@ -633,14 +606,14 @@ void BindAnalysis(py::module_& m) {
   });
 
   m.def("analyze", &AnalyzeFaults, py::arg("mechanism"), py::arg("faults") = py::none(), py::kw_only(),
-        py::arg("scenarios") = py::none(), py::arg("rank_tol") = 1e-9, py::arg("method") = "fast",
+        py::arg("scenarios") = py::none(), py::arg("rank_tol") = kDefaultRankTol, py::arg("method") = "fast",
         "Analyses the mechanism with the faults (a list of fault strings, e.g. ['strut4-top', 'strut2-actuator:torque'], "
         "or one comma-separated string) and the named scenarios of its file, as `ocmb analyze --fail … --scenario …`. "
         "method: 'fast' or 'dense'. Raises InputError for an unknown or contradictory fault.");
   m.def("scan", &ScanMechanism, py::arg("mechanism"), py::kw_only(),
-        py::arg("kinds") = py::make_tuple("stuck", "torque", "lost"), py::arg("max_faults") = 2,
+        py::arg("kinds") = py::make_tuple("stuck", "torque", "lost"), py::arg("max_faults") = ScanOptions{}.max_faults,
         py::arg("only") = py::tuple(), py::arg("granularity") = "joint", py::arg("poses") = py::none(),
-        py::arg("threads") = 0, py::arg("method") = "fast", py::arg("rank_tol") = 1e-9,
+        py::arg("threads") = 0, py::arg("method") = "fast", py::arg("rank_tol") = kDefaultRankTol,
         "Every combination of up to max_faults faults: the scan report (`ocmb scan … --format json`) as a dict. "
         "only: globs on fault names; granularity: 'joint' or 'axis'; poses (hexapods): a list of (position, rpy) "
         "in the file's units, or a number N of workspace poses sampled within the stroke; threads: 0 = all cores.");
@@ -679,7 +652,7 @@ void BindController(py::module_& m) {
                              "command map alone. Poses are in the file's units (length unit; rpy in its angle unit).");
   c.def(py::init<const PyMechanism&, const py::object&, const py::object&, const py::object&, double>(),
         py::arg("mechanism"), py::arg("faults") = py::none(), py::kw_only(), py::arg("scenarios") = py::none(),
-        py::arg("task_rows") = py::none(), py::arg("rank_tol") = 1e-9,
+        py::arg("task_rows") = py::none(), py::arg("rank_tol") = kDefaultRankTol,
         "task_rows: task coordinates (e.g. ['rx', 'ry']) in the order the command map's columns take; None: the "
         "file's task, or all six. Raises InputError for bad faults or rows.");
   c.def("set_pose", &PyController::SetPose, py::arg("position"), py::arg("rpy"),

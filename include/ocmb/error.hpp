@@ -32,6 +32,14 @@ class InternalError : public std::logic_error {
 
 [[noreturn]] void DemandFailed(const char* condition, const char* file, int line);
 
+/// Throws InputError at `where` when `options.IsValid` finds an option out of
+/// range: a library caller's bad argument is bad input, not a bug.
+template <class Options>
+void RequireValid(const Options& options, const std::string& where = "") {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError(error, where);
+}
+
 }  // namespace ocmb
 
 // The file's name without its folder where the compiler gives it (GCC 12,

@@ -9,27 +9,7 @@ namespace ocmb::cli {
 
 FaultSet CommandLineFaults(const io::LoadedMechanism& loaded, const std::vector<std::string>& scenarios,
                            const std::vector<std::string>& fails) {
-  FaultSet faults;
-  auto add = [&](const Fault& f) {
-    if (std::find(faults.begin(), faults.end(), f) == faults.end()) faults.push_back(f);
-  };
-  for (const std::string& s : scenarios) {
-    try {
-      for (const Fault& f : io::FindScenario(loaded, s)) add(f);
-    } catch (const InputError& e) {
-      throw InputError("--scenario " + s + ": " + e.message(), "command line");
-    }
-  }
-  for (const std::string& item : fails) {
-    try {
-      for (const Fault& f : ParseFaultList(loaded.mechanism, item)) add(f);
-    } catch (const InputError& e) {
-      throw InputError("--fail " + item + ": " + e.message(), "command line");
-    }
-  }
-  if (const std::string why = Contradiction(loaded.mechanism, faults); !why.empty())
-    throw InputError("the faults " + why, "command line");
-  return faults;
+  return io::AssembleFaultSet(loaded, scenarios, fails, "command line", "--scenario", "--fail");
 }
 
 Output::Output(const std::string& path) : path_(path) {
@@ -86,6 +66,7 @@ Options AnalysisArgs::ToOptions() const {
   Options options;
   options.rank_tol = rank_tol;
   StringToMethod(method, &options.method);
+  RequireValid(options, "command line");
   return options;
 }
 
@@ -99,8 +80,7 @@ void AddFaultOptions(CLI::App* cmd, std::vector<std::string>& fails, std::vector
 }
 
 void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args) {
-  cmd->add_option("--rank-tol", args.rank_tol, "relative tolerance of every rank decision (default 1e-9)")
-      ->check(CLI::Range(1e-15, 1e-2));
+  cmd->add_option("--rank-tol", args.rank_tol, "relative tolerance of every rank decision (default 1e-9)");
   cmd->add_option("--method", args.method,
                   "fast (per-chain reciprocal wrenches, default) or dense (the paper's stacked J_C form)")
       ->check(CLI::IsMember({"fast", "dense"}));

@@ -38,7 +38,7 @@ void AddFaultOptions(CLI::App* cmd, std::vector<std::string>& fails, std::vector
 
 /// `--rank-tol` and `--method`, shared by the commands that analyse.
 struct AnalysisArgs {
-  double rank_tol = 1e-9;
+  double rank_tol = kDefaultRankTol;
   std::string method = "fast";
   Options ToOptions() const;
 };

@@ -90,6 +90,7 @@ design::Problem MakeProblem(const OptimizeArgs& a, const io::LoadedMechanism& lo
   SelectKinds(p.scan, SplitList(a.kinds), "--kinds", "command line");
   p.scan.threads = 1;
   p.scan.analysis = a.analysis.ToOptions();
+  RequireValid(p.scan, "command line");
   p.min_strut_length = 0.1 * L;
   if (a.workspace > 0) p.workspace = SampleWorkspace(*loaded.hexapod_spec, a.workspace, a.seed);
   if (p.objective == design::Objective::kTolerantWorkspace && p.workspace.empty())
@@ -151,7 +152,7 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
                   "tolerant-workspace")
       ->required();
   cmd->add_option("--kinds", a->kinds, "fault kinds of the scans the objective is taken from (default lost)");
-  cmd->add_option("--max-faults", a->max_faults, "largest fault set size K (default 1)")->check(CLI::Range(1, 8));
+  cmd->add_option("--max-faults", a->max_faults, "largest fault set size K (default 1)");
   cmd->add_option("--seed", a->seed, "seed of the global search (and of --workspace's poses); default 1");
   cmd->add_option("--time-limit", a->time_limit, "seconds for the whole search (default 60)")
       ->check(CLI::PositiveNumber);

@@ -10,6 +10,7 @@
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/workspace/workspace_map.hpp"
 
 namespace ocmb::cli {
 
@@ -25,12 +26,10 @@ struct ScanArgs {
 
 ScanOptions ScanCommandOptions(const ScanArgs& a) {
   ScanOptions o = ToScanOptions(a.set);
-  int index = -1, count = -1;
   char extra = 0;
-  if (std::sscanf(a.shard.c_str(), "%d/%d%c", &index, &count, &extra) != 2 || count < 1 || index < 0 || index >= count)
+  if (std::sscanf(a.shard.c_str(), "%d/%d%c", &o.shard_index, &o.shard_count, &extra) != 2)
     throw InputError("--shard '" + a.shard + "': write I/N with 0 ≤ I < N, e.g. --shard 0/4", "command line");
-  o.shard_index = index;
-  o.shard_count = count;
+  RequireValid(o, "command line");
   return o;
 }
 
@@ -43,7 +42,7 @@ void RegisterScan(CLI::App& app, int& exit_code) {
   cmd->add_option("FILE", a->file, "mechanism file; '-' reads standard input")->required();
   cmd->add_option("--poses", a->poses, "YAML/JSON list of poses {position, rpy} to scan at (hexapods)");
   cmd->add_option("--workspace", a->workspace, "scan at N poses sampled within the struts' stroke (hexapods)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, kMaxWorkspacePoses));
   cmd->add_option("--shard", a->shard, "I/N: this run takes every N-th set from the I-th; combine with 'ocmb merge'");
   cmd->add_option("--format", a->format, "report format; with --rows: csv (default) or json (JSON Lines)")
       ->check(CLI::IsMember({"text", "csv", "json", "yaml"}));
@@ -76,16 +75,13 @@ void RegisterScan(CLI::App& app, int& exit_code) {
         rows = [&, load, rates](const SetResult& r) { io::WriteRow(r, universe, load, rates, out.stream()); };
       }
     }
-    const ScanSummary at_pose = Scan(loaded.mechanism, options, rows, std::ref(progress));
     std::vector<Pose> poses;
     if (!a->poses.empty()) poses = io::LoadPoses(a->poses, loaded.angle_unit);
     if (a->workspace > 0) poses = SampleWorkspace(*loaded.hexapod_spec, a->workspace);
-    std::vector<ScanSummary> per_pose;
-    for (const Pose& p : poses)
-      per_pose.push_back(Scan(RebuildHexapod(loaded.mechanism, *loaded.hexapod_spec, p), options, nullptr,
-                              std::ref(progress)));
+    const PoseScans scans = ScanPoses(loaded.mechanism, loaded.hexapod_spec ? &*loaded.hexapod_spec : nullptr, poses,
+                                      options, rows, std::ref(progress));
     const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
-    const nlohmann::ordered_json report = io::ScanReportTree(at_pose, options, units, poses, per_pose);
+    const nlohmann::ordered_json report = io::ScanReportTree(scans.at_pose, options, units, poses, scans.per_pose);
     if (!a->rows) {
       if (a->format == "json") out.stream() << report.dump(2) << "\n";
       else if (a->format == "yaml") io::WriteYaml(report, out.stream());

@@ -11,13 +11,12 @@
 namespace ocmb::cli {
 
 void AddScanSetOptions(CLI::App* cmd, ScanSetArgs& a) {
-  cmd->add_option("--max-faults", a.max_faults, "largest fault set size K (default 2)")->check(CLI::Range(1, 8));
+  cmd->add_option("--max-faults", a.max_faults, "largest fault set size K (default 2)");
   cmd->add_option("--kinds", a.kinds, "fault kinds in the universe, comma-separated (default stuck,torque,lost)");
   cmd->add_option("--granularity", a.granularity, "joint: a stuck joint locks all its axes; axis: each axis alone")
       ->check(CLI::IsMember({"joint", "axis"}));
   cmd->add_option("--only", a.only, "comma-separated globs on fault names, e.g. '*-actuator'");
-  cmd->add_option("--threads", a.threads, "worker threads (default: all cores); output does not depend on it")
-      ->check(CLI::Range(0, 256));
+  cmd->add_option("--threads", a.threads, "worker threads (default: all cores); output does not depend on it");
   AddAnalysisOptions(cmd, a.analysis);
 }
 
@@ -25,10 +24,11 @@ ScanOptions ToScanOptions(const ScanSetArgs& a) {
   ScanOptions o;
   o.max_faults = a.max_faults;
   SelectKinds(o, SplitList(a.kinds), "--kinds", "command line");
-  o.granularity = a.granularity == "axis" ? Granularity::kAxis : Granularity::kJoint;
+  StringToGranularity(a.granularity, &o.granularity);
   o.only = SplitList(a.only);
-  o.threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  o.threads = a.threads;
   o.analysis = a.analysis.ToOptions();
+  RequireValid(o, "command line");
   return o;
 }
 

@@ -14,7 +14,7 @@ namespace ocmb::cli {
 
 struct ScanSetArgs {
   std::string kinds = "stuck,torque,lost", granularity = "joint", only;
-  int max_faults = 2, threads = 0;
+  int max_faults = ScanOptions{}.max_faults, threads = 0;
   AnalysisArgs analysis;
 };
 /// --max-faults, --kinds, --granularity, --only, --threads, --rank-tol, --method.

@@ -235,6 +235,7 @@ MatrixXd LostMotion(const Kinematics& nominal, const Kinematics& k) {
 }  // namespace
 
 Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Options& options) {
+  RequireValid(options);
   const Mechanism& m = mechanism;
   Analysis a;
   a.mechanism = m.name;

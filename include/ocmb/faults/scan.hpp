@@ -14,16 +14,26 @@
 namespace ocmb {
 
 enum class Granularity { kJoint, kAxis };
+std::string ToString(Granularity granularity);
+bool StringToGranularity(const std::string& text, Granularity* granularity);
+
+/// The largest fault set size a scan combines, and the most threads.
+inline constexpr int kMaxScanFaults = 8, kMaxThreads = 256;
 
 struct ScanOptions {
-  int max_faults = 2;
+  int max_faults = 2;             ///< K, 1..kMaxScanFaults
   bool stuck = true, torque = true, lost = true;  ///< kinds in the universe
   Granularity granularity = Granularity::kJoint;
   std::vector<std::string> only;  ///< glob patterns on fault names; empty: all
-  int threads = 1;
+  int threads = 1;                ///< worker threads, 0: every core (ThreadCount)
   int shard_index = 0, shard_count = 1;  ///< this shard owns set i iff i mod count = index
   Options analysis;
+  /// False, with the reason and the fix in `error`, when an option is out of range.
+  bool IsValid(std::string* error) const;
 };
+
+/// The threads a scan runs: `threads`, or every core when it is 0.
+int ThreadCount(int threads);
 
 /// Selects the fault kinds a scan combines by name (stuck, torque, lost; the
 /// others off). Throws InputError "WHAT: unknown kind 'x'; valid kinds: …" at `where`.

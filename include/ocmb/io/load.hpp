@@ -36,4 +36,14 @@ std::vector<Pose> LoadPoses(const std::string& path, const std::string& angle_un
 /// The scenario's fault set; throws InputError listing the valid scenarios.
 const FaultSet& FindScenario(const LoadedMechanism& loaded, const std::string& name);
 
+/// The one rule that assembles a fault set from what a user names (the command
+/// line's --scenario and --fail, Python's scenarios= and faults=): the named
+/// scenarios' faults, then the fault items' (each comma-separated, README
+/// "Faults"), duplicates dropped. An unknown scenario or fault, or a set that
+/// contradicts itself, throws InputError at `where`; the message starts with
+/// `scenario_option NAME: ` or `fault_option ITEM: ` when that is not empty.
+FaultSet AssembleFaultSet(const LoadedMechanism& loaded, const std::vector<std::string>& scenarios,
+                          const std::vector<std::string>& faults, const std::string& where,
+                          const std::string& scenario_option = "", const std::string& fault_option = "");
+
 }  // namespace ocmb::io

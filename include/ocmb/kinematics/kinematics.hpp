@@ -17,9 +17,15 @@ enum class Method { kFast, kDense };
 std::string ToString(Method method);
 bool StringToMethod(const std::string& text, Method* method);
 
+/// rank_tol's default and range (README "Conventions and choices").
+inline constexpr double kDefaultRankTol = 1e-9, kMinRankTol = 1e-15, kMaxRankTol = 1e-2;
+
 struct Options {
-  double rank_tol = 1e-9;         ///< relative tolerance of every rank decision
-  Method method = Method::kFast;  ///< fast per-chain path, or the paper's dense form
+  double rank_tol = kDefaultRankTol;  ///< relative tolerance of every rank decision
+  Method method = Method::kFast;      ///< fast per-chain path, or the paper's dense form
+  /// False, with the reason and the fix in `error`, when an option is out of
+  /// range (Ceres' habit): the command line, Python and the library all ask it.
+  bool IsValid(std::string* error) const;
 };
 
 /// Chain Jacobian J_i (6×n_i), columns [u; u×(O−Q)/L] (revolute) or [0; u]

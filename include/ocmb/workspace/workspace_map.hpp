@@ -40,6 +40,20 @@ struct WorkspaceMap {
   std::vector<MapCell> cells;   ///< row by row, columns ascending
 };
 
+/// The most poses a workspace scan samples (`scan --workspace N`, Python's poses=N).
+inline constexpr int kMaxWorkspacePoses = 100000;
+
+/// A scan at the mechanism's own pose and one at each of `poses`, the platform
+/// rebuilt from `spec` at each (README "Fault scans": --poses, --workspace).
+struct PoseScans {
+  ScanSummary at_pose;
+  std::vector<ScanSummary> per_pose;
+};
+/// `rows` get the sets at the mechanism's own pose; `progress` every scan's.
+/// Throws InputError when poses are given without a hexapod spec.
+PoseScans ScanPoses(const Mechanism& mechanism, const HexapodSpec* spec, const std::vector<Pose>& poses,
+                    const ScanOptions& options, const RowSink& rows = nullptr, const ProgressSink& progress = nullptr);
+
 /// The default half-width along `axis` (length unit, or rad): 1.25 × the
 /// smallest offset from `pose` along that axis alone, either way, that takes a
 /// strut out of its stroke, so that the slice shows where the stroke ends.

@@ -21,6 +21,35 @@ double RoundToReported(double x) {
   return std::strtod(buffer, nullptr);
 }
 
+std::string ToString(Granularity g) { return g == Granularity::kAxis ? "axis" : "joint"; }
+
+bool StringToGranularity(const std::string& text, Granularity* g) {
+  if (text != "joint" && text != "axis") return false;
+  *g = text == "axis" ? Granularity::kAxis : Granularity::kJoint;
+  return true;
+}
+
+bool ScanOptions::IsValid(std::string* error) const {
+  if (max_faults < 1 || max_faults > kMaxScanFaults) {
+    *error = "max_faults " + std::to_string(max_faults) + " is outside 1.." + std::to_string(kMaxScanFaults);
+    return false;
+  }
+  if (threads < 0 || threads > kMaxThreads) {
+    *error = "threads " + std::to_string(threads) + " is outside 0.." + std::to_string(kMaxThreads) + " (0: every core)";
+    return false;
+  }
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count) {
+    *error = "shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) +
+             ": write I/N with 0 ≤ I < N, e.g. 0/4";
+    return false;
+  }
+  return analysis.IsValid(error);
+}
+
+int ThreadCount(int threads) {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 bool GlobMatch(const std::string& pattern, const std::string& text) {
   size_t p = 0, t = 0, star = std::string::npos, mark = 0;
   while (t < text.size()) {
@@ -397,14 +426,14 @@ void MergeRound(const std::vector<Chunk>& results, int k, const RowSink& rows, S
 }  // namespace
 
 ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, const ProgressSink& progress) {
-  OCMB_DEMAND(o.shard_count >= 1 && o.shard_index >= 0 && o.shard_index < o.shard_count);
+  RequireValid(o);
   ScanSummary summary;
   const Setup setup = Prepare(m, o, summary);
   const int n = static_cast<int>(setup.universe.size());
   const int K = std::min(o.max_faults, n);
 
   std::vector<Worker> workers;
-  for (int t = 0; t < std::max(1, o.threads); ++t)
+  for (int t = 0; t < ThreadCount(o.threads); ++t)
     workers.push_back(Worker{m, setup.universe, setup.reference, o, setup.nominal_volume,
                              setup.nominal_dof, FastAnalyzer(m, o.analysis)});
   for (Worker& w : workers) w.state = w.nominal = ApplyFaults(m, {});

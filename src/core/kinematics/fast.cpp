@@ -365,7 +365,7 @@ bool FastAnalyzer::Impl::Assemble(const FaultedState& state) {
 
 // The public face: every call goes to the implementation.
 FastAnalyzer::FastAnalyzer(const Mechanism& mechanism, const Options& options)
-    : impl_(std::make_unique<Impl>(mechanism, options)) {}
+    : impl_((RequireValid(options), std::make_unique<Impl>(mechanism, options))) {}
 FastAnalyzer::~FastAnalyzer() = default;
 FastAnalyzer::FastAnalyzer(FastAnalyzer&&) noexcept = default;
 FastAnalyzer& FastAnalyzer::operator=(FastAnalyzer&&) noexcept = default;

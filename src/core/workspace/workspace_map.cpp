@@ -134,7 +134,7 @@ WorkspaceMap MapWorkspace(const Mechanism& mechanism, const HexapodSpec& spec, c
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(std::max(1, options.scan.threads), cells); ++t) pool.emplace_back(run);
+  for (int t = 1; t < std::min(ThreadCount(options.scan.threads), cells); ++t) pool.emplace_back(run);
   run();
   for (std::thread& th : pool) th.join();
   if (error) std::rethrow_exception(error);
@@ -147,6 +147,16 @@ WorkspaceMap MapWorkspace(const Mechanism& mechanism, const HexapodSpec& spec, c
     map.rates = mechanism.task_rates.size() > 0;
   }
   return map;
+}
+
+PoseScans ScanPoses(const Mechanism& m, const HexapodSpec* spec, const std::vector<Pose>& poses,
+                    const ScanOptions& options, const RowSink& rows, const ProgressSink& progress) {
+  if (!poses.empty() && !spec)
+    throw InputError("poses need a hexapod file (the platform is rebuilt at each pose)");
+  PoseScans out;
+  out.at_pose = Scan(m, options, rows, progress);
+  for (const Pose& p : poses) out.per_pose.push_back(Scan(RebuildHexapod(m, *spec, p), options, nullptr, progress));
+  return out;
 }
 
 }  // namespace ocmb
