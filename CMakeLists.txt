@@ -107,6 +107,7 @@ add_library(ocmb_io
   src/io/scan_svg.cpp
   src/io/svg.cpp
   src/io/mechanism_edit.cpp
+  src/io/read.cpp
   src/io/track_report.cpp
   src/io/verdict_text.cpp)
 add_library(ocmb::io ALIAS ocmb_io)

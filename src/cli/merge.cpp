@@ -1,11 +1,8 @@
 // ocmb merge SHARD.json… [--format json|yaml|text|csv] [-o OUT]: shard outputs of one
 // scan combined into exactly the report of the unsharded scan.
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 #include "common.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/io/read.hpp"
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/scan_report.hpp"
 
@@ -21,19 +18,9 @@ void RegisterMerge(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", *output, "write to this file instead of standard output");
   cmd->callback([files, format, output, &exit_code] {
     std::vector<nlohmann::ordered_json> shards;
-    for (const std::string& f : *files) {
-      std::error_code ignored;
-      if (std::filesystem::is_directory(f, ignored)) throw InputError("'" + f + "' is a directory; give a file", f);
-      std::ifstream in(f, std::ios::binary);
-      if (!in) throw InputError("cannot open '" + f + "': no such file or not readable", f);
-      std::stringstream text;
-      text << in.rdbuf();
-      try {
-        shards.push_back(nlohmann::ordered_json::parse(text.str()));
-      } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(std::string("invalid JSON: ") + e.what(), f);
-      }
-    }
+    for (const std::string& f : *files)
+      shards.push_back(io::ParseJson(io::ReadFileText(f), io::DisplayName(f),
+                                     "; a shard is what 'ocmb scan FILE --shard I/N --format json' writes"));
     const nlohmann::ordered_json merged = io::MergeScanReports(shards, *files);
     Output out(*output);
     if (*format == "json") out.stream() << merged.dump(2) << "\n";

@@ -4,8 +4,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -15,6 +13,7 @@
 #include "ocmb/error.hpp"
 #include "ocmb/faults/exact_sum.hpp"
 #include "line_column.hpp"
+#include "ocmb/io/read.hpp"
 #include "number_text.hpp"
 #include "ocmb/kinematics/linalg.hpp"
 
@@ -509,26 +508,7 @@ class Differ {
 }  // namespace
 
 ordered_json ReadReportText(const std::string& text, const std::string& display_name) {
-  ordered_json report;
-  try {
-    report = ordered_json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    if (const size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw InputError("invalid JSON: " + what + kWriteOne, display_name, line, column);
-  } catch (const nlohmann::json::out_of_range& e) {
-    // A number too large for a double: nlohmann names it but gives no position.
-    const std::string what = e.what();
-    const size_t open = what.find('\''), close = what.rfind('\'');
-    const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
-    const size_t at = number.empty() ? kNowhere : text.find(number);
-    const auto [line, column] = LineColumn(text, at == kNowhere ? 0 : at);
-    throw InputError("invalid JSON: number " + number + " is out of range; write a finite number" + kWriteOne,
-                     display_name, at == kNowhere ? 0 : line, at == kNowhere ? 0 : column);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(std::string("invalid JSON: ") + e.what() + kWriteOne, display_name);
-  }
+  const ordered_json report = ParseJson(text, display_name, kWriteOne);
   auto where = [&](const std::string& key) {
     const size_t offset = key.empty() ? text.find_first_not_of(" \t\r\n") : TopLevelValueOffset(text, key);
     return LineColumn(text, offset == kNowhere ? 0 : offset);
@@ -553,20 +533,7 @@ ordered_json ReadReportText(const std::string& text, const std::string& display_
   return report;
 }
 
-ordered_json ReadReportFile(const std::string& path) {
-  if (path == "-") {
-    std::ostringstream s;
-    s << std::cin.rdbuf();
-    return ReadReportText(s.str(), "<stdin>");
-  }
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw InputError("'" + path + "' is a directory; give a file", path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open '" + path + "': no such file or not readable", path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return ReadReportText(s.str(), path);
-}
+ordered_json ReadReportFile(const std::string& path) { return ReadReportText(ReadFileText(path), DisplayName(path)); }
 
 std::vector<Difference> DiffReports(const ordered_json& a, const ordered_json& b,
                                     const DiffOptions& options) {

@@ -6,8 +6,6 @@
 
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -16,6 +14,7 @@
 #include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/units.hpp"
 #include "line_column.hpp"
+#include "ocmb/io/read.hpp"
 #include "yaml_node.hpp"
 
 namespace ocmb::io {
@@ -508,19 +507,8 @@ struct Source {
 
 Source ReadSource(const std::string& path) {
   Source s;
-  s.name = path == "-" ? "<stdin>" : path;
-  std::ostringstream buffer;
-  if (path == "-") {
-    buffer << std::cin.rdbuf();
-  } else {
-    std::error_code ignored;
-    if (std::filesystem::is_directory(path, ignored))
-      throw InputError("'" + path + "' is a directory; give a file", path);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("cannot open '" + path + "': no such file or not readable", path);
-    buffer << in.rdbuf();
-  }
-  s.text = buffer.str();
+  s.name = DisplayName(path);
+  s.text = ReadFileText(path);
   s.json = path.size() > 5 && path.substr(path.size() - 5) == ".json";
   if (path == "-") {
     const size_t first = s.text.find_first_not_of(" \t\r\n");
@@ -627,25 +615,7 @@ YAML::Node ParseTree(const std::string& text, const std::string& display_name, b
     // Strict JSON syntax first (nlohmann), then the same text through yaml-cpp for
     // line and column of every node. JSON allows tabs only between tokens, so
     // turning them into spaces keeps every position.
-    try {
-      const nlohmann::json parsed = nlohmann::json::parse(text);
-      (void)parsed;
-    } catch (const nlohmann::json::parse_error& e) {
-      const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
-      std::string what = e.what();
-      if (const size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-      throw InputError("invalid JSON: " + what, display_name, line, column);
-    } catch (const nlohmann::json::out_of_range& e) {
-      // A number too large for a double (e.g. 1E400): nlohmann gives no position,
-      // so locate the quoted number it names (found by the fuzzer: it escaped as exit 3).
-      const std::string what = e.what();
-      const size_t open = what.find('\''), close = what.rfind('\'');
-      const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
-      const size_t at = number.empty() ? std::string::npos : text.find(number);
-      const auto [line, column] = at == std::string::npos ? std::pair<int, int>{0, 0} : LineColumn(text, at);
-      throw InputError("invalid JSON: number " + number + " is out of range; write a finite number", display_name,
-                       line, column);
-    }
+    ParseJson(text, display_name);
     std::replace(yaml_text.begin(), yaml_text.end(), '\t', ' ');
   }
   try {
