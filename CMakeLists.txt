@@ -58,6 +58,7 @@ add_library(ocmb_core
   src/core/faults/task.cpp
   src/core/faults/verdict.cpp
   src/core/faults/scan.cpp
+  src/core/faults/scan_merge.cpp
   # capacity/: static forces, capacity after faults, its slices
   src/core/capacity/statics.cpp
   src/core/capacity/capacity.cpp
@@ -72,7 +73,7 @@ add_library(ocmb_core
 set_source_files_properties(src/core/error.cpp src/core/faults/exact_sum.cpp src/core/kinematics/manipulability.cpp
   src/core/kinematics/mechanism.cpp src/core/kinematics/hexapod.cpp src/core/faults/fault.cpp
   src/core/kinematics/strut_basis.cpp src/core/capacity/capacity_slice.cpp src/core/capacity/statics.cpp
-  src/core/faults/verdict.cpp src/core/faults/scan.cpp src/core/faults/task.cpp src/core/workspace/workspace_map.cpp
+  src/core/faults/verdict.cpp src/core/faults/scan.cpp src/core/faults/scan_merge.cpp src/core/faults/task.cpp src/core/workspace/workspace_map.cpp
   PROPERTIES UNITY_GROUP core_small)
 set_target_properties(ocmb_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 add_library(ocmb::core ALIAS ocmb_core)
@@ -104,6 +105,7 @@ add_library(ocmb_io
   src/io/report_text.cpp
   src/io/report_yaml.cpp
   src/io/scan_report.cpp
+  src/io/scan_shards.cpp
   src/io/scan_svg.cpp
   src/io/svg.cpp
   src/io/mechanism_edit.cpp

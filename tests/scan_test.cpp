@@ -3,6 +3,9 @@
 // explained by its geometry.
 #include "ocmb/faults/scan.hpp"
 
+#include "ocmb/error.hpp"
+#include "ocmb/faults/scan_merge.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "test_util.hpp"
@@ -79,7 +82,7 @@ TEST_CASE("one and two threads, dense and fast, give identical summaries", "[sca
   CHECK(dense.minimal_failing_sets == fast.minimal_failing_sets);
   for (size_t k = 0; k < dense.by_size.size(); ++k) {
     CHECK(dense.by_size[k].tolerated == fast.by_size[k].tolerated);
-    CHECK(dense.by_size[k].worst_manipulability_ratio == Approx(fast.by_size[k].worst_manipulability_ratio));
+    CHECK(dense.by_size[k].worst_manipulability_ratio() == Approx(fast.by_size[k].worst_manipulability_ratio()));
   }
 }
 
@@ -108,6 +111,55 @@ TEST_CASE("shards together count every set once and find the same minimal failin
     CHECK(sets[k] == whole.by_size[k].sets);
     CHECK(failing[k] == whole.by_size[k].failing);
   }
+}
+
+TEST_CASE("MergeShards of any shard count and order is the unsharded summary, to the bit", "[scan]") {
+  // The mirror-like octopod with a load and rates: every worst case and exact sum is merged.
+  Mechanism m = test::CubicHexapod();
+  m.task_required = {0, 1};
+  for (Chain& c : m.chains) c.joints[1].axes[0].force_limit = Range{-50, 60};
+  PayloadLoad load;
+  load.mass = 2;
+  load.disturbance << 10, 10, 5, 1, 1, 1;
+  m.load = load;
+  ScanOptions o;
+  o.max_faults = 3;
+  const ScanSummary whole = Scan(m, o);
+  REQUIRE(whole.by_size[0].worst_load.found());
+  for (int count : {2, 3, 7}) {
+    std::vector<ScanSummary> parts;
+    for (int s = count - 1; s >= 0; --s) {  // in reverse: the order of the shards does not matter
+      o.shard_index = s;
+      o.shard_count = count;
+      parts.push_back(Scan(m, o));
+    }
+    const ScanSummary merged = MergeShards(parts);
+    INFO(count);
+    CHECK(merged.shard_count == 1);
+    CHECK(merged.minimal_failing_sets == whole.minimal_failing_sets);
+    CHECK(merged.fault_tolerance_order == whole.fault_tolerance_order);
+    for (size_t k = 0; k < whole.by_size.size(); ++k) {
+      const SizeSummary &a = merged.by_size[k], &b = whole.by_size[k];
+      CHECK(a.sets == b.sets);
+      CHECK(a.tolerated == b.tolerated);
+      CHECK(a.failing == b.failing);
+      CHECK(a.indeterminate == b.indeterminate);
+      CHECK(a.skipped == b.skipped);
+      for (auto [x, y] : {std::pair{&a.worst, &b.worst}, {&a.worst_tolerated, &b.worst_tolerated},
+                          {&a.worst_load, &b.worst_load}}) {
+        CHECK(x->value == y->value);
+        CHECK(x->set == y->set);
+        CHECK(x->index == y->index);
+      }
+      CHECK(a.r2.sum.ToHex() == b.r2.sum.ToHex());
+      CHECK(a.r2.Mean() == b.r2.Mean());
+      CHECK(a.force_ratio.min == b.force_ratio.min);
+    }
+  }
+  // A missing shard is bad input, not a bug.
+  o.shard_index = 0;
+  o.shard_count = 2;
+  CHECK_THROWS_AS(MergeShards({Scan(m, o)}), InputError);
 }
 
 TEST_CASE("cubic hexapod, stuck actuators, task rx ry: order 3, failing sets leave two parallel struts",

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "number_text.hpp"
+#include "scan_tree.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/kinematics/manipulability.hpp"
 #include "ocmb/units.hpp"
@@ -58,19 +59,6 @@ ordered_json R2Stats(const FigureStats& f, const ordered_json& expected) {
   return out;
 }
 
-// The inverse of Stats for a shard's report (`count`: its analysed sets).
-FigureStats StatsOf(const ordered_json& j, std::uint64_t count) {
-  FigureStats f;
-  f.count = count;
-  if (count > 0) {
-    f.min = j["min"].get<double>();
-    f.max = j["max"].get<double>();
-  }
-  const std::string hex = j["exact_sum"].get<std::string>();
-  if (!ExactSum::FromHex(hex, &f.sum)) throw InputError("a shard's exact_sum '" + hex + "' is not a hexadecimal sum");
-  return f;
-}
-
 }  // namespace
 
 ordered_json ScanSummaryTree(const ScanSummary& s) {
@@ -90,10 +78,9 @@ ordered_json ScanSummaryTree(const ScanSummary& s) {
     ordered_json size = {{"k", z.k}, {"sets", z.sets}, {"tolerated", z.tolerated},
                          {"indeterminate", z.indeterminate}, {"failing", z.failing},
                          {"skipped", z.skipped}, {"ill_conditioned", z.ill_conditioned},
-                         {"worst_manipulability_ratio", z.worst_set.empty() ? ordered_json(nullptr)
-                                                                            : Ratio(z.worst_manipulability_ratio)},
-                         {"worst_set", Names(z.worst_set, s.universe)},
-                         {"worst_index", z.worst_index},
+                         {"worst_manipulability_ratio", z.worst.found() ? Ratio(z.worst.value) : ordered_json(nullptr)},
+                         {"worst_set", Names(z.worst.set, s.universe)},
+                         {"worst_index", z.worst.index},
                          {"worst_tolerated_manipulability_ratio",
                           z.worst_tolerated.found() ? Ratio(z.worst_tolerated.value) : ordered_json(nullptr)},
                          {"worst_tolerated_set", Names(z.worst_tolerated.set, s.universe)},
@@ -113,8 +100,6 @@ ordered_json ScanSummaryTree(const ScanSummary& s) {
   return t;
 }
 
-namespace {
-
 // Failure-tolerant workspace: the fraction of poses whose order reaches k.
 void AddWorkspaceFractions(ordered_json& r) {
   if (!r.contains("workspace")) return;
@@ -130,8 +115,6 @@ void AddWorkspaceFractions(ordered_json& r) {
   }
   w["failure_tolerant_fraction"] = fractions;
 }
-
-}  // namespace
 
 ordered_json ScanOptionsTree(const ScanOptions& o) {
   ordered_json kinds = ordered_json::array();
@@ -357,133 +340,6 @@ void WriteRowJson(const SetResult& row, const std::vector<std::string>& universe
     j["r2"] = Ratio(row.force_ratio * row.force_ratio);
   }
   out << j.dump() << "\n";
-}
-
-namespace {
-
-// The larger of two shards' worst utilizations (null with a set: unbounded), ties to the first index.
-void MergeLargest(ordered_json& out, const ordered_json& in, const std::string& name) {
-  const std::string value = "worst_" + name + "_utilization", set = "worst_" + name + "_set",
-                    index = "worst_" + name + "_index";
-  if (in[set].empty()) return;
-  auto of = [&](const ordered_json& j) {
-    return j[value].is_null() ? std::numeric_limits<double>::infinity() : j[value].get<double>();
-  };
-  const bool better = out[set].empty() || of(in) > of(out) ||
-                      (of(in) == of(out) && in[index].get<std::uint64_t>() < out[index].get<std::uint64_t>());
-  if (!better) return;
-  for (const std::string& key : {value, set, index}) out[key] = in[key];
-}
-
-// The smaller of two shards' worst ratios (ties: the earlier set), as the scan picks it;
-// The keys: worst_manipulability_ratio, worst_set, worst_index, or the worst_tolerated_* ones.
-void MergeSmallest(ordered_json& out, const ordered_json& in, const std::string& value, const std::string& set,
-                   const std::string& index) {
-  if (!in.contains(set) || in[set].empty()) return;
-  const bool better = out[set].empty() || in[value].get<double>() < out[value].get<double>() ||
-                      (in[value].get<double>() == out[value].get<double>() &&
-                       in[index].get<std::uint64_t>() < out[index].get<std::uint64_t>());
-  if (!better) return;
-  for (const std::string& key : {value, set, index}) out[key] = in[key];
-}
-
-// Size z's whole-ellipsoid figures of every shard into `out` (sums exact, so the mean is the unsharded one).
-void MergeFigures(const std::vector<const ordered_json*>& parts, size_t z, ordered_json& out) {
-  auto analysed = [](const ordered_json& size) {
-    return size["sets"].get<std::uint64_t>() - size["skipped"].get<std::uint64_t>();
-  };
-  for (const char* name : {"velocity_ratio", "force_ratio", "r2"}) {
-    if (!out.contains(name)) continue;
-    FigureStats all;
-    for (const ordered_json* p : parts) {
-      const ordered_json& in = (*p)["by_size"][z];
-      all.Add(StatsOf(in[name], analysed(in)));
-    }
-    out[name] = std::string(name) == "r2" ? R2Stats(all, out[name]["expected"]) : Stats(all);
-  }
-}
-
-// Merges one pose's summaries (the same keys in every shard).
-ordered_json MergeSummaries(const std::vector<const ordered_json*>& parts, const std::vector<std::string>& universe) {
-  ordered_json merged = *parts[0];
-  std::map<std::string, int> index;
-  for (size_t i = 0; i < universe.size(); ++i) index[universe[i]] = static_cast<int>(i);
-  auto key = [&](const ordered_json& set) {
-    std::vector<int> v;
-    for (const auto& f : set) v.push_back(index.at(f.get<std::string>()));
-    return std::pair<size_t, std::vector<int>>(v.size(), v);
-  };
-  std::vector<SizeSummary> sizes;
-  std::vector<std::pair<std::pair<size_t, std::vector<int>>, ordered_json>> minimal;
-  for (size_t z = 0; z < merged["by_size"].size(); ++z) {
-    ordered_json& out = merged["by_size"][z];
-    SizeSummary s;
-    s.k = out["k"].get<int>();
-    for (size_t i = 1; i < parts.size(); ++i) {  // into the first shard's figures
-      const ordered_json& in = (*parts[i])["by_size"][z];
-      for (const char* field : {"sets", "tolerated", "indeterminate", "failing", "skipped", "ill_conditioned"})
-        out[field] = out[field].get<std::uint64_t>() + in[field].get<std::uint64_t>();
-      for (const char* name : {"load", "rate"})
-        if (in.contains("worst_" + std::string(name) + "_set")) MergeLargest(out, in, name);
-      MergeSmallest(out, in, "worst_manipulability_ratio", "worst_set", "worst_index");
-      MergeSmallest(out, in, "worst_tolerated_manipulability_ratio", "worst_tolerated_set", "worst_tolerated_index");
-    }
-    MergeFigures(parts, z, out);
-    s.failing = out["failing"].get<std::uint64_t>();
-    s.indeterminate = out["indeterminate"].get<std::uint64_t>();
-    sizes.push_back(s);
-  }
-  for (const ordered_json* p : parts)
-    for (const auto& set : (*p)["minimal_failing_sets"]) minimal.emplace_back(key(set), set);
-  std::sort(minimal.begin(), minimal.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  merged["minimal_failing_sets"] = ordered_json::array();
-  for (const auto& m : minimal) merged["minimal_failing_sets"].push_back(m.second);
-  merged["fault_tolerance_order"] = Order(FaultToleranceOrder(sizes, merged["nominal_tolerated"].get<bool>()));
-  return merged;
-}
-
-}  // namespace
-
-ordered_json MergeScanReports(const std::vector<ordered_json>& shards, const std::vector<std::string>& names) {
-  if (shards.empty()) throw InputError("merge needs the reports of every shard");
-  for (size_t i = 0; i < shards.size(); ++i) {
-    const ordered_json& s = shards[i];
-    if (!s.is_object() || s.value("format", "") != "ocmb-scan" || !s.contains("shard"))
-      throw InputError("'" + names[i] + "' is not a shard of an ocmb scan (run ocmb scan … --shard I/N --format json)");
-  }
-  const int count = shards[0]["shard"]["count"].get<int>();
-  std::vector<const ordered_json*> by_index(count, nullptr);
-  for (size_t i = 0; i < shards.size(); ++i) {
-    const ordered_json& s = shards[i];
-    if (s["shard"]["count"] != count || s["options"] != shards[0]["options"] || s["universe"] != shards[0]["universe"] ||
-        s["mechanism"] != shards[0]["mechanism"])
-      throw InputError("'" + names[i] + "' belongs to another scan than '" + names[0] +
-                       "' (mechanism, options, universe or shard count differ)");
-    const int index = s["shard"]["index"].get<int>();
-    if (index < 0 || index >= count || by_index[index])
-      throw InputError("'" + names[i] + "': shard " + std::to_string(index) + " of " + std::to_string(count) +
-                       " is given twice or is out of range");
-    by_index[index] = &s;
-  }
-  for (int i = 0; i < count; ++i)
-    if (!by_index[i]) throw InputError("shard " + std::to_string(i) + " of " + std::to_string(count) + " is missing");
-
-  const std::vector<std::string> universe = shards[0]["universe"].get<std::vector<std::string>>();
-  ordered_json merged = *by_index[0];
-  merged.erase("shard");
-  const ordered_json top = MergeSummaries(by_index, universe);
-  for (const char* key : {"fault_tolerance_order", "by_size", "minimal_failing_sets"}) merged[key] = top[key];
-  if (merged.contains("workspace")) {
-    ordered_json& poses = merged["workspace"]["poses"];
-    for (size_t p = 0; p < poses.size(); ++p) {
-      std::vector<const ordered_json*> parts;
-      for (const ordered_json* s : by_index) parts.push_back(&(*s)["workspace"]["poses"][p]);
-      const ordered_json one = MergeSummaries(parts, universe);
-      for (const char* key : {"fault_tolerance_order", "by_size", "minimal_failing_sets"}) poses[p][key] = one[key];
-    }
-    AddWorkspaceFractions(merged);
-  }
-  return merged;
 }
 
 }  // namespace ocmb::io

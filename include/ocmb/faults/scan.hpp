@@ -63,10 +63,15 @@ struct SetResult {
 /// The largest (or smallest) figure over a size's sets and the first set, in
 /// enumeration order, that attains it.
 struct Extreme {
-  double value = 0;
+  double value = 0;         ///< rounded to the reported digits (RoundToReported)
   std::vector<int> set;
-  std::uint64_t index = 0;
+  std::uint64_t index = 0;  ///< the set's position in the enumeration
   bool found() const { return !set.empty(); }
+  /// The one rule for a worst case: ranked on the reported (rounded) value, ties
+  /// to the earlier set, so that merged shards and an unsharded scan pick the same.
+  void Offer(double value, bool largest, const std::vector<int>& set, std::uint64_t index);
+  /// Another part's extreme (a shard's), by the same rule.
+  void Merge(const Extreme& other, bool largest);
 };
 
 /// One figure over a size's analysed (not skipped) sets: least, greatest and
@@ -86,9 +91,9 @@ struct SizeSummary {
   int k = 0;
   /// sets = tolerated + indeterminate + failing (not tolerated) + skipped.
   std::uint64_t sets = 0, tolerated = 0, indeterminate = 0, failing = 0, skipped = 0, ill_conditioned = 0;
-  double worst_manipulability_ratio = 1;   ///< over analysed sets; 1 when there is none
-  std::vector<int> worst_set;              ///< the first set (in enumeration order) attaining it
-  std::uint64_t worst_index = 0;
+  Extreme worst;                           ///< the smallest manipulability ratio over the analysed sets
+  /// worst's value, 1 when no set was analysed.
+  double worst_manipulability_ratio() const { return worst.found() ? worst.value : 1; }
   Extreme worst_tolerated;                 ///< the smallest ratio over the tolerated sets only
   Extreme worst_load, worst_rate;          ///< the largest load and rate utilization (capacity only)
   /// README "Designing for fault tolerance": r2 = force_ratio², unstable sets counting 0.

@@ -285,23 +285,25 @@ int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_to
   return order;
 }
 
-namespace {
-
-void OfferExtreme(double value, bool largest, const std::vector<int>& set, std::uint64_t index, Extreme& e) {
-  // Ranked on the reported (rounded) value. Rounding is monotone and moves a
-  // value by under 1e-11 of it: only a value that close to the extreme can win.
-  const bool first = !e.found();
-  const double margin = std::abs(e.value) * 1e-11;
-  if (!first && (largest ? value < e.value - margin : value > e.value + margin)) return;
-  const double rounded = RoundToReported(value);
-  if (first || (largest ? rounded > e.value : rounded < e.value)) {
-    e.value = rounded;
-    e.set = set;
-    e.index = index;
+// Ranked on the reported (rounded) value. Rounding is monotone and moves a
+// value by under 1e-11 of it: only a value that close to the extreme can win.
+void Extreme::Offer(double x, bool largest, const std::vector<int>& s, std::uint64_t i) {
+  const bool first = !found();
+  const double margin = std::abs(value) * 1e-11;
+  if (!first && (largest ? x < value - margin : x > value + margin)) return;
+  const double rounded = RoundToReported(x);
+  if (first || (largest ? rounded > value : rounded < value)) {
+    value = rounded;
+    set = s;
+    index = i;
   }
 }
 
-}  // namespace
+void Extreme::Merge(const Extreme& o, bool largest) {
+  if (!o.found()) return;
+  const bool better = !found() || (largest ? o.value > value : o.value < value) || (o.value == value && o.index < index);
+  if (better) *this = o;
+}
 
 namespace {
 
@@ -382,7 +384,7 @@ std::vector<Chunk> EvaluateRound(std::vector<Worker>& workers, const Round& roun
 }
 
 // One analysed set into its size's counts and extremes.
-void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size, Extreme& worst_ratio) {
+void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size) {
   ++size.sets;
   if (r.skipped) {
     ++size.skipped;
@@ -392,20 +394,20 @@ void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size, Ex
      : r.status == VerdictStatus::kIndeterminate ? size.indeterminate
                                                  : size.failing);
   size.ill_conditioned += r.ill_conditioned ? 1 : 0;
-  OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, worst_ratio);
+  size.worst.Offer(r.manipulability_ratio, false, r.faults, r.index);
   size.velocity_ratio.Add(r.velocity_ratio);
   size.force_ratio.Add(r.force_ratio);
   size.r2.Add(r.force_ratio * r.force_ratio);
   // What a tolerable fault costs: a failing set's ratio (often 0) says nothing about it.
   if (r.status == VerdictStatus::kTolerated)
-    OfferExtreme(r.manipulability_ratio, false, r.faults, r.index, size.worst_tolerated);
-  if (summary.load) OfferExtreme(r.load_utilization, true, r.faults, r.index, size.worst_load);
-  if (summary.rates) OfferExtreme(r.rate_utilization, true, r.faults, r.index, size.worst_rate);
+    size.worst_tolerated.Offer(r.manipulability_ratio, false, r.faults, r.index);
+  if (summary.load) size.worst_load.Offer(r.load_utilization, true, r.faults, r.index);
+  if (summary.rates) size.worst_rate.Offer(r.rate_utilization, true, r.faults, r.index);
 }
 
 // A round's sets in enumeration order: rows streamed, minimal failing sets kept.
 void MergeRound(const std::vector<Chunk>& results, int k, const RowSink& rows, ScanSummary& summary,
-                SizeSummary& size, Extreme& worst_ratio, std::vector<std::vector<int>>& found) {
+                SizeSummary& size, std::vector<std::vector<int>>& found) {
   SetResult r;  // one row at a time, its faults copied back from the chunk
   for (const Chunk& chunk : results) {
     for (size_t j = 0; j < chunk.sets.size(); ++j) {
@@ -417,7 +419,7 @@ void MergeRound(const std::vector<Chunk>& results, int k, const RowSink& rows, S
         if (e.owned) summary.minimal_failing_sets.push_back(r.faults);
       }
       if (!e.owned) continue;
-      Count(r, summary, size, worst_ratio);
+      Count(r, summary, size);
       if (rows) rows(r);
     }
   }
@@ -444,22 +446,16 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   for (int k = 1; k <= K; ++k) {
     SizeSummary size;
     size.k = k;
-    Extreme worst_ratio;
     std::vector<std::vector<int>> found;  // this size's minimal failing sets, in order
     const std::uint64_t count = Binomial(n, k);
     // Rounds of kRound sets, merged in enumeration order: memory stays flat.
     for (std::uint64_t start = 0; start < count; start += kRound) {
       const Round round{n, k, start, std::min(count, start + kRound), index_base, k < K && o.shard_count > 1};
-      MergeRound(EvaluateRound(workers, round, o, minimal), k, rows, summary, size, worst_ratio, found);
+      MergeRound(EvaluateRound(workers, round, o, minimal), k, rows, summary, size, found);
       done += round.end - round.start;
       if (progress) progress(done, total);
     }
     for (auto& f : found) minimal.insert(std::move(f));
-    if (worst_ratio.found()) {
-      size.worst_manipulability_ratio = worst_ratio.value;
-      size.worst_set = worst_ratio.set;
-      size.worst_index = worst_ratio.index;
-    }
     summary.by_size.push_back(size);
     index_base += count;
   }

@@ -78,7 +78,7 @@ std::array<bool, 2> ScanCell(const Mechanism& mechanism, const HexapodSpec& spec
   cell.worst_load_utilization = s.nominal_load_utilization;
   cell.worst_rate_utilization = s.nominal_rate_utilization;
   for (const SizeSummary& z : s.by_size) {
-    cell.worst_manipulability_ratio = std::min(cell.worst_manipulability_ratio, z.worst_manipulability_ratio);
+    cell.worst_manipulability_ratio = std::min(cell.worst_manipulability_ratio, z.worst_manipulability_ratio());
     if (z.worst_load.found()) cell.worst_load_utilization = Largest(cell.worst_load_utilization, z.worst_load.value);
     if (z.worst_rate.found()) cell.worst_rate_utilization = Largest(cell.worst_rate_utilization, z.worst_rate.value);
   }
