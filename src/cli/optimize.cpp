@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "number_text.hpp"
 #include "design_problem.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/mechanism_edit.hpp"
@@ -27,11 +28,7 @@ struct OptimizeArgs {
   AnalysisArgs analysis;
 };
 
-std::string Figure(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
+std::string Figure(double x) { return Significant(x, 6); }
 
 // `points` or `points:D` (D in file length units, default 20 % of L): the half-width of the box.
 double HalfWidth(const std::string& vary, double L) {

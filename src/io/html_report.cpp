@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "ocmb/io/scan_report.hpp"
+#include "number_text.hpp"
 #include "xml_escape.hpp"
 
 namespace ocmb::io {
@@ -31,11 +32,7 @@ std::string E(const std::string& text) { return XmlEscape(text); }
 std::string Value(const ordered_json& v) {
   if (v.is_null()) return "—";
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
-  if (v.is_number_float()) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.4g", v.get<double>());
-    return buffer;
-  }
+  if (v.is_number_float()) return Significant(v.get<double>(), 4);
   if (v.is_string()) return v.get<std::string>();
   if (v.is_array()) {
     std::string s;

@@ -1,6 +1,6 @@
 #pragma once
 // JSON spellings of numbers, vectors and matrices shared by the report writers:
-// 12 significant digits, |x| < 1e-13 written as 0, non-finite as null.
+// the reported digits, rounding noise written as 0, non-finite as null (number_text.hpp).
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Dense>
@@ -9,16 +9,14 @@
 #include <cstdlib>
 #include <vector>
 
+#include "number_text.hpp"
 #include "ocmb/kinematics/mechanism.hpp"
 
 namespace ocmb::io {
 
 inline nlohmann::ordered_json Number(double x) {
   if (!std::isfinite(x)) return nullptr;
-  if (std::abs(x) < 1e-13) return 0.0;
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", x);
-  return std::strtod(buffer, nullptr);
+  return RoundedToReported(SnapToZero(x));
 }
 
 inline nlohmann::ordered_json Vector(const Eigen::VectorXd& v) {

@@ -11,20 +11,13 @@ namespace ocmb::io {
 
 namespace {
 
-std::string G(double x, int digits = 4) {
-  if (!std::isfinite(x)) return "unbounded";
-  if (std::abs(x) < 1e-13) x = 0;
-  return Significant(x, digits);
-}
+std::string G(double x, int digits = 4) { return std::isfinite(x) ? Significant(SnapToZero(x), digits) : "unbounded"; }
 
-// Small numbers (residuals, margins) in exponent form; below 1e-13 rounding
-// noise, written 0 as in the JSON report.
+// Small numbers (residuals, margins) in exponent form; rounding noise written
+// 0 as in the JSON report.
 std::string E(double x) {
   if (!std::isfinite(x)) return "-";
-  if (std::abs(x) < 1e-13) return "0";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.2e", x);
-  return b;
+  return SnapToZero(x) == 0 ? "0" : Scientific(x, 2);
 }
 
 std::string List(const Eigen::VectorXd& v, int digits = 4) {
@@ -47,10 +40,8 @@ void Matrix(std::ostream& out, const Eigen::MatrixXd& M, const std::vector<std::
     const std::string label = r < static_cast<Eigen::Index>(labels.size()) ? labels[r] : "";
     out << "    " << label << std::string(width - label.size(), ' ') << "  ";
     for (Eigen::Index c = 0; c < M.cols(); ++c) {
-      char b[24];
-      const double x = std::abs(M(r, c)) < 5e-7 ? 0.0 : M(r, c);
-      std::snprintf(b, sizeof b, "%10.6f", x);
-      out << b;
+      const std::string x = Fixed(std::abs(M(r, c)) < 5e-7 ? 0.0 : M(r, c), 6);  // a 6-decimal -0 is 0
+      out << std::string(x.size() < 10 ? 10 - x.size() : 0, ' ') << x;
     }
     out << "\n";
   }

@@ -172,9 +172,7 @@ std::string SetText(const ordered_json& set) {
 // A utilization in words: "38.2 %", "unbounded" (null with a set), "-" (none).
 std::string UtilizationText(const ordered_json& value, bool has_set) {
   if (value.is_null()) return has_set ? "unbounded" : "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g %%", 100 * value.get<double>());
-  return b;
+  return PercentText(value.get<double>());
 }
 
 void WorstUtilization(const ordered_json& r, const std::string& name, const std::string& limits,
@@ -305,11 +303,7 @@ void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bo
     out << ",,,,,,,,,,,,\n";
     return;
   }
-  auto number = [](double x) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.12g", x);
-    return std::string(b);
-  };
+  auto number = [](double x) { return Significant(x, kReportedDigits); };
   out << (row.stable ? 1 : 0) << "," << row.dof << "," << row.redundant_constraints << "," << row.task_rank << ","
       << number(row.manipulability_ratio) << "," << (row.tolerated() ? 1 : 0) << "," << (row.ill_conditioned ? 1 : 0)
       << "," << ToString(row.status) << "," << (load ? number(row.load_utilization) : "") << ","

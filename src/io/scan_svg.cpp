@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ocmb/io/scan_report.hpp"
+#include "number_text.hpp"
 #include "svg_text.hpp"
 #include "xml_escape.hpp"
 
@@ -12,11 +13,7 @@ namespace ocmb::io {
 
 namespace {
 
-std::string F(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
+std::string F(double x) { return Fixed(x, 2); }
 
 
 // One panel: bars of values[k] in [0, top], labelled, at (x0, y0) of size w×h.

@@ -47,10 +47,8 @@ std::vector<std::string> Wrap(const std::string& text, size_t width) {
 
 
 std::string Direction(const Vector2d& u, const std::array<int, 2>& c) {
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "[%+.2f %s, %+.2f %s]", u.x(), kTaskCoordinateNames[c[0]], u.y(),
-                kTaskCoordinateNames[c[1]]);
-  return buffer;
+  return "[" + Fixed(u.x(), 2, true) + " " + kTaskCoordinateNames[c[0]] + ", " + Fixed(u.y(), 2, true) + " " +
+         kTaskCoordinateNames[c[1]] + "]";
 }
 
 struct EllipseCase {

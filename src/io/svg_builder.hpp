@@ -24,11 +24,7 @@ using Eigen::Vector2d;
 
 inline constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 
-inline std::string Px(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", std::isfinite(value) ? value : 0.0);
-  return buffer;
-}
+inline std::string Px(double value) { return Fixed(std::isfinite(value) ? value : 0.0, 2); }
 
 inline std::string Short(double value, int digits = 4) {
   if (!std::isfinite(value)) return "unbounded";
@@ -117,9 +113,7 @@ inline double NiceStep(double range) {
 inline std::string TickLabel(double value, double step) {
   if (std::abs(value) < 1e-9 * step) return "0";
   const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
+  return Fixed(value, decimals);
 }
 
 // Square plot area [−range, range]² (data units, already divided by `factor`);

@@ -22,12 +22,7 @@ ordered_json Path(const std::vector<Eigen::Vector2d>& points) {
 // A table entry: "-" where the figure is not finite.
 std::string Entry(double x, int digits = 4) { return std::isfinite(x) ? Significant(x, digits) : "-"; }
 
-std::string Csv(double x) {
-  if (!std::isfinite(x)) return "";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.12g", x);
-  return b;
-}
+std::string Csv(double x) { return std::isfinite(x) ? Significant(x, kReportedDigits) : ""; }
 
 std::string CoordinateNames(const std::array<int, 2>& c) {
   return std::string(kTaskCoordinateNames[c[0]]) + ", " + kTaskCoordinateNames[c[1]];

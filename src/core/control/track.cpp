@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "number_text.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/units.hpp"
 
@@ -25,11 +26,7 @@ MatrixXd Rows(const MatrixXd& A, const std::vector<int>& rows) {
   return out;
 }
 
-std::string Format(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string Format(double value) { return Significant(value, 4); }
 
 }  // namespace
 

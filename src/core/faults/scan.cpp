@@ -8,18 +8,14 @@
 #include <thread>
 #include <unordered_set>
 
+#include "number_text.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/kinematics/fast.hpp"
 #include "ocmb/kinematics/manipulability.hpp"
 
 namespace ocmb {
 
-double RoundToReported(double x) {
-  if (!std::isfinite(x)) return x;
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.12g", x);
-  return std::strtod(buffer, nullptr);
-}
+double RoundToReported(double x) { return RoundedToReported(x); }
 
 std::string ToString(Granularity g) { return g == Granularity::kAxis ? "axis" : "joint"; }
 

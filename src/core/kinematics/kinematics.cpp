@@ -2,8 +2,7 @@
 
 #include "kinematics_internal.hpp"
 
-#include <cstdio>
-
+#include "number_text.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb {
@@ -16,28 +15,11 @@ bool StringToMethod(const std::string& text, Method* method) {
   return true;
 }
 
-namespace {
-
-// A power of ten as a formula writes it: 1e-9, not 1e-09.
-std::string Exponent(double x) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.0e", x);
-  std::string s = text;
-  const size_t e = s.find('e');
-  size_t digit = e + 2;
-  while (digit + 1 < s.size() && s[digit] == '0') s.erase(digit, 1);
-  if (s[e + 1] == '+') s.erase(e + 1, 1);
-  return s;
-}
-
-}  // namespace
 
 bool Options::IsValid(std::string* error) const {
   if (!(rank_tol >= kMinRankTol && rank_tol <= kMaxRankTol)) {
-    char value[32];
-    std::snprintf(value, sizeof value, "%g", rank_tol);
-    *error = std::string("rank_tol ") + value + " is outside [" + Exponent(kMinRankTol) + ", " + Exponent(kMaxRankTol) +
-             "]; the default is " + Exponent(kDefaultRankTol);
+    *error = "rank_tol " + Significant(rank_tol, 6) + " is outside [" + PowerOfTen(kMinRankTol) + ", " +
+             PowerOfTen(kMaxRankTol) + "]; the default is " + PowerOfTen(kDefaultRankTol);
     return false;
   }
   return true;
