@@ -132,7 +132,7 @@ set_target_properties(ocmb_io PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6
 # Debian's libnlopt-cxx-dev ships the config of NLopt::nlopt_cxx (libnlopt-dev: NLopt::nlopt).
 find_package(NLopt CONFIG REQUIRED)
 add_library(ocmb_design STATIC src/design/design_problem.cpp src/design/optimize.cpp)
-target_include_directories(ocmb_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/design)
+target_include_directories(ocmb_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
 if(TARGET NLopt::nlopt_cxx)
   target_link_libraries(ocmb_design PUBLIC ocmb_core PRIVATE NLopt::nlopt_cxx)
 else()

@@ -30,89 +30,6 @@ struct OptimizeArgs {
 
 std::string Figure(double x) { return Significant(x, 6); }
 
-// `points` or `points:D` (D in file length units, default 20 % of L): the half-width of the box.
-double HalfWidth(const std::string& vary, double L) {
-  if (vary == "points") return 0.2 * L;
-  if (vary.rfind("points:", 0) == 0) {
-    const std::string text = vary.substr(7);
-    char* end = nullptr;
-    const double D = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(D))
-      throw InputError("--vary '" + vary + "': D must be a number (file length units), e.g. --vary points:0.05",
-                       "command line");
-    if (!(D > 0))
-      throw InputError("--vary '" + vary + "': the bounds ±D exclude every point but the start; give D > 0",
-                       "command line");
-    return D;
-  }
-  throw InputError("--vary '" + vary + "': unknown variable set; valid: points, points:D, symmetric", "command line");
-}
-
-design::Problem MakeProblem(const OptimizeArgs& a, const io::LoadedMechanism& loaded) {
-  if (!loaded.hexapod_spec)
-    throw InputError("optimize moves strut points: it needs a hexapod file (hexapod: struts: …)", a.file);
-  design::Problem p;
-  p.file = loaded.mechanism;
-  p.pose = loaded.pose;
-  const double L = loaded.mechanism.characteristic_length;
-  if (a.vary == "symmetric") {
-    if (loaded.hexapod_spec->struts.size() % 2 != 0)
-      throw InputError("--vary symmetric pairs the struts: it needs an even number of them, not " +
-                           std::to_string(loaded.hexapod_spec->struts.size()),
-                       a.file);
-    p.variables = design::Variables::Symmetric(*loaded.hexapod_spec, loaded.mechanism.p_BO_B.z());
-  } else {
-    p.variables.start = *loaded.hexapod_spec;
-    p.variables.half_width = HalfWidth(a.vary, L);
-  }
-  const std::vector<double> x0 = p.variables.Start(), lower = p.variables.Lower(), upper = p.variables.Upper();
-  static const char* const kSymmetricNames[] = {"R_b", "R_t", "beta", "tau", "h"};
-  for (size_t i = 0; i < x0.size(); ++i)
-    if (!(lower[i] <= x0[i] && x0[i] <= upper[i]))
-      throw InputError("--vary " + a.vary + ": the bounds exclude the start: " +
-                           (p.variables.kind == design::Variables::Kind::kSymmetric
-                                ? std::string(kSymmetricNames[i])
-                                : "variable " + std::to_string(i + 1)) +
-                           " = " + Figure(x0[i]) + " is outside [" + Figure(lower[i]) + ", " + Figure(upper[i]) +
-                           "]" +
-                           (p.variables.kind == design::Variables::Kind::kSymmetric
-                                ? " (the struts are not in base and top pairs: strut 2j and 2j+1 share a base pair)"
-                                : ""),
-                       a.file);
-  if (!design::StringToObjective(a.objective, &p.objective))
-    throw InputError("--objective '" + a.objective + "': unknown objective; valid objectives: " +
-                         design::ObjectiveNames(),
-                     "command line");
-  p.scan.max_faults = a.max_faults;
-  SelectKinds(p.scan, SplitList(a.kinds), "--kinds", "command line");
-  p.scan.threads = 1;
-  p.scan.analysis = a.analysis.ToOptions();
-  RequireValid(p.scan, "command line");
-  p.min_strut_length = 0.1 * L;
-  if (a.workspace > 0) p.workspace = SampleWorkspace(*loaded.hexapod_spec, a.workspace, a.seed);
-  if (p.objective == design::Objective::kTolerantWorkspace && p.workspace.empty())
-    throw InputError("--objective tolerant-workspace needs the poses: add --workspace N", "command line");
-  return p;
-}
-
-// The start's figures, after the checks that need them (data the objective needs, feasibility).
-design::Figures CheckStart(design::Problem& p, const std::string& file) {
-  const Analysis nominal = Analyze(p.file, {}, p.scan.analysis);
-  p.nominal_dof = nominal.dof;
-  if (!nominal.stable) throw InputError("the start is unstable: optimize needs a stable mechanism to start from", file);
-  const design::Figures f = design::Evaluate(p, p.variables.ToSpec(p.variables.Start()));
-  if (p.objective == design::Objective::kWorstLoadUtilization && !f.scan.load)
-    throw InputError("--objective worst-load-utilization needs a load and actuator force limits in the file "
-                     "(load: {mass: …}, limits: {force: …}; README \"Capacity after faults\")",
-                     file);
-  if (f.violation > 0) {
-    std::string why;
-    for (const std::string& v : f.violations) why += (why.empty() ? "" : "; ") + v;
-    throw InputError("the start violates the constraints (" + why + "); optimize starts from a feasible design", file);
-  }
-  return f;
-}
-
 // Per k: r² min / mean / max and spread, the least force and velocity ratios, the tolerated sets.
 void Comparison(const design::Figures& before, const design::Figures& after, std::ostream& out) {
   out << "\n  k  design   r2 min / mean / max            spread   least force   least velocity   tolerated\n";
@@ -166,8 +83,21 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
   cmd->callback([a, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);
-    design::Problem problem = MakeProblem(*a, loaded);
-    CheckStart(problem, a->file);
+    if (!loaded.hexapod_spec)
+      throw InputError("optimize moves strut points: it needs a hexapod file (hexapod: struts: …)", a->file);
+    design::Request request;
+    request.vary = a->vary;
+    if (!design::StringToObjective(a->objective, &request.objective))
+      throw InputError("--objective '" + a->objective + "': unknown objective; valid objectives: " +
+                           design::ObjectiveNames(),
+                       "command line");
+    request.scan.max_faults = a->max_faults;
+    SelectKinds(request.scan, SplitList(a->kinds), "--kinds", "command line");
+    request.scan.analysis = a->analysis.ToOptions();
+    request.workspace = a->workspace;
+    request.seed = a->seed;
+    design::Problem problem = design::MakeProblem(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, request, a->file);
+    design::CheckStart(problem, a->file);
     design::SearchOptions options;
     options.seed = a->seed;
     options.time_limit = a->time_limit;

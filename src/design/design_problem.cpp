@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "number_text.hpp"
+#include "ocmb/analysis.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/units.hpp"
 
@@ -250,6 +252,94 @@ Figures Evaluate(const Problem& problem, const HexapodSpec& spec) {
     f.tolerant_fraction = static_cast<double>(tolerant) / static_cast<double>(at_poses.size());
   }
   f.objective = ObjectiveValue(problem, f);
+  return f;
+}
+
+namespace {
+
+constexpr double kDefaultHalfWidth = 0.2;  // × L: `--vary points`
+constexpr double kMinStrutLength = 0.1;    // × L
+
+std::string Figure(double x) { return Significant(x, 6); }
+
+// `points` or `points:D` (D in file length units, default 20 % of L): the half-width of the box.
+double HalfWidth(const std::string& vary, double L) {
+  if (vary == "points") return kDefaultHalfWidth * L;
+  if (vary.rfind("points:", 0) == 0) {
+    const std::string text = vary.substr(7);
+    char* end = nullptr;
+    const double D = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(D))
+      throw InputError("--vary '" + vary + "': D must be a number (file length units), e.g. --vary points:0.05",
+                       "command line");
+    if (!(D > 0))
+      throw InputError("--vary '" + vary + "': the bounds ±D exclude every point but the start; give D > 0",
+                       "command line");
+    return D;
+  }
+  throw InputError("--vary '" + vary + "': unknown variable set; valid: points, points:D, symmetric", "command line");
+}
+
+// The start must lie in the box (the symmetric fit of a platform that is not in pairs may not).
+void CheckBoxHoldsStart(const Variables& v, const std::string& vary, const std::string& file) {
+  const std::vector<double> x0 = v.Start(), lower = v.Lower(), upper = v.Upper();
+  static const char* const kSymmetricNames[] = {"R_b", "R_t", "beta", "tau", "h"};
+  const bool symmetric = v.kind == Variables::Kind::kSymmetric;
+  for (size_t i = 0; i < x0.size(); ++i)
+    if (!(lower[i] <= x0[i] && x0[i] <= upper[i]))
+      throw InputError("--vary " + vary + ": the bounds exclude the start: " +
+                           (symmetric ? std::string(kSymmetricNames[i]) : "variable " + std::to_string(i + 1)) +
+                           " = " + Figure(x0[i]) + " is outside [" + Figure(lower[i]) + ", " + Figure(upper[i]) +
+                           "]" +
+                           (symmetric ? " (the struts are not in base and top pairs: strut 2j and 2j+1 share a base pair)"
+                                      : ""),
+                       file);
+}
+
+}  // namespace
+
+Problem MakeProblem(const Mechanism& file_mechanism, const HexapodSpec& spec, const Pose& pose, const Request& request,
+                    const std::string& file) {
+  Problem p;
+  p.file = file_mechanism;
+  p.pose = pose;
+  const double L = file_mechanism.characteristic_length;
+  if (request.vary == "symmetric") {
+    if (spec.struts.size() % 2 != 0)
+      throw InputError("--vary symmetric pairs the struts: it needs an even number of them, not " +
+                           std::to_string(spec.struts.size()),
+                       file);
+    p.variables = Variables::Symmetric(spec, file_mechanism.p_BO_B.z());
+  } else {
+    p.variables.start = spec;
+    p.variables.half_width = HalfWidth(request.vary, L);
+  }
+  CheckBoxHoldsStart(p.variables, request.vary, file);
+  p.objective = request.objective;
+  p.scan = request.scan;
+  p.scan.threads = 1;  // the optimiser calls the scan many times
+  RequireValid(p.scan, "command line");
+  p.min_strut_length = kMinStrutLength * L;
+  if (request.workspace > 0) p.workspace = SampleWorkspace(spec, request.workspace, request.seed);
+  if (p.objective == Objective::kTolerantWorkspace && p.workspace.empty())
+    throw InputError("--objective tolerant-workspace needs the poses: add --workspace N", "command line");
+  return p;
+}
+
+Figures CheckStart(Problem& p, const std::string& file) {
+  const Analysis nominal = Analyze(p.file, {}, p.scan.analysis);
+  p.nominal_dof = nominal.dof;
+  if (!nominal.stable) throw InputError("the start is unstable: optimize needs a stable mechanism to start from", file);
+  const Figures f = Evaluate(p, p.variables.ToSpec(p.variables.Start()));
+  if (p.objective == Objective::kWorstLoadUtilization && !f.scan.load)
+    throw InputError("--objective worst-load-utilization needs a load and actuator force limits in the file "
+                     "(load: {mass: …}, limits: {force: …}; README \"Capacity after faults\")",
+                     file);
+  if (f.violation > 0) {
+    std::string why;
+    for (const std::string& v : f.violations) why += (why.empty() ? "" : "; ") + v;
+    throw InputError("the start violates the constraints (" + why + "); optimize starts from a feasible design", file);
+  }
   return f;
 }
 

@@ -63,6 +63,28 @@ struct Figures {
   double tolerant_fraction = 0;  ///< tolerant-workspace: of the workspace poses, those of order ≥ K
 };
 
+/// What a user asks of the optimiser (the command line's --vary, --objective,
+/// --kinds, --max-faults, --workspace, --seed).
+struct Request {
+  std::string vary = "points";  ///< points (±20 % of L), points:D, or symmetric
+  Objective objective = Objective::kR2Spread;
+  ScanOptions scan;             ///< kinds, K, analysis options (threads: the optimiser's own, one)
+  int workspace = 0;            ///< poses to sample within the strokes (0: none)
+  unsigned seed = 1;            ///< of the sampled poses
+};
+
+/// The design rules of README "Designing for fault tolerance": the variables
+/// and their box (points ±D, default 0.2 L; or the symmetric parametrisation of
+/// an even number of struts, the box containing the start), struts no shorter
+/// than L/10, the workspace poses. Throws InputError (at `file` for what the
+/// file decides, at the command line for the request) when the request cannot be met.
+Problem MakeProblem(const Mechanism& file_mechanism, const HexapodSpec& spec, const Pose& pose,
+                    const Request& request, const std::string& file);
+
+/// The start's figures, after the checks that need them: a stable start (its
+/// DOF kept by every candidate), the data the objective needs, a feasible start.
+Figures CheckStart(Problem& problem, const std::string& file);
+
 /// The mechanism of a candidate at `pose`: the file's extras, the candidate's points and home lengths.
 Mechanism Candidate(const Problem& problem, const HexapodSpec& spec, const Pose& pose);
 
