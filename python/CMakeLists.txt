@@ -1,6 +1,8 @@
 # The Python module `ocmb`: one native module, built into <build>/python so that
 # scripts/python (PYTHONPATH=<build>/python) imports it without installing.
-pybind11_add_module(ocmb_python MODULE NO_EXTRAS ocmb_python.cpp)  # no LTO: the libraries are not LTO objects
+# One file per concept (module.cpp, expose_*.cpp; bindings.hpp declares them).
+pybind11_add_module(ocmb_python MODULE NO_EXTRAS  # no LTO: the libraries are not LTO objects
+  module.cpp conversions.cpp expose_mechanism.cpp expose_analysis.cpp expose_scan.cpp expose_controller.cpp)
 set_target_properties(ocmb_python PROPERTIES OUTPUT_NAME ocmb
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(ocmb_python PRIVATE ocmb_io)
