@@ -97,6 +97,9 @@ add_library(ocmb_io
   src/io/fault_sets.cpp
   src/io/html_report.cpp
   src/io/load.cpp
+  src/io/load_chains.cpp
+  src/io/load_hexapod.cpp
+  src/io/load_source.cpp
   src/io/map_report.cpp
   src/io/map_svg.cpp
   src/io/mechanism_svg.cpp
