@@ -1,14 +1,17 @@
 cmake_minimum_required(VERSION 3.20)
 project(ocmb VERSION 0.1.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_EXTENSIONS OFF)  # -std=c++17, not gnu++17; the standard itself is ocmb_core's (below)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(OCMB_BUILD_TESTS "Build the tests (needs Catch2 and Google Benchmark: scripts/setup --tests)" ON)
+include(CMakeDependentOption)
+# A library-only build (the core and io libraries, their headers and CMake config):
+# -DOCMB_BUILD_CLI=OFF, which needs neither CLI11 nor NLopt and turns the tests off.
+option(OCMB_BUILD_CLI "Build the executable ocmb (needs CLI11 and NLopt) besides the libraries" ON)
+cmake_dependent_option(OCMB_BUILD_TESTS "Build the tests (needs Catch2 and Google Benchmark: scripts/setup --tests)" ON
+                       "OCMB_BUILD_CLI" OFF)
 option(OCMB_CCACHE "Compile through ccache when it is installed (cache in the user's cache folder)" ON)
 option(OCMB_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(OCMB_FUZZ "Build the libFuzzer targets in tests/fuzz (needs CMAKE_CXX_COMPILER=clang++)" OFF)
@@ -33,7 +36,6 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -84,7 +86,10 @@ target_include_directories(ocmb_core PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers across the core's folders
 target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
-target_compile_definitions(ocmb_core PUBLIC OCMB_VERSION="${PROJECT_VERSION}")
+target_compile_features(ocmb_core PUBLIC cxx_std_17)
+# ocmb/version.hpp (ocmb::kVersion), generated from the project's version into the build tree.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/ocmb/version.hpp @ONLY)
+target_include_directories(ocmb_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
 if(OCMB_SANITIZE)
   # A sanitized static library needs the sanitizer runtimes wherever it is linked (tests/install).
   target_link_options(ocmb_core INTERFACE -fsanitize=address,undefined)
@@ -131,7 +136,10 @@ endif()
 # nlohmann-json, CLI11, about 5 s a file) are then compiled once per batch.
 set_target_properties(ocmb_io PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 
-# --- design: `ocmb optimize` (README "Designing for fault tolerance"), NLopt ----
+# --- design and the executable: not in a library-only build (OCMB_BUILD_CLI=OFF) ---
+if(OCMB_BUILD_CLI)
+find_package(CLI11 REQUIRED)
+# design: `ocmb optimize` (README "Designing for fault tolerance"), NLopt.
 # Debian's libnlopt-cxx-dev ships the config of NLopt::nlopt_cxx (libnlopt-dev: NLopt::nlopt).
 find_package(NLopt CONFIG REQUIRED)
 add_library(ocmb_design STATIC src/design/design_problem.cpp src/design/optimize.cpp)
@@ -143,7 +151,7 @@ else()
 endif()
 target_compile_options(ocmb_design PRIVATE ${OCMB_WARNINGS})
 
-# --- the executable: one file per subcommand ----------------------------------
+# The executable: one file per subcommand.
 add_executable(ocmb
   src/cli/main.cpp
   src/cli/common.cpp
@@ -167,13 +175,16 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(ocmb PRIVATE -O1)
 endif()
 set_target_properties(ocmb PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)  # as ocmb_io
+endif()  # OCMB_BUILD_CLI
 
 # --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
 option(OCMB_PYTHON "Build the Python module ocmb when pybind11 (Debian pybind11-dev, python3-dev) is found" ON)
+# The interpreter of the module and of the tests' scripts: by default Debian's, where
+# python3-numpy, python3-scipy and python3-pytest live (-DPython_EXECUTABLE=… for another).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
 if(OCMB_PYTHON AND NOT OCMB_SANITIZE)  # an instrumented module would need an instrumented Python
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, where python3-numpy and python3-pytest live
-  endif()
   find_package(Python 3 COMPONENTS Interpreter Development.Module)
   if(Python_FOUND)
     find_package(pybind11 2.6 CONFIG)
@@ -196,7 +207,10 @@ install(TARGETS ocmb_core ocmb_io EXPORT ocmbTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ocmb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS ocmb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/ocmb/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ocmb)
+if(OCMB_BUILD_CLI)
+  install(TARGETS ocmb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(EXPORT ocmbTargets NAMESPACE ocmb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
 configure_package_config_file(cmake/ocmbConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake

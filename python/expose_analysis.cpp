@@ -9,6 +9,7 @@
 #include "conversions.hpp"
 #include "ocmb/analysis.hpp"
 #include "ocmb/io/report.hpp"
+#include "number_text.hpp"
 
 namespace ocmb::python {
 
@@ -16,9 +17,8 @@ namespace {
 
 /// The verdict with its reasons in words (the report's).
 struct PyVerdict {
-  std::string status;
-  bool tolerated = false;
-  std::vector<std::string> reasons;
+  Verdict verdict;                   ///< the decision and its reason codes
+  std::vector<std::string> reasons;  ///< the codes in words
 };
 
 Analysis AnalyzeFaults(const PyMechanism& m, const py::object& faults, const py::object& scenarios, double rank_tol,
@@ -115,15 +115,17 @@ void BindDecisions(py::module_& m) {
   rd.def_readonly("rank", &RankDecision::rank, "The decided rank.");
   rd.def_readonly("smallest_kept", &RankDecision::smallest_kept, "Relative; inf when the rank is 0.");
   rd.def_readonly("largest_dropped", &RankDecision::largest_dropped, "Relative; 0 at full rank.");
-  static const std::string kBandDoc = "Within 1e" + std::to_string(static_cast<int>(std::lround(std::log10(kIllConditionedBand)))) + " x rank_tol of the threshold.";
+  static const std::string kBandDoc = "Within " + PowerOfTen(kIllConditionedBand) + " x rank_tol of the threshold.";
   rd.def_readonly("ill_conditioned", &RankDecision::ill_conditioned, kBandDoc.c_str());
   rd.def("__repr__", [](const RankDecision& d) { return "<ocmb.RankDecision " + d.matrix + ": rank " + std::to_string(d.rank) + ">"; });
 
   py::class_<PyVerdict> v(m, "Verdict", "The fault-tolerance verdict with its reasons in words.");
-  v.def_readonly("status", &PyVerdict::status, "'tolerated', 'not_tolerated' or 'indeterminate'.");
-  v.def_readonly("tolerated", &PyVerdict::tolerated, "True only when status is 'tolerated'.");
+  v.def_property_readonly("status", [](const PyVerdict& x) { return ToString(x.verdict.status); },
+                          "'tolerated', 'not_tolerated' or 'indeterminate'.");
+  v.def_property_readonly("tolerated", [](const PyVerdict& x) { return x.verdict.tolerated(); },
+                          "True only when status is 'tolerated'.");
   v.def_readonly("reasons", &PyVerdict::reasons, "One sentence per criterion checked, as the report lists them.");
-  v.def("__repr__", [](const PyVerdict& x) { return "<ocmb.Verdict " + x.status + ">"; });
+  v.def("__repr__", [](const PyVerdict& x) { return "<ocmb.Verdict " + ToString(x.verdict.status) + ">"; });
 }
 
 // What was analysed and the counts: joints, constraints, DOF, case.
@@ -190,7 +192,7 @@ void BindAnalysisFigures(py::class_<Analysis>& a) {
   a.def_readonly("counting_estimate", &Analysis::counting, "The paper's counting estimate (CountingEstimate).");
   a.def_property_readonly(
       "verdict",
-      [](const Analysis& x) { return PyVerdict{ToString(x.verdict.status), x.verdict.tolerated(), io::VerdictReasons(x)}; },
+      [](const Analysis& x) { return PyVerdict{x.verdict, io::VerdictReasons(x)}; },
       "The verdict (Verdict): status, tolerated, reasons in words.");
   a.def("to_dict", [](const Analysis& x) { return ToPython(io::ReportTree(x)); },
         "The JSON report (`ocmb analyze … --format json`) as a dict, equal to json.loads of it.");

@@ -14,6 +14,7 @@
 
 #include "bindings.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/version.hpp"
 
 namespace ocmb::python {
 
@@ -29,7 +30,7 @@ void DefineModule(py::module_& m) {
       "load/loads a mechanism file, analyze a fault set (numpy arrays; to_dict() is the JSON report), scan every "
       "fault set up to a size (the scan report as a dict), Controller for per-cycle maps. Bad input raises "
       "InputError with the command line's 'file:line:column: error: …' message.";
-  m.attr("__version__") = OCMB_VERSION;
+  m.attr("__version__") = ocmb::kVersion;
 
   input_error = PyErr_NewExceptionWithDoc(
       "ocmb.InputError",

@@ -1,5 +1,6 @@
 find_package(Catch2 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Python 3 REQUIRED COMPONENTS Interpreter)  # the scripts below (Python_EXECUTABLE)
 include(Catch)
 # Every test below is one Catch2 test case run by name (catch_discover_tests,
 # each with EXTRA_ARGS --warn NoTests): a name that CMake cuts (at a ';') then
@@ -15,6 +16,7 @@ namespace ocmb::test {
 const char* const kSourceDir = \"${PROJECT_SOURCE_DIR}\";
 const char* const kExe = \"$<TARGET_FILE:ocmb>\";
 const char* const kTestTmp = \"${OCMB_TEST_TMP}\";
+const char* const kPython = \"${Python_EXECUTABLE}\";
 }  // namespace ocmb::test
 ")
 add_library(ocmb_test_main OBJECT test_main.cpp ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
@@ -47,11 +49,11 @@ add_executable(capacity_cases capacity_cases.cpp)
 target_link_libraries(capacity_cases PRIVATE ocmb_core nlohmann_json::nlohmann_json)
 target_include_directories(capacity_cases PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME capacity_matches_linear_programmes
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/capacity_lp_test.py $<TARGET_FILE:capacity_cases> 320)
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/capacity_lp_test.py $<TARGET_FILE:capacity_cases> 320)
 # The rate-set picture of plot --capacity read back from the SVG against linprog
 # from the analyze report's T and J̄ (the mirror platform, four fault sets).
 add_test(NAME capacity_rate_picture_matches_linear_programmes
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/capacity_picture_lp.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/capacity_picture_lp.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
           ${OCMB_TEST_TMP})
 
 # CLI tests: the real executable on the shipped files.
@@ -68,15 +70,22 @@ target_link_libraries(optimize_cli_test PRIVATE Eigen3::Eigen)
 # Every sample output in the README is what the tool prints (tests/readme_samples.py;
 # `tests/readme_samples.py build/ocmb . --update` rewrites them for review).
 add_test(NAME readme_samples_are_current
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
 
 # The public headers include only public headers, without cycles.
 add_test(NAME public_headers_include_graph
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/include_graph.py ${PROJECT_SOURCE_DIR})
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/include_graph.py ${PROJECT_SOURCE_DIR})
+# The libraries alone configure without CLI11, NLopt, Catch2 or Google Benchmark.
+add_test(NAME library_only_build_configures
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/library_only.sh ${PROJECT_SOURCE_DIR} ${OCMB_TEST_TMP}/library_only)
+set_tests_properties(library_only_build_configures PROPERTIES PASS_REGULAR_EXPRESSION "library-only build configured")
+# Every README section a comment or message cites (README "Name") is a heading of README.md.
+add_test(NAME readme_sections_cited_exist
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_sections.py ${PROJECT_SOURCE_DIR})
 
 # Every shipped mechanism file validates against the JSON Schema of the format.
 add_test(NAME schema_validates_mechanisms
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/validate_schema.py
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/validate_schema.py
           ${PROJECT_SOURCE_DIR}/schema/ocmb-mechanism.schema.json ${PROJECT_SOURCE_DIR})
 
 # README "The library": an outside project can find_package(ocmb), link ocmb::core and ocmb::io, load a file.
@@ -132,7 +141,7 @@ foreach(t plot_test draw_test map_test)
 endforeach()
 file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/*.svg)
 if(ocmb_doc_svgs)
-  add_test(NAME svg_docs_render COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
+  add_test(NAME svg_docs_render COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
 endif()
 add_test(NAME docs_pictures_current
   COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_pictures_current.sh $<TARGET_FILE:ocmb> ${OCMB_TEST_TMP}/docs
@@ -142,7 +151,7 @@ add_test(NAME docs_pictures_current
 # (Debian chromium, installed by scripts/setup --tests) to a screenshot that is
 # not blank and a DOM that holds the verdict.
 add_test(NAME html_report_renders_in_chromium
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/html_report_check.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/html_report_check.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
           ${OCMB_TEST_TMP}/html_report)
 
 # The scan chart's panels and title, from reports with and without the tolerated sets' worst ratio.
@@ -154,7 +163,7 @@ catch_discover_tests(scan_svg_test EXTRA_ARGS --warn NoTests)
 
 # ocmb scan --plot writes an SVG that parses and renders.
 add_test(NAME scan_plot_renders
-  COMMAND sh -c "'$<TARGET_FILE:ocmb>' scan '${PROJECT_SOURCE_DIR}/mechanisms/uw_hexapod.yaml' --kinds stuck --only '*-actuator' --max-faults 5 --plot '${OCMB_TEST_TMP}/scan.svg' > /dev/null && /usr/bin/python3 '${PROJECT_SOURCE_DIR}/tests/svg_check.py' '${OCMB_TEST_TMP}/scan.svg'")
+  COMMAND sh -c "'$<TARGET_FILE:ocmb>' scan '${PROJECT_SOURCE_DIR}/mechanisms/uw_hexapod.yaml' --kinds stuck --only '*-actuator' --max-faults 5 --plot '${OCMB_TEST_TMP}/scan.svg' > /dev/null && ${Python_EXECUTABLE} '${PROJECT_SOURCE_DIR}/tests/svg_check.py' '${OCMB_TEST_TMP}/scan.svg'")
 
 # The Python module (python/): pytest over tests/python, one test per file, on
 # the module in the build tree and the real executable; and scripts/python itself.

@@ -118,7 +118,7 @@ TEST_CASE("track: uw_hexapod strut4-top, corrected matches nominal, uncorrected 
   CHECK(t["desired"].size() == 49);
 
   // The SVG written beside the report.
-  const std::string check = "/usr/bin/python3 '" + std::string(ocmb::test::kSourceDir) + "/tests/svg_check.py' '" + svg_path +
+  const std::string check = "'" + std::string(ocmb::test::kPython) + "' '" + std::string(ocmb::test::kSourceDir) + "/tests/svg_check.py' '" + svg_path +
                             "' --png-dir '" + ocmb::test::kTestTmp + "' > '" + svg_path + ".check' 2>&1";
   INFO(Slurp(svg_path + ".check"));
   REQUIRE(std::system(check.c_str()) == 0);

@@ -22,7 +22,7 @@ inline std::string Svg(const std::string& args, const std::string& name, std::st
   INFO(args << "\n" << r.err);
   REQUIRE(r.code == 0);
   if (err) *err = r.err;
-  const std::string check = "/usr/bin/python3 '" + std::string(ocmb::test::kSourceDir) + "/tests/svg_check.py' '" + path +
+  const std::string check = "'" + std::string(ocmb::test::kPython) + "' '" + std::string(ocmb::test::kSourceDir) + "/tests/svg_check.py' '" + path +
                             "' --png-dir '" + ocmb::test::kTestTmp + "' > '" + path + ".check' 2>&1";
   const int status = std::system(check.c_str());
   INFO(Slurp(path + ".check"));

@@ -7,4 +7,5 @@ namespace ocmb::test {
 extern const char* const kSourceDir;  ///< the repository root
 extern const char* const kExe;        ///< the ocmb executable under test
 extern const char* const kTestTmp;    ///< scratch folder of this build's tests
+extern const char* const kPython;     ///< the Python interpreter CMake found (Python_EXECUTABLE)
 }  // namespace ocmb::test

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "names.hpp"
+#include "number_text.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb::cli {
@@ -80,7 +81,7 @@ void AddFaultOptions(CLI::App* cmd, std::vector<std::string>& fails, std::vector
 }
 
 void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args) {
-  cmd->add_option("--rank-tol", args.rank_tol, "relative tolerance of every rank decision (default 1e-9)");
+  cmd->add_option("--rank-tol", args.rank_tol, "relative tolerance of every rank decision (default " + PowerOfTen(kDefaultRankTol) + ")");
   cmd->add_option("--method", args.method,
                   "fast (per-chain reciprocal wrenches, default) or dense (the paper's stacked J_C form)")
       ->check(CLI::IsMember({"fast", "dense"}));

@@ -1,16 +1,18 @@
 // ocmb: analysis of over-constrained rigid multibody systems. main() is the one
 // place that turns exceptions into exit codes (README "Exit codes").
 #include <iostream>
+#include <string>
 
 #include "common.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace ocmb;
-  CLI::App app{"ocmb " OCMB_VERSION
+  CLI::App app{std::string("ocmb ") + kVersion +
                ": differential kinematics, static forces and fault tolerance of over-constrained "
                "rigid multibody systems"};
-  app.set_version_flag("--version", "ocmb " OCMB_VERSION);
+  app.set_version_flag("--version", std::string("ocmb ") + kVersion);
   app.require_subcommand(1);
   int exit_code = cli::kOk;
   cli::RegisterAnalyze(app, exit_code);

@@ -2,7 +2,7 @@
 //             [--map-axes x,y] [--map-grid N] -o report.html
 // One self-contained HTML page: the verdict, the tables, the drawing, the
 // ellipses, the capacity sets when the file gives limits, the scan and a map
-// (README "The HTML report").
+// (README "ocmb report").
 #include <sstream>
 
 #include "common.hpp"

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ocmb/error.hpp"
+#include "ocmb/io/read.hpp"
 #include "ocmb/io/report.hpp"
 
 namespace ocmb::io {
@@ -17,14 +18,6 @@ bool IsJsonPath(const std::string& path) {
 }
 
 namespace {
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read the file", path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The shortest spelling that reads back as the same double (as the JSON reports write it).
 std::string Shortest(double x) { return nlohmann::json(x).dump(); }
@@ -98,7 +91,10 @@ void Comment(const std::string& comment, std::ostream& out) {
 
 void WriteWithStrutPoints(const std::string& source_path, const HexapodSpec& spec, const std::string& comment,
                           bool json, std::ostream& out) {
-  const std::string text = ReadText(source_path);
+  if (source_path == "-")  // read already, and the edit keeps the file's own layout
+    throw InputError("the design is written as an edit of the mechanism file: give it as a file, not '-'",
+                     DisplayName(source_path));
+  const std::string text = ReadFileText(source_path);
   if (IsJsonPath(source_path)) {
     const nlohmann::ordered_json root = EditJson(source_path, text, spec);
     if (json) {

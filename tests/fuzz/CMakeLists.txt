@@ -19,7 +19,8 @@ target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PR
 target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_options(ocmb_fuzz_lib PUBLIC -fsanitize=fuzzer-no-link,address,undefined
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-target_compile_definitions(ocmb_fuzz_lib PUBLIC OCMB_VERSION="${PROJECT_VERSION}")
+target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_BINARY_DIR}/include)  # ocmb/version.hpp
+target_compile_features(ocmb_fuzz_lib PUBLIC cxx_std_17)
 
 foreach(f fuzz_load_yaml fuzz_load_json fuzz_fault_list)
   add_executable(${f} ${f}.cpp $<TARGET_OBJECTS:ocmb_fuzz_lib>)

@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb report` (README "The HTML report"): one self-contained HTML page —
+/// `ocmb report` (README "ocmb report"): one self-contained HTML page —
 /// inline SVG and CSS, no script, nothing fetched — with the verdict, the
 /// tables, the pictures and the scan.
 #include <nlohmann/json.hpp>

@@ -69,7 +69,7 @@ struct DrawingView {
 /// The four views, in drawing order: iso, front, side, top.
 const std::array<DrawingView, 4>& DrawingViews();
 
-/// The mechanism at its pose (README "Drawing the mechanism"): the four views on
+/// The mechanism at its pose (README "ocmb draw"): the four views on
 /// one scale, base and payload outlines, chains with their names, joints by
 /// type with their axes, the payload frame, and `faults` marked (stuck: red
 /// cross, free actuator: dashed, lost chain: grey ghost), with a legend. Every

@@ -83,4 +83,10 @@ class FastAnalyzer {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Evaluate's figures from a full solution `k` (SolveDense, or FastAnalyzer::Solve
+/// for large mechanisms): EvaluateTask, the capacity when the reference asks for
+/// it, DecideVerdict. The one place the general path turns kinematics into figures.
+FastAnalyzer::Figures FiguresOf(const Mechanism& m, const FaultedState& state, const Kinematics& k,
+                                const TaskReference& reference, double rank_tol);
+
 }  // namespace ocmb

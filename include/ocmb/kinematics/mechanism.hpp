@@ -2,6 +2,13 @@
 /// The immutable model: a ground, one payload body and k serial chains from
 /// ground to payload, at the analysed configuration (paper Sec. 2; README "Mechanism files"). Points and
 /// axes are in base coordinates {B}, lengths in the model's length unit.
+///
+/// Names of points, vectors and rotations follow Drake's monogram notation:
+///   p_BQ_B  the position of point Q relative to point B (the base origin),
+///           expressed in frame B;  p_BO_B: of the payload origin O.
+///   u_B     a direction expressed in frame B.
+///   R_BP    the rotation of frame P (payload) in frame B: v_B = R_BP v_P.
+/// Frames: B the base (ground), P the payload; points carry their own letter.
 #include <Eigen/Dense>
 #include <array>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-/// Workspace maps (README "Workspace maps"): a fault scan at every pose of an
+/// Workspace maps (README "ocmb map"): a fault scan at every pose of an
 /// N×N grid on a 2-D slice through a hexapod's pose, for `ocmb map`.
 #include <array>
 #include <functional>

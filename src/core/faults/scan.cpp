@@ -199,36 +199,20 @@ struct Worker {
   }
 
   void Figures(SetResult& r) {
-    if (options.analysis.method == Method::kDense) {
-      const Kinematics k = SolveDense(m, state, options.analysis);
-      const TaskFigures t = EvaluateTask(k, reference, options.analysis.rank_tol);
-      r.stable = k.stable;
-      r.dof = k.dof;
-      r.redundant_constraints = k.redundant_constraints;
-      r.task_rank = t.rank.rank;
-      r.manipulability_ratio = t.manipulability_ratio;
-      std::optional<CapacityFigures> capacity;
-      if (reference.capacity.load || reference.capacity.rates) {
-        capacity = EvaluateCapacity(m, state, k, t, reference);
-        r.load_utilization = capacity->load_utilization;
-        r.rate_utilization = capacity->rate_utilization;
-      }
-      r.status = DecideVerdict(Criteria(k, t, reference, capacity ? &*capacity : nullptr));
-      r.ill_conditioned = VerdictIllConditioned(k, t);
-      Ratios(k.stable ? VelocityVolume(k.Jbar, k.dof) : 0, k.stable, k.dof, r);
-    } else {
-      const FastAnalyzer::Figures f = analyzer.Evaluate(state, reference);
-      r.stable = f.stable;
-      r.dof = f.dof;
-      r.redundant_constraints = f.redundant_constraints;
-      r.task_rank = f.task_rank;
-      r.manipulability_ratio = f.manipulability_ratio;
-      r.load_utilization = f.load_utilization;
-      r.rate_utilization = f.rate_utilization;
-      r.status = f.status;
-      r.ill_conditioned = f.ill_conditioned;
-      Ratios(f.velocity_volume, f.stable, f.dof, r);
-    }
+    const FastAnalyzer::Figures f =
+        options.analysis.method == Method::kDense
+            ? FiguresOf(m, state, SolveDense(m, state, options.analysis), reference, options.analysis.rank_tol)
+            : analyzer.Evaluate(state, reference);
+    r.stable = f.stable;
+    r.dof = f.dof;
+    r.redundant_constraints = f.redundant_constraints;
+    r.task_rank = f.task_rank;
+    r.manipulability_ratio = f.manipulability_ratio;
+    r.load_utilization = f.load_utilization;
+    r.rate_utilization = f.rate_utilization;
+    r.status = f.status;
+    r.ill_conditioned = f.ill_conditioned;
+    Ratios(f.velocity_volume, f.stable, f.dof, r);
   }
 
   void Ratios(double volume, bool stable, int dof, SetResult& r) const {

@@ -226,12 +226,10 @@ bool FastAnalyzer::Impl::EvaluateClear(const TaskReference& reference, Figures& 
   return true;
 }
 
-FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateLarge(const FaultedState& state, const TaskReference& reference,
-                                                  Maps* maps) {
-  // Large mechanisms: the general path (same decisions, heap allocated).
-  const Kinematics k = Solve(state);
-  const TaskFigures t = EvaluateTask(k, reference, options_.rank_tol);
-  Figures f;
+FastAnalyzer::Figures FiguresOf(const Mechanism& m, const FaultedState& state, const Kinematics& k,
+                                const TaskReference& reference, double rank_tol) {
+  const TaskFigures t = EvaluateTask(k, reference, rank_tol);
+  FastAnalyzer::Figures f;
   f.stable = k.stable;
   f.dof = k.dof;
   f.redundant_constraints = k.redundant_constraints;
@@ -240,12 +238,20 @@ FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateLarge(const FaultedState& stat
   f.velocity_volume = VelocityVolume(k.Jbar, k.dof);
   std::optional<CapacityFigures> capacity;
   if (reference.capacity.load || reference.capacity.rates) {
-    capacity = EvaluateCapacity(mechanism_, state, k, t, reference);
+    capacity = EvaluateCapacity(m, state, k, t, reference);
     f.load_utilization = capacity->load_utilization;
     f.rate_utilization = capacity->rate_utilization;
   }
   f.status = DecideVerdict(Criteria(k, t, reference, capacity ? &*capacity : nullptr));
   f.ill_conditioned = VerdictIllConditioned(k, t);
+  return f;
+}
+
+FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateLarge(const FaultedState& state, const TaskReference& reference,
+                                                  Maps* maps) {
+  // Large mechanisms: the general path (same decisions, heap allocated).
+  const Kinematics k = Solve(state);
+  const Figures f = FiguresOf(mechanism_, state, k, reference, options_.rank_tol);
   if (maps) {
     OCMB_DEMAND(k.T.rows() <= 48 && k.T.cols() <= 48);
     maps->T = k.T;
