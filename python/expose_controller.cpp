@@ -106,8 +106,17 @@ void BindCycleMaps(py::module_& m) {
   maps.def_readonly("dof", &CycleMaps::dof, "rank Jbar.");
   maps.def_readonly("task_rank", &CycleMaps::task_rank, "rank S Jbar.");
   maps.def_property_readonly("status", [](const CycleMaps& c) { return ToString(c.status); },
-                             "Kinematic verdict (without stroke, load or rates): 'tolerated', 'not_tolerated' or "
+                             "The verdict at the current pose, as ocmb analyze decides it (the stroke, and the "
+                             "file's load and rates when it gives them): 'tolerated', 'not_tolerated' or "
                              "'indeterminate'.");
+  maps.def_property_readonly(
+      "within_stroke",
+      [](const CycleMaps& c) -> py::object { return c.within_stroke ? py::object(py::bool_(*c.within_stroke)) : py::object(py::none()); },
+      "Every strut within its stroke at the pose; None when the file gives no stroke.");
+  maps.def_readonly("load_utilization", &CycleMaps::load_utilization,
+                    "Share of the actuator limits the worst load vertex needs (inf: unbounded); 0 when not judged.");
+  maps.def_readonly("rate_utilization", &CycleMaps::rate_utilization,
+                    "The same for the task rates (judged when the controller's task rows are the file's task).");
   Matrix(maps, "T", &CycleMaps::T_file, "n_a x n_bar, orthonormal columns; rows: Controller.active_joints.");
   Matrix(maps, "Jbar", &CycleMaps::Jbar_file, "6 x n_bar; rows rx ry rz (rad) x y z (length unit).");
   Matrix(maps, "SJbar", &CycleMaps::SJbar_file, "The task rows of Jbar, in Controller.task_rows order.");

@@ -57,7 +57,7 @@ add_test(NAME capacity_rate_picture_matches_linear_programmes
           ${OCMB_TEST_TMP})
 
 # CLI tests: the real executable on the shipped files.
-foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test)
+foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test edges_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -66,6 +66,7 @@ foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli
 endforeach()
 target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
 target_link_libraries(optimize_cli_test PRIVATE Eigen3::Eigen)
+target_link_libraries(edges_cli_test PRIVATE Eigen3::Eigen)
 
 # Every sample output in the README is what the tool prints (tests/readme_samples.py;
 # `tests/readme_samples.py build/ocmb . --update` rewrites them for review).

@@ -80,3 +80,46 @@ TEST_CASE("controller: a general mechanism moved by editing its axes, then Refre
   const CycleMaps& c = controller.Evaluate();
   CheckSameMaps(c, Analyze(moved, {}), {3, 4, 5});
 }
+
+TEST_CASE("controller status is Analyze's verdict at every pose: the stroke, the load and the rates", "[controller]") {
+  HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kUniversal, JointType::kSpherical);
+  for (StrutSpec& s : spec.struts) {
+    s.stroke = std::array<double, 2>{-1.5, 1.5};
+    s.force_limit = Range{-50, 60};
+    s.velocity_limit = Range{-1, 1};
+  }
+  Mechanism m = BuildHexapod(spec, spec.home, "cubic");
+  m.task_required = {0, 1};
+  PayloadLoad load;
+  load.mass = 2;
+  load.disturbance << 10, 10, 5, 1, 1, 1;
+  m.load = load;
+  m.task_rates.setConstant(2, 0.01);
+  int out_of_stroke = 0, tolerated = 0, rejected_in_stroke = 0;
+  for (const char* faults : {"", "strut4-top", "strut2-actuator:torque"}) {
+    INFO(faults);
+    const FaultSet f = ParseFaultList(m, faults);
+    Controller controller(m, f);  // the file's task: the rates are judged too
+    for (int step = 0; step < 6; ++step) {
+      Pose pose = spec.home;
+      pose.p_BP_B += Vector3d(0.5 * step, -0.25 * step, 0.1 * step);
+      controller.SetPose(pose);
+      const CycleMaps& c = controller.Evaluate();
+      const Analysis a = Analyze(RebuildHexapod(m, spec, pose), f);
+      INFO("step " << step);
+      CHECK(c.status == a.verdict.status);
+      REQUIRE(c.within_stroke.has_value());
+      CHECK(*c.within_stroke == a.hexapod->within_stroke);
+      REQUIRE(a.capacity);
+      CHECK(c.load_utilization == Approx(a.capacity->load_utilization).epsilon(1e-9));
+      CHECK(c.rate_utilization == Approx(a.capacity->rate_utilization).epsilon(1e-9));
+      out_of_stroke += !*c.within_stroke;
+      tolerated += c.status == VerdictStatus::kTolerated;
+      rejected_in_stroke += *c.within_stroke && c.status == VerdictStatus::kNotTolerated;
+    }
+  }
+  // Every criterion was met and missed somewhere along the path.
+  CHECK(out_of_stroke > 0);
+  CHECK(tolerated > 0);
+  CHECK(rejected_in_stroke > 0);
+}

@@ -185,9 +185,10 @@ TEST_CASE("diff: a changed DOF, verdict or reason is different", "[diff]") {
   ordered_json verdict = r;
   verdict["verdict"]["tolerated"] = false;
   CHECK(Lines(r, verdict) == "verdict.tolerated: true vs false\n");
-  ordered_json reason = r;
+  ordered_json reason = r;  // the codes decide; the sentences are their words
+  reason["verdict"]["codes"][1] = "task_unavailable";
   reason["verdict"]["reasons"][1] = "required task coordinates rx, ry are not all available";
-  CHECK(Paths(r, reason) == std::vector<std::string>{"verdict.reasons[1]"});
+  CHECK(Paths(r, reason) == std::vector<std::string>{"verdict.codes[1]"});
   ordered_json counts = r;
   counts["counts"]["active"] = 5;
   counts["case"] = 1;
@@ -209,9 +210,11 @@ TEST_CASE("diff: the capacity figures and the verdict's status are compared", "[
   ordered_json tiny = r;  // within the tolerance
   tiny["capacity"]["load_utilization"] = r["capacity"]["load_utilization"].get<double>() * (1 + 1e-10);
   CHECK(Paths(r, tiny).empty());
-  ordered_json limiting = r;
+  ordered_json limiting = r;  // another actuator at its limit at the worst vertex: a tie unless the utilization moved
   limiting["capacity"]["limiting"][0] = "strut1-actuator (max)";
-  CHECK(Paths(r, limiting) == std::vector<std::string>{"capacity.limiting[0]"});
+  CHECK(Paths(r, limiting).empty());
+  limiting["capacity"]["load_utilization"] = r["capacity"]["load_utilization"].get<double>() * 1.01;
+  CHECK(Paths(r, limiting) == std::vector<std::string>{"capacity.load_utilization", "capacity.limiting[0]"});
   ordered_json status = r;
   status["verdict"]["status"] = "indeterminate";
   CHECK(Lines(r, status) == "verdict.status: \"tolerated\" vs \"indeterminate\"\n");

@@ -197,7 +197,7 @@ TEST_CASE("workspace: the failure-tolerant fraction counts the load and the rate
 
 TEST_CASE("bad scan options exit 2 with a message", "[scan-cli]") {
   for (const char* args : {"--shard 3/2", "--shard x", "--kinds stuck,broken", "--only 'nothing*'",
-                           "--granularity part", "--max-faults 0"}) {
+                           "--granularity part", "--max-faults -1", "--max-faults 9"}) {
     INFO(args);
     const auto r = Run(std::string("scan mechanisms/uw_hexapod.yaml ") + args);
     CHECK(r.code == 2);

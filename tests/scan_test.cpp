@@ -221,3 +221,24 @@ TEST_CASE("globs match fault names", "[scan]") {
   CHECK(GlobMatch("*", ""));
   CHECK_FALSE(GlobMatch("a*b", "acd"));
 }
+
+TEST_CASE("a design that fails with no fault has one minimal failing set, the empty set, in every shard layout",
+          "[scan]") {
+  Mechanism m = PointingCube();
+  m.min_manipulability_ratio = 2;  // the nominal ratio is 1 by definition: the empty set fails
+  ScanOptions o;
+  o.max_faults = 2;
+  const ScanSummary whole = Scan(m, o);
+  CHECK_FALSE(whole.nominal_tolerated);
+  CHECK(whole.fault_tolerance_order == -1);
+  CHECK(whole.minimal_failing_sets == std::vector<std::vector<int>>{{}});
+  for (const SizeSummary& z : whole.by_size) CHECK(z.failing + z.indeterminate + z.skipped == z.sets);
+  std::vector<ScanSummary> parts;
+  for (int s = 0; s < 3; ++s) {
+    o.shard_index = s;
+    o.shard_count = 3;
+    parts.push_back(Scan(m, o));
+    CHECK(parts.back().minimal_failing_sets.size() == (s == 0 ? 1u : 0u));
+  }
+  CHECK(MergeShards(parts).minimal_failing_sets == whole.minimal_failing_sets);
+}

@@ -91,7 +91,8 @@ struct ScrewAxis {
   double pitch = 0;  ///< length unit per rad
   bool translation = false;
 };
-/// The screw of a dimensionless twist V' = [ω; v/L] at the payload origin O.
+/// The screw of a dimensionless twist V' = [ω; v/L] at the payload origin O; a
+/// slide when |ω| ≤ kResolvable |V'| (its axis would lie ~L/kResolvable away).
 ScrewAxis ScrewOf(const VectorXd& twist, double characteristic_length, const Vector3d& p_BO_B);
 
 struct Analysis {

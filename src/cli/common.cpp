@@ -31,6 +31,13 @@ void Output::Close() {
 std::string UnknownOptionMessage(const CLI::App& app) {
   const auto used = app.get_subcommands();
   const CLI::App& cmd = used.empty() ? app : *used.back();
+  if (used.empty()) {  // a misspelt command: 'ocmb analyse'
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+    for (const std::string& arg : app.remaining())
+      if (!arg.empty() && arg[0] != '-')
+        return "'ocmb' has no command '" + arg + "'" + Suggest(arg, NearestNames(arg, commands), "commands");
+  }
   for (const std::string& arg : cmd.remaining()) {
     if (arg.size() < 2 || arg[0] != '-' || (arg[1] >= '0' && arg[1] <= '9') || arg[1] == '.') continue;
     const std::string name = arg.substr(0, arg.find('='));

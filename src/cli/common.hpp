@@ -44,9 +44,10 @@ struct AnalysisArgs {
 };
 void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args);
 
-/// After CLI11 found arguments it did not expect, for the first that looks like
-/// an option: "'ocmb analyze' has no option '--faults'; did you mean '--fail'?
-/// valid options: …" (the question only when one is close); else "".
+/// After CLI11 found arguments it did not expect: for a word where a command
+/// belongs, "'ocmb' has no command 'analyse'; did you mean 'analyze'? …"; else for
+/// the first that looks like an option, "'ocmb analyze' has no option '--faults';
+/// did you mean '--fail'? valid options: …" (the question only when one is close); else "".
 std::string UnknownOptionMessage(const CLI::App& app);
 
 /// The plane of `ocmb plot`: the file's first two task coordinates, in its

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
               << "\n       run 'ocmb --help' or 'ocmb COMMAND --help'\n";
     return cli::kBadInput;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "command line: error: " << e.what() << "\n       run 'ocmb --help' or 'ocmb COMMAND --help'\n";
+    const std::string unknown = cli::UnknownOptionMessage(app);  // a misspelt command is not a missing one
+    std::cerr << "command line: error: " << (unknown.empty() ? e.what() : unknown) << "\n       run 'ocmb --help' or 'ocmb COMMAND --help'\n";
     return cli::kBadInput;
   } catch (const InputError& e) {
     std::cerr << e.Formatted() << "\n";

@@ -15,7 +15,7 @@ namespace ocmb::cli {
 namespace {
 
 struct MapArgs {
-  std::string file, output, axes = "x,y", format = "svg";
+  std::string file, output, axes = "x,y", format = "svg", figure = "auto";
   std::vector<double> span;
   int grid = 21;
   ScanSetArgs set;
@@ -38,6 +38,11 @@ void RegisterMap(CLI::App& app, int& exit_code) {
   cmd->add_option("--grid", a->grid, "poses per axis (default 21: the file's pose at the centre)");
   cmd->add_option("--format", a->format, "svg (the heat map, default) or json (every cell's pose and figures)")
       ->check(CLI::IsMember({"svg", "json"}));
+  cmd->add_option("--figure", a->figure,
+                  "what the heat map shows: order, load or rate (the worst utilization), or auto (default: the "
+                  "order when a cell loses its task, else the load's, else the rates' when the file gives them); a "
+                  "cell not tolerated is drawn failing whatever the figure")
+      ->check(CLI::IsMember({"auto", "order", "load", "rate"}));
   cmd->add_option("-o,--output", a->output, "write to this file instead of standard output");
   AddScanSetOptions(cmd, a->set);
   cmd->callback([a, &exit_code] {
@@ -74,7 +79,12 @@ void RegisterMap(CLI::App& app, int& exit_code) {
       throw InputError(e.message(), "command line");
     }
     const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
-    const nlohmann::ordered_json report = io::MapReportTree(map, loaded.mechanism.name, units);
+    nlohmann::ordered_json report;
+    try {
+      report = io::MapReportTree(map, loaded.mechanism.name, units, a->figure);
+    } catch (const InputError& e) {
+      throw InputError(e.message(), "command line");
+    }
     Output out(a->output);
     if (a->format == "json") out.stream() << report.dump(2) << "\n";
     else io::WriteMapSvg(report, out.stream());

@@ -11,7 +11,7 @@
 namespace ocmb::cli {
 
 void AddScanSetOptions(CLI::App* cmd, ScanSetArgs& a) {
-  cmd->add_option("--max-faults", a.max_faults, "largest fault set size K (default 2)");
+  cmd->add_option("--max-faults", a.max_faults, "largest fault set size K, 0..8 (default 2; 0: the nominal mechanism alone)");
   cmd->add_option("--kinds", a.kinds, "fault kinds in the universe, comma-separated (default stuck,torque,lost)");
   cmd->add_option("--granularity", a.granularity, "joint: a stuck joint locks all its axes; axis: each axis alone")
       ->check(CLI::IsMember({"joint", "axis"}));

@@ -187,7 +187,7 @@ CapacityResult Capacity(const Mechanism& m, const Kinematics& nominal, const Kin
 ScrewAxis ScrewOf(const VectorXd& twist, double L, const Vector3d& p_BO_B) {
   ScrewAxis s;
   const Vector3d w = twist.head<3>(), v = L * twist.tail<3>();  // file units: rad and length per unit motion
-  if (w.norm() <= 1e-9 * twist.norm()) {
+  if (w.norm() <= kResolvable * twist.norm()) {  // a turn input rounding cannot tell from a slide
     s.translation = true;
     s.direction = v.normalized();
     return s;

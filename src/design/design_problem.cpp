@@ -319,6 +319,8 @@ Problem MakeProblem(const Mechanism& file_mechanism, const HexapodSpec& spec, co
   p.scan = request.scan;
   p.scan.threads = 1;  // the optimiser calls the scan many times
   RequireValid(p.scan, "command line");
+  if (p.scan.max_faults < 1)  // every objective is over the fault sets
+    throw InputError("--max-faults 0 leaves nothing to design for: give K ≥ 1", "command line");
   p.min_strut_length = kMinStrutLength * L;
   if (request.workspace > 0) p.workspace = SampleWorkspace(spec, request.workspace, request.seed);
   if (p.objective == Objective::kTolerantWorkspace && p.workspace.empty())

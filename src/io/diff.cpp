@@ -209,10 +209,29 @@ class Differ {
     if (path == "force_ellipsoid.axes") return EllipsoidAxes("force_ellipsoid", a, b, false);
     if (path == "task.axes") return EllipsoidAxes("task", a, b, false);
     if (path == "hexapod.residual_M_Jbar_minus_T") return Residual(path, a, b);
+    if (path == "verdict.reasons" && Find(root_a_, "verdict", "codes").is_array() &&
+        Find(root_b_, "verdict", "codes").is_array())
+      return;  // sentences: their codes and the numbers behind them are compared
+    if (path == "capacity.limiting" || path == "capacity.worst_load_vertex")
+      return AtWorstVertex(path, "load_utilization", a, b);
+    if (path == "capacity.rate_limiting" || path == "capacity.worst_rate_vertex")
+      return AtWorstVertex(path, "rate_utilization", a, b);
     if (EndsWith(path, ".exact_sum")) return ExactSums(path, a, b);
     if (!o_.strict_margins && path == "method") return;
     if (!o_.strict_margins && path == "rank_margins") return RankMargins(path, a, b);
     Generic(path, a, b);
+  }
+
+  // Which vertex is the worst, and which actuators limit there, is a tie-break
+  // when the utilizations agree: compared only when `utilization` differs.
+  void AtWorstVertex(const std::string& path, const std::string& utilization, const ordered_json& a,
+                     const ordered_json& b) {
+    const ordered_json& x = Find(root_a_, "capacity", utilization);
+    const ordered_json& y = Find(root_b_, "capacity", utilization);
+    const bool tie = (x.is_number() && y.is_number() &&
+                      Close(x.get<double>(), y.get<double>(), std::max(std::abs(x.get<double>()), std::abs(y.get<double>())))) ||
+                     (x.is_null() && y.is_null());  // both unbounded
+    if (!tie) Generic(path, a, b);
   }
 
   static bool EndsWith(const std::string& text, const std::string& tail) {

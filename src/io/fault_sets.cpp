@@ -24,6 +24,11 @@ FaultSet AssembleFaultSet(const LoadedMechanism& loaded, const std::vector<std::
     }
   }
   for (const std::string& item : faults) {
+    // An empty list is a typo or an unset shell variable, not a request for the nominal case.
+    if (item.find_first_not_of(" \t,") == std::string::npos)
+      throw InputError(prefix(fault_option.empty() ? "faults" : fault_option, "'" + item + "'") +
+                           "names no fault; to analyse the mechanism without faults, leave it out",
+                       where);
     try {
       for (const Fault& f : ParseFaultList(loaded.mechanism, item)) add(f);
     } catch (const InputError& e) {

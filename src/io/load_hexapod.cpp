@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "load_schema.hpp"
+#include "number_text.hpp"
 #include "ocmb/kinematics/hexapod.hpp"
 
 namespace ocmb::io::loader {
@@ -35,6 +36,35 @@ JointType ReadEndJoint(const Node& n) {
   if (!StringToJointType(s, &t) || (t != JointType::kSpherical && t != JointType::kUniversal))
     throw n.Error(n.path() + " '" + s + "' is not a strut end joint; use spherical or universal");
   return t;
+}
+
+// Input that loads but is physically absurd (a unit slip, a typo): a warning
+// with the number and why it looks wrong, never an error.
+void PlausibilityWarnings(const Mechanism& m, const HexapodSpec& spec, const std::vector<Node>& struts,
+                          const Node& pose_node, const std::string& unit, std::vector<std::string>& warnings) {
+  // The yardstick: the base's size, the largest distance of a base point from their centre.
+  Vector3d centre = Vector3d::Zero();
+  for (const StrutSpec& s : spec.struts) centre += s.p_BB_B / static_cast<double>(spec.struts.size());
+  double size = 0;
+  for (const StrutSpec& s : spec.struts) size = std::max(size, (s.p_BB_B - centre).norm());
+  if (!(size > 0)) return;
+  const auto length = [&](double x) { return Significant(x, 4) + " " + unit; };
+  for (size_t i = 0; i < spec.struts.size(); ++i) {
+    const std::string& name = spec.struts[i].name;
+    const double home = m.hexapod->struts[i].home_length;
+    if (home < 1e-3 * size)
+      warnings.push_back(struts[i].Warning("strut '" + name + "' is " + length(home) + " long at home, under 1/1000 of "
+                                           "the base's size (" + length(size) + "): check its points and the length unit"));
+    const auto& stroke = spec.struts[i].stroke;
+    if (stroke && std::max(-(*stroke)[0], (*stroke)[1]) > home)
+      warnings.push_back(struts[i].Warning("strut '" + name + "' has a stroke of " +
+                                           length(std::max(-(*stroke)[0], (*stroke)[1])) + " on a strut " +
+                                           length(home) + " long: a stroke longer than its strut"));
+  }
+  const double away = (m.p_BO_B - centre).norm();
+  if (away > 100 * size)
+    warnings.push_back(pose_node.Warning("the pose is " + length(away) + " from the base's centre, over 100 × the "
+                                         "base's size (" + length(size) + "): check the position and the length unit"));
 }
 
 }  // namespace
@@ -101,6 +131,8 @@ void ReadHexapod(const Node& root, const Units& units, const Limits& defaults, L
         throw strut_nodes[i].Error(e.message());
     throw hex.Error(e.message());
   }
+  PlausibilityWarnings(out.mechanism, spec, strut_nodes, has_pose ? root.Child("pose") : hex.Child("home"),
+                       units.length, out.warnings);
   out.is_hexapod = true;
   out.hexapod_spec = spec;
   out.pose = pose;

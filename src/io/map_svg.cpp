@@ -33,6 +33,7 @@ constexpr const char* kNotHeld = "#7f0f1e";
 
 // Order 0 (no single fault tolerated) warm; 1 … K blues from light to dark.
 std::string OrderColour(int order, int K) {
+  if (K == 0 && order == 0) return Hex({8, 48, 107});  // the nominal set, tolerated
   if (order <= 0) return "#f4a582";
   const double t = K <= 1 ? 1.0 : (order - 1) / static_cast<double>(K - 1);
   return Hex(Mix({171, 208, 230}, {8, 48, 107}, t));
@@ -59,9 +60,10 @@ double Coordinate(const ordered_json& pose, const std::string& axis) {
 }
 
 std::string FigureTitle(const std::string& figure, int K) {
-  const std::string k = std::to_string(K);
-  if (figure == "worst_load_utilization") return "Worst load utilization after any ≤ " + k + " faults";
-  if (figure == "worst_rate_utilization") return "Worst rate utilization after any ≤ " + k + " faults";
+  const std::string after = K == 0 ? "without faults" : K == 1 ? "after any single fault"
+                                                               : "after any ≤ " + std::to_string(K) + " faults";
+  if (figure == "worst_load_utilization") return "Worst load utilization " + after;
+  if (figure == "worst_rate_utilization") return "Worst rate utilization " + after;
   return "Fault-tolerance order";
 }
 
@@ -105,7 +107,8 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
       } else {
         colour = OrderColour(c["fault_tolerance_order"].get<int>(), K);
       }
-    } else if (c[figure].is_null() || c[figure].get<double>() > 1) {
+    } else if ((c.contains("tolerated") && !c["tolerated"].get<bool>()) || c[figure].is_null() ||
+               c[figure].get<double>() > 1) {  // the verdict first, whatever the figure
       colour = kNotHeld;
     } else {
       colour = UtilizationColour(c[figure].get<double>());
@@ -144,7 +147,8 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
   };
   if (figure == "fault_tolerance_order") {
     for (int k = 0; k <= K; ++k) {
-      const std::string what = k == 0 ? "0: some single fault fails"
+      const std::string what = K == 0   ? "0: the nominal mechanism tolerated (no faults scanned)"
+                               : k == 0 ? "0: some single fault fails"
                                : k == K ? std::to_string(k) + ": every set scanned (≤ K) tolerated"
                                : k == 1 ? std::string("1: every single fault tolerated")
                                         : std::to_string(k) + ": every set of ≤ " + std::to_string(k) + " faults tolerated";
@@ -153,7 +157,7 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
     swatch(kNominalFails, "not tolerated even without faults");
   } else {
     for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) swatch(UtilizationColour(t), Short(t));
-    swatch(kNotHeld, "> 1 or unbounded: not held");
+    swatch(kNotHeld, "not tolerated: > 1, unbounded, or a set of ≤ K faults fails");
   }
   swatch("#ffffff", "outside a strut's stroke (not scanned)", "#bbbbbb");
   ly += 6;

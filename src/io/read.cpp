@@ -11,6 +11,17 @@
 
 namespace ocmb::io {
 
+namespace {
+
+// A comment (// or /* */) where the parser stopped: JSON has none, say so.
+bool CommentAt(const std::string& text, size_t byte) {
+  for (size_t o = byte > 2 ? byte - 2 : 0; o <= byte + 1 && o + 1 < text.size(); ++o)
+    if (text[o] == '/' && (text[o + 1] == '/' || text[o + 1] == '*')) return true;
+  return false;
+}
+
+}  // namespace
+
 std::string DisplayName(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
 std::string ReadFileText(const std::string& path) {
@@ -34,6 +45,8 @@ nlohmann::ordered_json ParseJson(const std::string& text, const std::string& dis
     const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
     std::string what = e.what();
     if (const size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
+    if (CommentAt(text, e.byte > 0 ? e.byte - 1 : 0))
+      what = "a comment: JSON has no comments; remove it, or write the file in YAML, where '#' starts one";
     throw InputError("invalid JSON: " + what + hint, display_name, line, column);
   } catch (const nlohmann::json::out_of_range& e) {
     // A number too large for a double (e.g. 1E400): nlohmann names it but gives no

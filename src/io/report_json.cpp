@@ -125,8 +125,12 @@ ordered_json ReportTree(const Analysis& a) {
   r["ill_conditioned"] = a.ill_conditioned;
   r["counting_estimate"] = {{"n", a.counting.n}, {"m1", a.counting.m1}, {"m2", a.counting.m2},
                             {"stable", a.counting.stable}};
+  std::vector<std::string> codes;
+  for (Reason reason : a.verdict.reasons) codes.push_back(ToString(reason));
+  // The codes decide (ocmb diff compares them and the numbers elsewhere in the
+  // report); the reasons are the same in words, one sentence per code.
   r["verdict"] = {{"status", ToString(a.verdict.status)}, {"tolerated", a.verdict.tolerated()},
-                  {"reasons", VerdictReasons(a)}};
+                  {"codes", codes}, {"reasons", VerdictReasons(a)}};
   return r;
 }
 

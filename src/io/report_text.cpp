@@ -160,7 +160,9 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
     out << "  semi-axes: " << List(t.semi_axes_physical) << " " << t.physical_unit << " (nominal "
         << List(t.nominal_semi_axes_physical) << ")\n";
   out << "  semi-axes (dimensionless): " << List(t.semi_axes) << " (nominal " << List(t.nominal_semi_axes) << ")\n";
-  out << "  manipulability: " << G(t.manipulability_ratio) << " x nominal\n\n";
+  out << "  manipulability: " << G(t.manipulability_ratio) << " x nominal"
+      << (a.stable ? "" : " (unstable: the payload moves with the actuators locked, so no task motion is commanded)")
+      << "\n\n";
 
   std::vector<std::string> rows = {"rx", "ry", "rz", "x", "y", "z"};
   out << "Constrained active-joint map T (theta_a = T theta_bar; columns orthonormal, any "

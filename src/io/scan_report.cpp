@@ -243,7 +243,10 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
   else out << r["fault_tolerance_order"] << " (every set of up to that many faults is tolerated)\n";
   const auto& minimal = r["minimal_failing_sets"];
   out << "Minimal failing sets (not tolerated or indeterminate): " << minimal.size() << "\n";
-  for (size_t i = 0; i < minimal.size() && i < 40; ++i) out << "  {" << SetText(minimal[i]) << "}\n";
+  for (size_t i = 0; i < minimal.size() && i < 40; ++i) {
+    if (minimal[i].empty()) out << "  {} (no fault: the nominal mechanism already fails, so every set fails)\n";
+    else out << "  {" << SetText(minimal[i]) << "}\n";
+  }
   if (minimal.size() > 40) out << "  … " << minimal.size() - 40 << " more (see --format json)\n";
   if (r.contains("workspace")) {
     const size_t poses = r["workspace"]["poses"].size();

@@ -96,6 +96,8 @@ std::string Node::Name() const {
 double Node::Number() const {
   if (!node_.IsScalar()) throw Error(path_ + " must be a number, not " + Describe());
   const std::string& s = node_.Scalar();
+  if (node_.Tag() == "!")  // quoted: YAML's and JSON's text, even when it reads as a number
+    throw Error(path_ + " must be a number, not the text \"" + s + "\"; write it without quotes");
   double value = 0;
   size_t used = 0;
   try {

@@ -89,3 +89,14 @@ def test_controller_rejects_bad_input(ocmb, uw):
         ocmb.Controller(ocmb.load("mechanisms/planar_five_bar.yaml")).set_pose((0, 0, 0), (0, 0, 0))
     with pytest.raises(TypeError):
         ocmb.Controller(uw, task=["rx"])
+
+
+def test_status_is_the_verdict_of_analyze_with_the_stroke(ocmb, uw):
+    c = ocmb.Controller(uw, faults=[])
+    c.set_pose(HOME, (0, 0, 0))
+    m = c.evaluate()
+    assert (m.status, m.within_stroke) == ("tolerated", True)
+    c.set_pose((0.0, 0.0, HOME[2] + 1.0), (0, 0, 0))  # 1 in up: every strut past its ±0.025 in stroke
+    m = c.evaluate()
+    assert (m.status, m.within_stroke) == ("not_tolerated", False)
+    assert m.dof == 6  # the kinematics alone are fine: the stroke decides

@@ -58,7 +58,7 @@ def test_scan_does_not_depend_on_threads(ocmb, uw):
 def test_scan_rejects_bad_options(ocmb, uw):
     with pytest.raises(ocmb.InputError, match=r"^ocmb\.scan: error: kinds: unknown kind 'stuk'; valid kinds"):
         ocmb.scan(uw, kinds=["stuk"])
-    with pytest.raises(ocmb.InputError, match="max_faults 9 is outside 1..8"):
+    with pytest.raises(ocmb.InputError, match="max_faults 9 is outside 0..8"):
         ocmb.scan(uw, max_faults=9)
     with pytest.raises(ocmb.InputError, match="granularity 'chain'"):
         ocmb.scan(uw, granularity="chain")

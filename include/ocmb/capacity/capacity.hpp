@@ -52,6 +52,15 @@ struct ActuatorSlot {
 /// Empty ranges where the mechanism gives no limit.
 void ActuatorSlots(const Mechanism& mechanism, const FaultedState& state, std::vector<ActuatorSlot>& slots);
 
+/// Held by the structure (README "Capacity after faults"): a load f whose part
+/// that reaches the actuators, J̄ᵀ f (eq. 19), is within the ill-conditioned band
+/// of zero relative to the most a load of its size could put there, ‖J̄‖ |f|
+/// (kResolvable, kinematics.hpp). The structure then holds it: no actuator
+/// force, a utilization of 0, an unbounded capacity along it. The one rule for
+/// the verdict, the figures and every picture (dimensionless problem).
+inline constexpr double kHeldByStructure = kResolvable;
+bool HeldByStructure(const Eigen::Ref<const Eigen::MatrixXd>& Jbar, const Vector6d& f);
+
 struct CapacityFigures {
   /// t* at the worst vertex of the load box; +inf when no finite t holds it.
   double load_utilization = 0;

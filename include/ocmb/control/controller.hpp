@@ -32,7 +32,12 @@ namespace ocmb {
 struct CycleMaps {
   bool stable = false;
   int dof = 0, task_rank = 0;
-  VerdictStatus status = VerdictStatus::kNotTolerated;  ///< kinematic: without the stroke, load or rates
+  /// DecideVerdict at the current configuration (as `ocmb analyze`): the kinematic
+  /// criteria, the stroke at the pose and, when the file gives them, the load and
+  /// the rates (the rates when the controller's task rows are the file's task).
+  VerdictStatus status = VerdictStatus::kNotTolerated;
+  std::optional<bool> within_stroke;        ///< hexapods with a stroke: every strut within it
+  double load_utilization = 0, rate_utilization = 0;  ///< when judged (README "Capacity after faults")
   MatrixXd T_file, Jbar_file, SJbar_file, command_map, M;
 };
 
@@ -74,6 +79,7 @@ class Controller {
 
  private:
   void ListActives();
+  void UpdatePhysical();  // the reference's stroke and load at the current configuration
 
   // The model.
   const Mechanism model_;

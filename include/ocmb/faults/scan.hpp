@@ -21,7 +21,7 @@ bool StringToGranularity(const std::string& text, Granularity* granularity);
 inline constexpr int kMaxScanFaults = 8, kMaxThreads = 256;
 
 struct ScanOptions {
-  int max_faults = 2;             ///< K, 1..kMaxScanFaults
+  int max_faults = 2;             ///< K, 0..kMaxScanFaults (0: the nominal set alone)
   bool stuck = true, torque = true, lost = true;  ///< kinds in the universe
   Granularity granularity = Granularity::kJoint;
   std::vector<std::string> only;  ///< glob patterns on fault names; empty: all

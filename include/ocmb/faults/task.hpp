@@ -53,10 +53,14 @@ struct TaskFigures {
   VectorXd semi_axes;           ///< |rows| values, padded with zeros
   MatrixXd axes;
   bool available = false;       ///< rank = |rows| (task given) or DOF kept (no task)
-  double manipulability = 0;    ///< product of the first nominal_rank semi-axes
+  double manipulability = 0;    ///< product of the first nominal_rank semi-axes; 0 when unstable
   double manipulability_ratio = 0;
 };
 TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& reference, double rank_tol);
+/// The task manipulability over the nominal's, as the verdict and every report
+/// count it: 0 for an unstable set, whose payload moves with the actuators
+/// locked (unactuated motion is not manipulability), and when the nominal has none.
+double ManipulabilityRatio(bool stable, double manipulability, const TaskReference& reference);
 
 /// The file-unit unit of S J̄ ("rad/mm", "mm/mm", …) when the task rows are all
 /// rotations or all translations and the actuators all prismatic or all

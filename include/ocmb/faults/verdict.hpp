@@ -57,6 +57,9 @@ enum class Reason {
   kIllConditioned,
 };
 
+/// The reason's code in reports: "stable", "load_not_held", … (snake case of the name).
+std::string ToString(Reason reason);
+
 struct Verdict {
   VerdictStatus status = VerdictStatus::kNotTolerated;
   bool tolerated() const { return status == VerdictStatus::kTolerated; }

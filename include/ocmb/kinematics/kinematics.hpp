@@ -19,6 +19,11 @@ bool StringToMethod(const std::string& text, Method* method);
 
 /// rank_tol's default and range (README "Conventions and choices").
 inline constexpr double kDefaultRankTol = 1e-9, kMinRankTol = 1e-15, kMaxRankTol = 1e-2;
+/// The ill-conditioned band's upper edge at the default tolerance, 1e-6: a part
+/// smaller than this, relative to the whole, is within what coordinates given to
+/// six digits resolve, and reads as nothing. One rule for a load the structure
+/// holds (HeldByStructure, capacity.hpp) and a twist that is a slide (ScrewOf).
+inline constexpr double kResolvable = kDefaultRankTol * kIllConditionedBand;
 
 struct Options {
   double rank_tol = kDefaultRankTol;  ///< relative tolerance of every rank decision

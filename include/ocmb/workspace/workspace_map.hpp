@@ -27,6 +27,9 @@ struct MapCell {
   Pose pose;
   bool within_stroke = true;        ///< false: not scanned (the cell is blank)
   int fault_tolerance_order = -1;   ///< ScanSummary::fault_tolerance_order (−1: nominal not tolerated)
+  /// The nominal set and every set of size ≤ K tolerated (the verdict, capacity
+  /// included): what every figure's picture shows first.
+  bool tolerated = false;
   double worst_manipulability_ratio = 1;  ///< over every analysed set of size ≤ K
   /// The largest load (rate) utilization over the nominal set and every set of
   /// size ≤ K (+inf when one is unbounded); capacity files only.

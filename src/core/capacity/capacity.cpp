@@ -184,12 +184,17 @@ void LoadGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
   const Index n_bar = Jbar.cols();
   if (n_bar == 0) return;  // no DOF: the structure holds every load
   const small::Matrix G = free.T_free.transpose();  // n̄ × n_free
+  // What the structure holds reaches no actuator: the load, and each axis of its box.
+  const Vector6d f = HeldByStructure(Jbar, p.f) ? Vector6d::Zero() : p.f;
+  Vector6d half_width = p.f_half_width;
+  for (int k = 0; k < 6; ++k)
+    if (half_width[k] > 0 && HeldByStructure(Jbar, Vector6d::Unit(k))) half_width[k] = 0;
   Best best;
   small::Vector s(free.count);
   Vector6d z;
   ForEachFacetNormal(G, [&](const small::Vector& c) {
     TwistOf(Jbar, c, z);                         // c·J̄ᵀf = (J̄ c)·f
-    const double a = z.dot(p.f), e = z.cwiseAbs().dot(p.f_half_width);
+    const double a = z.dot(f), e = z.cwiseAbs().dot(half_width);
     const Support h = SupportOf(G, c, free.force, s);
     best.Offer(a + e, h.plus, c, 1);
     best.Offer(e - a, h.minus, c, -1);
@@ -240,6 +245,19 @@ void RateGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
 }
 
 }  // namespace
+
+bool HeldByStructure(const Eigen::Ref<const Eigen::MatrixXd>& Jbar, const Vector6d& f) {
+  double reached = 0, most = 0;  // |J̄ᵀ f|², ‖J̄‖²_F |f|²; loops: no temporaries on a cycle
+  for (Index j = 0; j < Jbar.cols(); ++j) {
+    double dot = 0;
+    for (Index k = 0; k < 6; ++k) {
+      dot += Jbar(k, j) * f[k];
+      most += Jbar(k, j) * Jbar(k, j);
+    }
+    reached += dot * dot;
+  }
+  return reached <= kHeldByStructure * kHeldByStructure * most * f.squaredNorm();
+}
 
 Vector6d LoadWrench(const Mechanism& m) {
   Vector6d w = Vector6d::Zero();

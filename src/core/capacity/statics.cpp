@@ -1,5 +1,6 @@
 #include "ocmb/capacity/statics.hpp"
 
+#include "ocmb/capacity/capacity.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb {
@@ -20,6 +21,7 @@ StaticForces ActuatorForces(const Kinematics& k, const VectorXd& f, const Vector
   // Eq. (13): (J_Tp ᴿJ̃_Cp)ᵀ f = 0, relative to f.
   s.balanced = (k.unactuated_task_motion.transpose() * f).norm() <= 1e-9 * f.norm();
   s.tau_bar = k.Jbar.transpose() * f;  // eq. (19)
+  if (HeldByStructure(k.Jbar, Vector6d(f))) s.tau_bar.setZero();  // held by the structure (capacity.hpp)
   s.tau = k.T * s.tau_bar;             // eq. (18)
   if (tau_eta.size() > 0) s.tau += k.tau_eta_directions * tau_eta;
   return s;

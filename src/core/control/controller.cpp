@@ -5,7 +5,9 @@
 
 #include <algorithm>
 
+#include "ocmb/capacity/capacity.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
 #include "file_units.hpp"
 #include "kinematics/small_qr.hpp"
 #include "kinematics/small_svd.hpp"
@@ -39,6 +41,15 @@ std::vector<int> TaskRows(const Mechanism& m, std::vector<int> rows) {
   return rows;
 }
 
+// The verdict's reference with the physical criteria (the stroke, the load and
+// the rates, as `ocmb analyze` judges them); the file's rates are on its own task
+// rows, so they are judged only when the controller's rows are those.
+TaskReference CycleReference(FastAnalyzer& analyzer, const Mechanism& m, const std::vector<int>& rows) {
+  TaskReference ref = analyzer.Reference(Sorted(rows), /*physical=*/true);
+  if (ref.capacity.rates && ref.rows != m.task_required) ref.capacity.rates = false;
+  return ref;
+}
+
 }  // namespace
 
 Controller::Controller(const Mechanism& model, const FaultSet& faults, std::vector<int> task_rows,
@@ -49,9 +60,17 @@ Controller::Controller(const Mechanism& model, const FaultSet& faults, std::vect
       configuration_(model),
       state_(ApplyFaults(model, faults)),
       analyzer_(configuration_, options),
-      // A cycle needs the maps, not the physical criteria: no stroke, load or rates to judge.
-      reference_(analyzer_.Reference(Sorted(rows_), /*physical=*/false)) {
+      reference_(CycleReference(analyzer_, model, rows_)) {
   ListActives();
+}
+
+void Controller::UpdatePhysical() {
+  reference_.within_stroke = WithinStrokes(configuration_);
+  if (reference_.capacity.load) {  // gravity's moment moves with the payload
+    const CapacityProblem p = MakeCapacityProblem(configuration_);
+    reference_.capacity.f = p.f;
+    reference_.capacity.f_half_width = p.f_half_width;
+  }
 }
 
 void Controller::ListActives() {
@@ -81,9 +100,13 @@ void Controller::SetPose(const Pose& pose) {
                      "joints' axes and points (Controller::configuration()), then Refresh()");
   SetHexapodPose(*spec_, pose, configuration_);
   analyzer_.Refresh();
+  UpdatePhysical();
 }
 
-void Controller::Refresh() { analyzer_.Refresh(); }
+void Controller::Refresh() {
+  analyzer_.Refresh();
+  UpdatePhysical();
+}
 
 const CycleMaps& Controller::Evaluate() {
   const FastAnalyzer::Figures f = analyzer_.Evaluate(state_, reference_, FastAnalyzer::Route::kAuto, &dimensionless_);
@@ -91,6 +114,9 @@ const CycleMaps& Controller::Evaluate() {
   maps_.dof = f.dof;
   maps_.task_rank = f.task_rank;
   maps_.status = f.status;
+  maps_.within_stroke = reference_.within_stroke;
+  maps_.load_utilization = f.load_utilization;
+  maps_.rate_utilization = f.rate_utilization;
 
   const Index n_a = dimensionless_.T.rows(), n_bar = dimensionless_.T.cols();
   small::Matrix T_file;

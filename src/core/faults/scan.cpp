@@ -26,8 +26,9 @@ bool StringToGranularity(const std::string& text, Granularity* g) {
 }
 
 bool ScanOptions::IsValid(std::string* error) const {
-  if (max_faults < 1 || max_faults > kMaxScanFaults) {
-    *error = "max_faults " + std::to_string(max_faults) + " is outside 1.." + std::to_string(kMaxScanFaults);
+  if (max_faults < 0 || max_faults > kMaxScanFaults) {
+    *error = "max_faults " + std::to_string(max_faults) + " is outside 0.." + std::to_string(kMaxScanFaults) +
+             " (0: the nominal mechanism only)";
     return false;
   }
   if (threads < 0 || threads > kMaxThreads) {
@@ -325,6 +326,7 @@ struct Round {
   int n = 0, k = 0;
   std::uint64_t start = 0, end = 0, index_base = 0;
   bool evaluate_all = false;  // evaluate sets other shards own too: minimality needs them
+  bool nominal_fails = false; // the empty set is the one minimal failing set
 };
 constexpr std::uint64_t kChunk = 256, kRound = 16384;
 
@@ -348,7 +350,7 @@ std::vector<Chunk> EvaluateRound(std::vector<Worker>& workers, const Round& roun
         workers[t].Evaluate(c, e.result);
         const bool failing = !e.result.skipped && !e.result.tolerated();  // indeterminate too
         // `minimal` holds sizes < k only: read-only while size k runs.
-        e.newly_minimal = failing && !ContainsKnownFailure(c, minimal, subset);
+        e.newly_minimal = failing && !round.nominal_fails && !ContainsKnownFailure(c, minimal, subset);
         if (owned || e.newly_minimal) {
           results[chunk].sets.push_back(e);
           results[chunk].faults.insert(results[chunk].faults.end(), c.begin(), c.end());
@@ -423,6 +425,9 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   std::uint64_t total = 0, done = 0, index_base = 0;
   for (int k = 1; k <= K; ++k) total += Binomial(n, k);
   SetOfSets minimal;  // minimal failing sets of sizes < k (all shards compute them)
+  // A design that fails with no fault: its one minimal failing set is the empty
+  // set (README "Fault scans"), listed once, by shard 0.
+  if (!summary.nominal_tolerated && o.shard_index == 0) summary.minimal_failing_sets.push_back({});
   for (int k = 1; k <= K; ++k) {
     SizeSummary size;
     size.k = k;
@@ -430,7 +435,8 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
     const std::uint64_t count = Binomial(n, k);
     // Rounds of kRound sets, merged in enumeration order: memory stays flat.
     for (std::uint64_t start = 0; start < count; start += kRound) {
-      const Round round{n, k, start, std::min(count, start + kRound), index_base, k < K && o.shard_count > 1};
+      const Round round{n, k, start, std::min(count, start + kRound), index_base,
+                        k < K && o.shard_count > 1 && summary.nominal_tolerated, !summary.nominal_tolerated};
       MergeRound(EvaluateRound(workers, round, o, minimal), k, rows, summary, size, found);
       done += round.end - round.start;
       if (progress) progress(done, total);

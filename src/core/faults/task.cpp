@@ -70,9 +70,13 @@ TaskFigures EvaluateTask(const Kinematics& k, const TaskReference& ref, double r
   t.axes = svd.U;
   FixSigns(t.axes);
   t.available = TaskAvailable(ref, t.rank.rank, k.dof);
-  t.manipulability = Manipulability(t.semi_axes, ref.nominal_rank);
-  t.manipulability_ratio = ref.nominal_manipulability > 0 ? t.manipulability / ref.nominal_manipulability : 0;
+  t.manipulability = k.stable ? Manipulability(t.semi_axes, ref.nominal_rank) : 0;  // ManipulabilityRatio's rule
+  t.manipulability_ratio = ManipulabilityRatio(k.stable, t.manipulability, ref);
   return t;
+}
+
+double ManipulabilityRatio(bool stable, double manipulability, const TaskReference& ref) {
+  return stable && ref.nominal_manipulability > 0 ? manipulability / ref.nominal_manipulability : 0;
 }
 
 bool TaskAvailable(const TaskReference& ref, int task_rank, int dof) {

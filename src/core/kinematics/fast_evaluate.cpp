@@ -329,8 +329,7 @@ FastAnalyzer::Figures FastAnalyzer::Impl::EvaluateBySvd(const TaskReference& ref
 void FastAnalyzer::Impl::Finish(Figures& f, double manipulability, const TaskReference& reference,
                           const Eigen::Ref<const MatrixXd>& T, const Eigen::Ref<const MatrixXd>& Jbar,
                           const Eigen::Ref<const MatrixXd>& unactuated, Maps* maps) const {
-  f.manipulability_ratio =
-      reference.nominal_manipulability > 0 ? manipulability / reference.nominal_manipulability : 0;
+  f.manipulability_ratio = ManipulabilityRatio(f.stable, manipulability, reference);
   const bool available = TaskAvailable(reference, f.task_rank, f.dof);
   std::optional<CapacityFigures> capacity;
   if (reference.capacity.load || reference.capacity.rates) {
