@@ -80,6 +80,13 @@ void BindHexapod(py::module_& m) {
 void BindCapacity(py::module_& m) {
   py::class_<CapacityResult> cap(m, "Capacity", "Capacity after faults (README 'Capacity after faults'), file "
                                                 "units; a utilization no finite multiple reaches is inf.");
+  cap.def("__repr__", [](const CapacityResult& c) {
+    std::string s = "<ocmb.Capacity";
+    if (c.load) s += " load " + PercentText(c.load_utilization) + (c.load_holds ? " (held)" : " (NOT held)");
+    if (c.rates) s += std::string(c.load ? "," : "") + " rates " + PercentText(c.rate_utilization) +
+                      (c.rates_reached ? " (reached)" : " (NOT reached)");
+    return s + ">";
+  });
   cap.def_readonly("load", &CapacityResult::load, "The file gives a load (the load_* figures mean something).");
   cap.def_readonly("rates", &CapacityResult::rates, "The file gives task rates (the rate_* figures mean something).");
   cap.def_readonly("actuators", &CapacityResult::actuators, "Every nominal active joint: the forces' entries.");

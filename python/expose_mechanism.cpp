@@ -111,7 +111,7 @@ void BindMechanismFileData(py::class_<PyMechanism>& c) {
       "Hexapods: the analysed payload pose (position, rpy) in the file's units; None for general chains.");
   c.def("__repr__", [](const PyMechanism& p) {
     return "<ocmb.Mechanism '" + p.loaded.mechanism.name + "': " + std::to_string(p.loaded.mechanism.chains.size()) +
-           " chains, " + p.loaded.mechanism.length_unit + ">";
+           " chains, lengths in " + p.loaded.mechanism.length_unit + ">";
   });
 }
 

@@ -305,7 +305,8 @@ TEST_CASE("plot --capacity: the rate-set slice under the wrench set, nominal and
 
   const std::string rates = Svg("plot mechanisms/mirror_octopod.yaml --capacity rates -o", "capacity_rates.svg");
   CHECK(!Has(rates, "Available wrench set"));
-  CHECK(Count(rates, "class=\"rate-set\"") == 2);
+  CHECK(Count(rates, "class=\"rate-set\"") == 1);  // no faults: no second panel
+  CHECK(Has(rates, "No faults given: --fail F draws the set after them here"));
   CHECK(!Has(rates, "scales of their own"));  // rx, ry: one unit, one scale
 
   // Two struts of one hand lost: unstable, no rate reached.
@@ -332,7 +333,7 @@ TEST_CASE("plot --capacity: the rate-set slice under the wrench set, nominal and
   std::ofstream(file) << text;
   const std::string only = Svg("plot " + file + " --capacity -o", "capacity_rates_only.svg");
   CHECK(!Has(only, "Available wrench set"));
-  CHECK(Count(only, "class=\"rate-set\"") == 2);
+  CHECK(Count(only, "class=\"rate-set\"") == 1);
 
   // A task mixing a rotation and a translation: each axis its own scale, said under the legend.
   const std::string mixed_file = Variant("mirror_octopod.yaml", "task: {required: [rx, ry], rates: [1.146, 1.146]}",

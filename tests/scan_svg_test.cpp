@@ -34,7 +34,7 @@ int Count(const std::string& text, const std::string& part) {
 }
 
 // The bar labels of the second (worst-ratio) panel, which starts at x = 520.
-std::string SecondPanel(const std::string& svg) { return svg.substr(svg.find("worst manipulability ratio")); }
+std::string SecondPanel(const std::string& svg) { return svg.substr(svg.find("worst task velocity ratio")); }
 
 }  // namespace
 
@@ -53,14 +53,14 @@ TEST_CASE("scan chart: the worst ratio of the tolerated sets, not a failing set'
   ordered_json older = report;
   for (auto& z : older["by_size"]) z.erase("worst_tolerated_manipulability_ratio");
   const std::string old = SecondPanel(Svg(older));
-  CHECK(Has(old, "worst manipulability ratio (all sets)"));
+  CHECK(Has(old, "worst task velocity ratio (all sets)"));
   CHECK(Count(old, ">0.00<") == 3);  // the axis' 0 and the bars of k = 4 and 5
   // With it (checked against the scan's rows in scan_cli_test): k = 4 has 12
   // tolerated sets, the worst at 0.2887; k = 5 none.
   REQUIRE(report["by_size"][3]["worst_tolerated_manipulability_ratio"].get<double>() == Approx(0.288675).epsilon(1e-5));
   REQUIRE(report["by_size"][4]["worst_tolerated_manipulability_ratio"].is_null());
   const std::string now = SecondPanel(Svg(report));
-  CHECK(Has(now, "worst manipulability ratio of tolerated sets"));
+  CHECK(Has(now, "worst task velocity ratio, tolerated sets (over 1: faster)"));
   CHECK(Has(now, ">0.29<"));
   CHECK(Has(now, ">n/a<"));
   CHECK(Count(now, ">0.00<") == 1);  // the axis' 0 only

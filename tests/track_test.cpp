@@ -242,7 +242,7 @@ TEST_CASE("track: RKMK4 converges at fourth order, mixed coordinates are scaled 
   o.spiral.samples = 16;
   const TrackResult mixed = Track(uw.mechanism, faults, o);
   CHECK(mixed.length_scale == Approx(uw.mechanism.characteristic_length));
-  CHECK(mixed.unit == "rad, in/L");
+  CHECK(mixed.unit == "rad (a translation: × L = 4.062 in)");
   CHECK(mixed.cases[2].rms_error < 1e-4 * mixed.spiral.amplitude);
 }
 

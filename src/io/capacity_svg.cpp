@@ -150,6 +150,11 @@ void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Anal
       p.y_factor = s.y_scale.factor;
     }
     p.id = s.first_id + i;
+    if (i == 1 && faulted.faults.empty()) {  // the same set twice would say nothing
+      svg.Text(p.x0 + kSize / 2, y0 + kSize / 2, "No faults given: --fail F draws the set after them here", 13,
+               "middle", std::string("fill=\"") + kFaultedColour + "\"");
+      continue;
+    }
     const char* colour = i == 0 ? kNominalColour : kFaultedColour;
     const bool stable = i == 0 ? nominal.stable : faulted.stable;
     svg.Text(p.x0 + kSize / 2, y0 - 40, std::string(i == 0 ? "Nominal" : "With faults") + (stable ? "" : ", unstable"),
@@ -253,7 +258,7 @@ double WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const
   }
   svg.Text(110, y,
            "Force limits from the file; boundary at 1/t* (the gauge, eq. 17–19) in " + std::to_string(kDirections) +
-               " directions; utilization: the load box's worst vertex",
+               " directions" + (load ? "; utilization: the load box's worst vertex" : ""),
            11);
   return y;
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <regex>
 
 #include "ocmb/io/scan_report.hpp"
@@ -80,10 +81,17 @@ void FiguresTable(std::ostream& out, const ordered_json& a) {
   if (a.contains("hexapod") && a["hexapod"].contains("within_stroke"))
     Row(out, "struts within stroke", Value(a["hexapod"]["within_stroke"]));
   if (a.contains("capacity")) {
+    // As the page's other figures: percentages of the limits, unbounded in words (null in the report).
     const ordered_json& cap = a["capacity"];
-    for (const char* key : {"load_utilization", "nominal_load_utilization", "load_holds", "rate_utilization",
-                            "nominal_rate_utilization", "rates_reached"})
-      if (cap.contains(key)) Row(out, std::string("capacity: ") + key, Value(cap[key]));
+    const auto percent = [](const ordered_json& u) { return PercentText(u.is_null() ? std::numeric_limits<double>::infinity() : u.get<double>()); };
+    if (cap.contains("load_utilization"))
+      Row(out, "load utilization (of the force limits)",
+          percent(cap["load_utilization"]) + " (nominal " + percent(cap["nominal_load_utilization"]) + "): " +
+              (cap["load_holds"].get<bool>() ? "held" : "NOT held"));
+    if (cap.contains("rate_utilization"))
+      Row(out, "rate utilization (of the velocity limits)",
+          percent(cap["rate_utilization"]) + " (nominal " + percent(cap["nominal_rate_utilization"]) + "): " +
+              (cap["rates_reached"].get<bool>() ? "reached" : "NOT reached"));
   }
   Row(out, "ill-conditioned rank decision", Value(a["ill_conditioned"]));
   Row(out, "characteristic length L", Value(a["characteristic_length"]) + " " + a["units"]["length"].get<std::string>());

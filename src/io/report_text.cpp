@@ -97,8 +97,11 @@ void Capacity(const Analysis& a, std::ostream& out) {
     out << "  rate utilization: " << PercentText(c.rate_utilization) << " (nominal " << PercentText(c.nominal_rate_utilization)
         << "): " << (c.rates_reached ? "reached" : "NOT reached") << "\n";
     if (c.worst_rate_vertex.size() > 0 && std::isfinite(c.rate_utilization)) {
-      out << "    worst vertex of the rate box [" << Coordinates(a.task.required) << "] = [" << List(c.worst_rate_vertex)
-          << "] per s\n";
+      std::string vertex;  // task rates as stored: rad/s for rotations, length unit/s for translations
+      for (Eigen::Index k = 0; k < c.worst_rate_vertex.size(); ++k)
+        vertex += (k ? ", " : "") + G(c.worst_rate_vertex[k]) + " " +
+                  (a.task.required[static_cast<size_t>(k)] < 3 ? std::string("rad/s") : a.length_unit + "/s");
+      out << "    worst vertex of the rate box [" << Coordinates(a.task.required) << "] = [" << vertex << "]\n";
       if (!c.rate_limiting.empty()) {
         out << "    at their limit there:";
         for (const std::string& l : c.rate_limiting) out << " " << l;

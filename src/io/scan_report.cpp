@@ -18,6 +18,13 @@ using nlohmann::ordered_json;
 
 namespace {
 
+// "sets of up to 3 faults", in words that fit K = 1 and K = 0.
+std::string SetsOfUpTo(int K) {
+  if (K == 0) return "the nominal set alone (K = 0)";
+  if (K == 1) return "sets of 1 fault";
+  return "sets of up to " + std::to_string(K) + " faults";
+}
+
 ordered_json Ratio(double x) { return std::isfinite(x) ? ordered_json(RoundToReported(x)) : ordered_json(nullptr); }
 
 ordered_json Names(const std::vector<int>& set, const std::vector<std::string>& universe) {
@@ -217,7 +224,7 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
   const auto& o = r["options"];
   out << "  " << r["universe"].size() << " single faults (kinds " << o["kinds"].dump() << ", granularity "
       << o["granularity"].get<std::string>() << (o["only"].empty() ? "" : ", only " + o["only"].dump())
-      << "), sets of up to " << o["max_faults"] << " faults\n";
+      << "), " << SetsOfUpTo(o["max_faults"].get<int>()) << "\n";
   if (r.contains("shard")) out << "  shard " << r["shard"]["index"] << " of " << r["shard"]["count"] << "\n";
   out << "\n  k        sets   tolerated  indeterminate     failing     skipped  worst manipulability (set)\n";
   for (const auto& z : r["by_size"]) {

@@ -100,7 +100,7 @@ void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
       << "</text>\n";
   BarPanel(out, 70, 104, 330, 250, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
   BarPanel(out, 520, 104, 330, 250,
-        tolerated_only ? "worst manipulability ratio of tolerated sets" : "worst manipulability ratio (all sets)",
+        tolerated_only ? "worst task velocity ratio, tolerated sets (over 1: faster)" : "worst task velocity ratio (all sets)",
         worst, has_worst, top_worst);
   out << "</svg>\n";
 }

@@ -360,7 +360,9 @@ TrackResult Track(const Mechanism& mechanism, const FaultSet& faults, const Trac
   const bool r0 = IsRotation(options.coordinates[0]), r1 = IsRotation(options.coordinates[1]);
   if (r0 != r1) {
     result.length_scale = mechanism.characteristic_length;
-    result.unit = "rad, " + mechanism.length_unit + "/L";
+    // One amplitude for a rotation and a translation: rad, and L times it in length.
+    result.unit = "rad (a translation: × L = " + Significant(mechanism.characteristic_length, 4) + " " +
+                  mechanism.length_unit + ")";
   } else {
     result.unit = r0 ? "rad" : mechanism.length_unit;
   }
