@@ -136,7 +136,7 @@ TEST_CASE("optimize: bad input is a located error and exit 2", "[optimize]") {
       {octopod + "--vary points --objective r2-spreed" + out,
        "command line: error: --objective 'r2-spreed': unknown objective; valid objectives: r2-spread,"},
       {octopod + "--vary corners --objective r2-spread" + out,
-       "command line: error: --vary 'corners': unknown variable set; valid: points, points:D, symmetric"},
+       "command line: error: --vary 'corners': unknown variable set; valid: points, points:D, planar-points, planar-points:D, symmetric"},
       {octopod + "--vary points:0 --objective r2-spread" + out, "the bounds ±D exclude every point but the start"},
       {octopod + "--vary symmetric --objective r2-spread" + out,
        "mechanisms/random_octopod.yaml: error: --vary symmetric: the bounds exclude the start: beta = "},

@@ -28,7 +28,28 @@ struct OptimizeArgs {
   AnalysisArgs analysis;
 };
 
-std::string Figure(double x) { return Significant(x, 6); }
+std::string Figure(double x) { return std::isfinite(x) ? Significant(x, 6) : "unbounded"; }
+
+std::string Stop(design::StopReason reason, const std::string& time) {
+  switch (reason) {
+    case design::StopReason::kTime: return "stopped by " + time;
+    case design::StopReason::kEvaluations: return "stopped by its evaluations";
+    case design::StopReason::kConverged: break;
+  }
+  return "converged";
+}
+
+// The command that makes this design again, every option that changes it spelt out.
+std::string Command(const OptimizeArgs& a, const std::string& objective) {
+  std::string c = "ocmb optimize " + a.file + " --vary " + a.vary + " --objective " + objective + " --kinds " +
+                  a.kinds + " --max-faults " + std::to_string(a.max_faults) + " --seed " + std::to_string(a.seed) +
+                  " --time-limit " + Significant(a.time_limit, 6);
+  if (a.max_evaluations > 0) c += " --max-evaluations " + std::to_string(a.max_evaluations);
+  if (a.workspace > 0) c += " --workspace " + std::to_string(a.workspace);
+  if (a.analysis.method != "fast") c += " --method " + a.analysis.method;
+  if (a.analysis.rank_tol != kDefaultRankTol) c += " --rank-tol " + Significant(a.analysis.rank_tol, 6);
+  return c;
+}
 
 // Per k: r² min / mean / max and spread, the least force and velocity ratios, the tolerated sets.
 void Comparison(const design::Figures& before, const design::Figures& after, std::ostream& out) {
@@ -58,8 +79,8 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
                                                  "equal r2 over every k-set, best worst ratio, order, …");
   cmd->add_option("FILE", a->file, "hexapod mechanism file (YAML or JSON)")->required();
   cmd->add_option("--vary", a->vary,
-                  "the variables: points (every strut point within ±20 % of L), points:D, or symmetric "
-                  "(radii, pair angles, height)")
+                  "the variables: points (every strut point within ±20 % of L), points:D, planar-points[:D] (the "
+                  "same with base and top points kept in their planes), or symmetric (radii, pair angles, height)")
       ->required();
   cmd->add_option("--objective", a->objective,
                   "r2-spread, worst-force-ratio, worst-velocity-ratio, order, worst-load-utilization, "
@@ -114,21 +135,32 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
     std::cout << "ocmb optimize: " << loaded.mechanism.name << ", " << result.x.size() << " variables ("
               << (problem.variables.kind == design::Variables::Kind::kSymmetric
                       ? "symmetric: radii, pair angles, height; from the symmetric platform fitted to the file"
-                      : "strut points within ±" + Figure(problem.variables.half_width) + " " +
-                            loaded.mechanism.length_unit)
+                      : std::string(problem.variables.kind == design::Variables::Kind::kPlanarPoints
+                                        ? "strut points in their planes"
+                                        : "strut points") +
+                            " within ±" + Figure(problem.variables.half_width) + " " + loaded.mechanism.length_unit)
               << "), kinds " << a->kinds << ", K = " << a->max_faults << "\n";
     const double before = design::Reported(problem.objective, result.before.objective),
                  after = design::Reported(problem.objective, result.after.objective);
     std::cout << "objective " << objective << (design::Maximised(problem.objective) ? " (maximised)" : "") << ": "
-              << Figure(before) << " before, " << Figure(after) << " after (" << result.evaluations << " evaluations"
-              << (result.time_limit_reached ? "; the time limit stopped the search" : "") << ")\n";
+              << Figure(before) << " before, " << Figure(after) << " after (" << result.evaluations << " evaluations in "
+              << Significant(result.seconds, 3) << " s; global stage "
+              << Stop(result.global_stop, "its " + PercentText(options.global_share) + " share of the " +
+                                              Significant(options.time_limit, 6) + " s time limit")
+              << ", local stage " << Stop(result.local_stop, "the time limit") << ")\n";
+    // A min-max objective can trade the other sets away: say what it did to them.
+    std::cout << "tolerated sets per k, before → after:";
+    for (size_t z = 0; z < result.before.scan.by_size.size(); ++z) {
+      const SizeSummary &b = result.before.scan.by_size[z], &c = result.after.scan.by_size[z];
+      std::cout << "  k=" << b.k << " " << b.tolerated << "/" << b.sets - b.skipped << " → " << c.tolerated << "/"
+                << c.sets - c.skipped;
+    }
+    std::cout << "\n";
     if (a->report) Comparison(result.before, result.after, std::cout);
     Output out(a->output);
-    io::WriteWithStrutPoints(a->file, problem.variables.ToSpec(result.x),
-                             "ocmb optimize " + a->file + " --vary " + a->vary + " --objective " + objective +
-                                 " --kinds " + a->kinds + " --max-faults " + std::to_string(a->max_faults) +
-                                 " --seed " + std::to_string(a->seed) + "\nobjective " + Figure(before) + " before, " +
-                                 Figure(after) + " after",
+    io::WriteWithStrutPoints(a->file, design::DesignOf(problem, result.x),
+                             Command(*a, objective) + "\nobjective " + Figure(before) + " before, " + Figure(after) +
+                                 " after",
                              io::IsJsonPath(a->output), out.stream());
     out.Close();
     std::cout << "wrote " << a->output << "\n";

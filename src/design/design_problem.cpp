@@ -54,7 +54,14 @@ bool Maximised(Objective objective) {
          objective == Objective::kOrder || objective == Objective::kTolerantWorkspace;
 }
 
-double Reported(Objective objective, double value) { return Maximised(objective) ? 0.0 - value : value; }
+// What the search sees of an unbounded utilization: finite, above every bounded one.
+constexpr double kUnboundedUtilization = 1e6;
+
+double Reported(Objective objective, double value) {
+  if (objective == Objective::kWorstLoadUtilization && value >= kUnboundedUtilization)
+    return std::numeric_limits<double>::infinity();  // unbounded, in words for the user
+  return Maximised(objective) ? 0.0 - value : value;
+}
 
 namespace {
 // The angle from a to b in the x-y plane, in (−π, π].
@@ -88,14 +95,15 @@ Variables Variables::Symmetric(const HexapodSpec& spec, double pose_z) {
 std::vector<double> Variables::Start() const {
   if (kind == Kind::kSymmetric) return symmetric_start;
   std::vector<double> x;
+  const int per_point = kind == Kind::kPlanarPoints ? 2 : 3;
   for (const StrutSpec& s : start.struts)
-    for (const Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) x.insert(x.end(), p->data(), p->data() + 3);
+    for (const Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) x.insert(x.end(), p->data(), p->data() + per_point);
   return x;
 }
 
 std::vector<double> Variables::Lower() const {
   std::vector<double> x = Start();
-  if (kind == Kind::kPoints) {
+  if (kind != Kind::kSymmetric) {
     for (double& v : x) v -= half_width;
     return x;
   }
@@ -104,7 +112,7 @@ std::vector<double> Variables::Lower() const {
 
 std::vector<double> Variables::Upper() const {
   std::vector<double> x = Start();
-  if (kind == Kind::kPoints) {
+  if (kind != Kind::kSymmetric) {
     for (double& v : x) v += half_width;
     return x;
   }
@@ -112,14 +120,29 @@ std::vector<double> Variables::Upper() const {
   return {1.5 * x[0], 1.5 * x[1], pair, pair, 1.5 * x[4]};
 }
 
+HexapodSpec DesignOf(const Problem& problem, const std::vector<double>& x) {
+  HexapodSpec spec = problem.variables.ToSpec(x);
+  // 1 / step, an exact power of ten: round(v · inverse) / inverse is the double nearest the decimal.
+  const double inverse = std::pow(10.0, -std::floor(std::log10(1e-9 * problem.file.characteristic_length)));
+  const auto round = [&](Vector3d& p) {
+    for (int i = 0; i < 3; ++i) p[i] = std::round(p[i] * inverse) / inverse;
+  };
+  for (StrutSpec& s : spec.struts) {
+    round(s.p_BB_B);
+    round(s.p_PT_P);
+  }
+  return spec;
+}
+
 HexapodSpec Variables::ToSpec(const std::vector<double>& x) const {
   HexapodSpec spec = start;
-  if (kind == Kind::kPoints) {
+  if (kind != Kind::kSymmetric) {
     size_t i = 0;
     for (StrutSpec& s : spec.struts)
       for (Vector3d* p : {&s.p_BB_B, &s.p_PT_P}) {
-        *p = Vector3d(x[i], x[i + 1], x[i + 2]);
-        i += 3;
+        const bool planar = kind == Kind::kPlanarPoints;
+        *p = Vector3d(x[i], x[i + 1], planar ? p->z() : x[i + 2]);  // planar: the start's z
+        i += planar ? 2 : 3;
       }
     return spec;
   }
@@ -185,12 +208,11 @@ std::vector<double> R2Variation(const std::vector<std::vector<double>>& r2_by_k)
 
 double ObjectiveValue(const Problem& problem, const Figures& f) {
   const std::vector<SizeSummary>& sizes = f.scan.by_size;
-  double least_force = std::numeric_limits<double>::infinity(), least_velocity = least_force, worst_task = 1,
+  double least_force = std::numeric_limits<double>::infinity(), least_velocity = least_force,
          worst_load = 0;
   for (const SizeSummary& z : sizes) {
     if (z.force_ratio.count > 0) least_force = std::min(least_force, z.force_ratio.min);
     if (z.velocity_ratio.count > 0) least_velocity = std::min(least_velocity, z.velocity_ratio.min);
-    if (z.worst_tolerated.found()) worst_task = std::min(worst_task, z.worst_tolerated.value);
     if (z.worst_load.found()) worst_load = std::max(worst_load, z.worst_load.value);
   }
   switch (problem.objective) {
@@ -201,11 +223,21 @@ double ObjectiveValue(const Problem& problem, const Figures& f) {
     }
     case Objective::kWorstForceRatio: return -least_force;
     case Objective::kWorstVelocityRatio: return -least_velocity;
-    // The order first; within an order, the worst task manipulability ratio of a tolerated set.
-    // (w / (1 + w) keeps it below the next order.)
-    case Objective::kOrder: return -(std::max(0, f.scan.fault_tolerance_order) + worst_task / (1 + worst_task));
+    // The order first; within an order, the worst force ratio among the sets of that size (it moves
+    // for every kind, where the task ratio of lost or free struts often does not), or for order 0
+    // the tolerated share of the single faults. (w / (1 + w) keeps it below the next order.)
+    case Objective::kOrder: {
+      const int order = std::max(0, f.scan.fault_tolerance_order);
+      double w = 0;
+      if (order > 0 && sizes[static_cast<size_t>(order - 1)].force_ratio.count > 0)
+        w = sizes[static_cast<size_t>(order - 1)].force_ratio.min;
+      else if (order == 0 && !sizes.empty() && sizes[0].sets > sizes[0].skipped)
+        w = static_cast<double>(sizes[0].tolerated) / static_cast<double>(sizes[0].sets - sizes[0].skipped);
+      return -(order + w / (1 + w));
+    }
     // An unbounded utilization (a load no finite multiple of the limits holds) ranks last but finite.
-    case Objective::kWorstLoadUtilization: return std::isfinite(worst_load) ? worst_load : 1e6;
+    case Objective::kWorstLoadUtilization:
+      return std::isfinite(worst_load) ? std::min(worst_load, kUnboundedUtilization) : kUnboundedUtilization;
     case Objective::kTolerantWorkspace: return -f.tolerant_fraction;
   }
   return 0;
@@ -262,11 +294,13 @@ constexpr double kMinStrutLength = 0.1;    // × L
 
 std::string Figure(double x) { return Significant(x, 6); }
 
-// `points` or `points:D` (D in file length units, default 20 % of L): the half-width of the box.
+// `points`, `planar-points` or either with `:D` (D in file length units, default 20 % of L):
+// the half-width of the box.
 double HalfWidth(const std::string& vary, double L) {
-  if (vary == "points") return kDefaultHalfWidth * L;
-  if (vary.rfind("points:", 0) == 0) {
-    const std::string text = vary.substr(7);
+  const std::string name = vary.substr(0, vary.find(':'));
+  if (vary == name) return kDefaultHalfWidth * L;
+  {
+    const std::string text = vary.substr(name.size() + 1);
     char* end = nullptr;
     const double D = std::strtod(text.c_str(), &end);
     if (text.empty() || *end != '\0' || !std::isfinite(D))
@@ -277,7 +311,6 @@ double HalfWidth(const std::string& vary, double L) {
                        "command line");
     return D;
   }
-  throw InputError("--vary '" + vary + "': unknown variable set; valid: points, points:D, symmetric", "command line");
 }
 
 // The start must lie in the box (the symmetric fit of a platform that is not in pairs may not).
@@ -311,6 +344,12 @@ Problem MakeProblem(const Mechanism& file_mechanism, const HexapodSpec& spec, co
                        file);
     p.variables = Variables::Symmetric(spec, file_mechanism.p_BO_B.z());
   } else {
+    const std::string name = request.vary.substr(0, request.vary.find(':'));
+    if (name != "points" && name != "planar-points")
+      throw InputError("--vary '" + request.vary + "': unknown variable set; valid: points, points:D, planar-points, "
+                       "planar-points:D, symmetric",
+                       "command line");
+    p.variables.kind = name == "planar-points" ? Variables::Kind::kPlanarPoints : Variables::Kind::kPoints;
     p.variables.start = spec;
     p.variables.half_width = HalfWidth(request.vary, L);
   }

@@ -29,7 +29,9 @@ double Reported(Objective objective, double value);
 /// and 2j+1 leave base pair j for top pairs j−1 and j), θ_j = θ_0 + 2πj/m, and
 /// h the height of the top points' plane over the base points' at the pose.
 struct Variables {
-  enum class Kind { kPoints, kSymmetric };
+  /// kPoints: every coordinate; kPlanarPoints: x and y only, each point in its
+  /// plane (base points stay on the base plane, top points on the top's).
+  enum class Kind { kPoints, kPlanarPoints, kSymmetric };
   Kind kind = Kind::kPoints;
   HexapodSpec start;
   double half_width = 0;  ///< points: ±D around the start, file length unit
@@ -53,6 +55,11 @@ struct Problem {
   double min_strut_length = 0; ///< L / 10
   int nominal_dof = 6;         ///< of the start: the design must keep it
 };
+
+/// The design a file gets for the variables `x`: ToSpec(x) with every
+/// coordinate rounded to the largest power of ten ≤ 1e-9 L, so that the file
+/// carries no digits below what the analysis resolves.
+HexapodSpec DesignOf(const Problem& problem, const std::vector<double>& x);
 
 struct Figures {
   double objective = 0;  ///< to minimise (maximised figures negated); +inf when infeasible

@@ -48,14 +48,18 @@ double Call(const std::vector<double>& x, std::vector<double>& gradient, void* d
   return (*static_cast<Penalised*>(data))(x);
 }
 
-// One NLopt run from `x` (updated in place when it finishes); false when the time ran out.
-bool Run(nlopt::opt& opt, Penalised& f, std::vector<double>& x) {
+// One NLopt run from `x` (updated in place when it finishes); why it stopped.
+StopReason Run(nlopt::opt& opt, Penalised& f, std::vector<double>& x) {
   opt.set_min_objective(Call, &f);
   double value = 0;
   try {
-    return opt.optimize(x, value) != nlopt::MAXTIME_REACHED;
+    switch (opt.optimize(x, value)) {
+      case nlopt::MAXTIME_REACHED: return StopReason::kTime;
+      case nlopt::MAXEVAL_REACHED: return StopReason::kEvaluations;
+      default: return StopReason::kConverged;
+    }
   } catch (const nlopt::roundoff_limited&) {
-    return true;  // converged as far as rounding allows: the best point is kept
+    return StopReason::kConverged;  // as far as rounding allows: the best point is kept
   }
 }
 
@@ -80,7 +84,7 @@ SearchResult Search(const Problem& problem, const SearchOptions& options, const 
                                                  : global_evaluations);
   global.set_maxtime(options.time_limit * options.global_share);
   std::vector<double> x = x0;
-  bool finished = Run(global, f, x);
+  result.global_stop = Run(global, f, x);
 
   f.stage = "local";
   nlopt::opt local(nlopt::LN_BOBYQA, n);
@@ -96,13 +100,12 @@ SearchResult Search(const Problem& problem, const SearchOptions& options, const 
   if (options.max_evaluations > 0)
     local.set_maxeval(std::max(1, options.max_evaluations - static_cast<int>(f.evaluations)));
   x = f.best_x;
-  finished = Run(local, f, x) && finished;
+  result.local_stop = Run(local, f, x);
 
   result.x = f.best_x;
-  result.after = Evaluate(problem, problem.variables.ToSpec(result.x));
+  result.after = Evaluate(problem, DesignOf(problem, result.x));  // the design as the file gets it
   result.evaluations = f.evaluations;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  result.time_limit_reached = !finished;
   if (progress) progress("done", f.evaluations, f.best);
   return result;
 }

@@ -17,12 +17,18 @@ struct SearchOptions {
   int max_evaluations = 0;    ///< both stages together; 0: no cap (the global stage takes 100 per variable)
 };
 
+/// Why a stage stopped: it converged, used its share of the time (the global
+/// stage: global_share of the limit; the local one: the rest), or its evaluations.
+enum class StopReason { kConverged, kTime, kEvaluations };
+
 struct SearchResult {
   std::vector<double> x;      ///< the best feasible point (the start when none is better)
-  Figures before, after;
+  Figures before, after;      ///< after: of DesignOf(x), the design as written
   std::uint64_t evaluations = 0;
   double seconds = 0;
-  bool time_limit_reached = false;
+  StopReason global_stop = StopReason::kConverged, local_stop = StopReason::kConverged;
+  /// The time limit stopped the search: the local stage ran out of it.
+  bool time_limit_reached() const { return local_stop == StopReason::kTime; }
 };
 
 /// Called now and then with (stage name, evaluations so far, best objective so far).
