@@ -13,11 +13,13 @@
 #include <string>
 
 #include "cli_util.hpp"
+#include "svg_util.hpp"
 
 using nlohmann::json;
 using ocmb::test::Run;
 using ocmb::test::Slurp;
 using ocmb::test::TempPath;
+using ocmb::test::Variant;
 
 namespace {
 
@@ -35,17 +37,6 @@ Eigen::MatrixXd Matrix(const json& rows) {
   for (size_t i = 0; i < rows.size(); ++i)
     for (size_t j = 0; j < rows[i].size(); ++j) M(i, j) = rows[i][j].get<double>();
   return M;
-}
-
-// The file with `from` replaced by `to`, in the test folder.
-std::string Variant(const std::string& file, const std::string& from, const std::string& to, const std::string& name) {
-  std::string text = Slurp(std::string(ocmb::test::kSourceDir) + "/" + file);
-  const size_t at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-  const std::string path = TempPath(name);
-  std::ofstream(path) << text;
-  return path;
 }
 
 }  // namespace
@@ -198,7 +189,7 @@ TEST_CASE("messages: a misspelt command is named with the nearest one, an empty 
 }
 
 TEST_CASE("physically absurd input loads with a warning that gives the number and why", "[edges]") {
-  const std::string file = Variant("mechanisms/uw_hexapod.yaml", "stroke: 0.025", "stroke: 35", "long_stroke.yaml");
+  const std::string file = Variant("uw_hexapod.yaml", "stroke: 0.025", "stroke: 35", "long_stroke.yaml");
   const auto r = Run("validate '" + file + "'");
   CHECK(r.code == 0);
   CHECK_THAT(r.err, Catch::Contains("warning: strut 'strut1' has a stroke of 35 in on a strut"));

@@ -30,10 +30,12 @@ inline std::string Svg(const std::string& args, const std::string& name, std::st
   return Slurp(path);
 }
 
-// A copy of a shipped mechanism with `from` replaced by `to`, in the test folder.
+// A copy of a mechanism file (a name in mechanisms/, or a path from the
+// repository root) with `from` replaced by `to`, in the test folder.
 inline std::string Variant(const std::string& mechanism, const std::string& from, const std::string& to,
                            const std::string& name) {
-  std::string text = Slurp(std::string(ocmb::test::kSourceDir) + "/mechanisms/" + mechanism);
+  const std::string file = mechanism.find('/') == std::string::npos ? "mechanisms/" + mechanism : mechanism;
+  std::string text = Slurp(std::string(ocmb::test::kSourceDir) + "/" + file);
   const size_t at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
