@@ -61,6 +61,7 @@ add_library(ocmb_core
   src/core/faults/verdict.cpp
   src/core/faults/scan.cpp
   src/core/faults/scan_merge.cpp
+  src/core/faults/reliability.cpp
   # capacity/: static forces, capacity after faults, its slices
   src/core/capacity/statics.cpp
   src/core/capacity/capacity.cpp
@@ -105,6 +106,7 @@ add_library(ocmb_io
   src/io/load.cpp
   src/io/load_chains.cpp
   src/io/load_hexapod.cpp
+  src/io/load_reliability.cpp
   src/io/load_source.cpp
   src/io/map_report.cpp
   src/io/map_svg.cpp

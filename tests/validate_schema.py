@@ -30,7 +30,8 @@ for path in good:
     failures += bool(errors)
 structural = ["unknown_key", "missing_version", "wrong_version", "wrong_units", "wrong_type",
               "too_few_struts", "active_compound", "unknown_joint_type", "invalid_name",
-              "both_hexapod_and_chains", "unknown_task", "json_unknown_key", "wrong_vector"]
+              "both_hexapod_and_chains", "unknown_task", "json_unknown_key", "wrong_vector",
+              "reliability_negative_rate", "reliability_torque_on_passive", "reliability_mission_time_zero"]
 for name in structural:
     path = next(p for p in (root / "mechanisms/invalid").glob(name + ".*") if p.suffix in (".yaml", ".json"))
     if validator.is_valid(load(path)):

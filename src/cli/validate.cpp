@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "number_text.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb::cli {
@@ -29,6 +30,13 @@ std::string CapacitySummary(const Mechanism& m) {
   return out.str();
 }
 
+// "; reliability over 87600 h, 3 overrides" (README "Reliability"; empty without it).
+std::string ReliabilitySummary(const io::LoadedMechanism& loaded) {
+  if (!loaded.reliability) return "";
+  return "; reliability over " + Significant(loaded.reliability->mission_time, 6) + " h, " +
+         std::to_string(loaded.reliability->per.size()) + " override(s)";
+}
+
 }  // namespace
 
 void RegisterValidate(CLI::App& app, int& exit_code) {
@@ -44,7 +52,7 @@ void RegisterValidate(CLI::App& app, int& exit_code) {
         const Mechanism& m = loaded.mechanism;
         std::cout << (f == "-" ? "<stdin>" : f) << ": ok: '" << m.name << "', " << m.chains.size()
                   << " chains, " << m.AxisCount() << " one-axis joints, " << loaded.scenarios.size()
-                  << " scenario(s)" << CapacitySummary(m) << "\n";
+                  << " scenario(s)" << CapacitySummary(m) << ReliabilitySummary(loaded) << "\n";
       } catch (const InputError& e) {
         std::cerr << e.Formatted() << "\n";
         exit_code = kBadInput;

@@ -22,7 +22,8 @@ namespace {
 
 const std::vector<std::string> kTopKeys = {"ocmb", "name", "description", "units",
                                            "characteristic_length", "hexapod", "chains", "payload",
-                                           "pose", "task", "limits", "load", "scenarios"};
+                                           "pose", "task", "limits", "load", "scenarios",
+                                           "reliability"};
 
 Units ReadUnits(const Node& root) {
   Units u;
@@ -291,6 +292,7 @@ LoadedMechanism Read(const YAML::Node& yaml, const std::string& file) {
   }
   if (m.task_rates.size() > 0) RequireLimits(m, root.Child("task").Child("rates"), false, "task.rates");
   ReadScenarios(root, out);
+  ReadReliability(root, out);
   return out;
 }
 

@@ -46,4 +46,8 @@ void ReadHexapod(const Node& root, const Units& units, const Limits& defaults, L
 /// from ground to payload, at the analysed configuration, into out.mechanism.
 void ReadChains(const Node& root, const Units& units, const Limits& defaults, LoadedMechanism& out);
 
+/// The `reliability:` key (load_reliability.cpp), after the mechanism: overrides
+/// must name its joints or chains.
+void ReadReliability(const Node& root, LoadedMechanism& out);
+
 }  // namespace ocmb::io::loader

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ocmb/faults/fault.hpp"
+#include "ocmb/faults/reliability.hpp"
 #include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/kinematics/mechanism.hpp"
 
@@ -20,6 +21,7 @@ struct LoadedMechanism {
   bool is_hexapod = false;
   std::optional<HexapodSpec> hexapod_spec;  ///< to rebuild the platform at other poses
   Pose pose;                                ///< the analysed pose (hexapods)
+  std::optional<FailureRates> reliability;  ///< README "Reliability", when the file gives it
 };
 
 /// Loads `path` ("-" reads standard input). JSON when the name ends in .json

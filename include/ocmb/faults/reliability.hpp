@@ -1,0 +1,100 @@
+#pragma once
+/// Reliability (README "Reliability"): the probability that the mission is lost
+/// by its end, from constant failure rates of the components (chains and
+/// joints), with competing modes per component and independent components.
+/// The mission is lost in a state whose fault set the scan's verdict does not
+/// tolerate (or finds indeterminate).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ocmb/faults/fault.hpp"
+#include "ocmb/faults/scan.hpp"
+
+namespace ocmb {
+
+/// Failure rates per hour of one role's (or one override's) modes; absent: never.
+struct ModeRates {
+  std::optional<double> stuck, torque, lost;
+  const std::optional<double>& Of(FaultKind kind) const;
+  std::optional<double>& Of(FaultKind kind);
+};
+
+/// One `per:` entry: a glob on joint names (`strut2-actuator`) or chain names (`strut6`).
+struct RateOverride {
+  std::string pattern;
+  ModeRates rates;
+};
+
+/// The file's `reliability:` key, as the loader checked it.
+struct FailureRates {
+  double mission_time = 0;           ///< hours, > 0
+  ModeRates passive, actuator, chain;  ///< by role: passive joints (stuck), active (stuck, torque), chains (lost)
+  std::vector<RateOverride> per;     ///< overrides, later entries over earlier ones
+};
+
+/// The rate per hour of `fault` (joint granularity: axis −1): the role's, then
+/// the last override whose pattern matches the joint's or the chain's name; 0: never.
+double FailureRate(const Mechanism& mechanism, const FailureRates& rates, const Fault& fault);
+
+/// The largest K beyond which a run enumerates every state: --max-faults all.
+inline constexpr int kAllFaults = 1 << 20;
+
+struct ReliabilityOptions {
+  ScanOptions scan;          ///< kinds, only, threads, analysis (granularity is joint; max_faults unused)
+  int max_faults = 3;        ///< K: states with at most K failed components; kAllFaults: every state
+  double mission_time = 0;   ///< hours; 0: the file's
+  int time_steps = 0;        ///< the curve p(t) at N times up to the mission time; 0: none
+  bool IsValid(std::string* error) const;
+};
+
+/// One component-mode (a basic event): a joint's stuck or torque fault, or a chain's loss.
+struct ComponentMode {
+  std::string component;  ///< `strut4-top`, `strut4`
+  FaultKind mode = FaultKind::kStuck;
+  Fault fault;            ///< the fault it causes
+  double rate = 0;        ///< per hour, > 0
+  double probability = 0; ///< of this mode by the mission time (competing risks)
+  int component_index = 0;
+  /// From the enumeration (exact when K covers every component).
+  double birnbaum = 0, fussell_vesely = 0, raw = 0;
+  std::optional<double> rrw;  ///< absent when infinite
+};
+
+struct MinimalFailingSet {
+  std::vector<int> modes;  ///< indices into Reliability::modes, ascending
+  double probability = 0;  ///< that exactly these faults occur and no other component fails
+  double share = 0;        ///< of p_lower
+  VerdictStatus status = VerdictStatus::kNotTolerated;
+};
+
+struct CurvePoint {
+  double time = 0, lower = 0, upper = 0;  ///< hours; p(mission lost by time) bounds
+};
+
+struct Reliability {
+  double mission_time = 0;
+  int max_faults = 0;                  ///< K as run (≤ the number of components)
+  std::vector<std::string> components; ///< every component that can fail, in universe order
+  std::vector<ComponentMode> modes;    ///< in universe order (ImportanceRanking ranks them)
+  double p_lower = 0, p_upper = 0;     ///< p(mission lost by mission_time)
+  bool exact() const { return p_lower == p_upper; }
+  std::vector<double> per_k;           ///< [k] = P(failing states with exactly k failed components), k = 0..K
+  std::vector<MinimalFailingSet> minimal_failing_sets;  ///< largest probability first
+  std::uint64_t states = 0;            ///< enumerated
+  std::uint64_t verdicts = 0;          ///< distinct fault sets decided
+  std::uint64_t non_coherent_states = 0;  ///< tolerated states that contain a failing set
+  std::vector<CurvePoint> curve;       ///< with time_steps
+};
+
+/// Indices into `modes`, Fussell–Vesely largest first, then Birnbaum, then universe order.
+std::vector<int> ImportanceRanking(const Reliability& reliability);
+
+/// Enumerates every state with at most K failed components and sums P over the
+/// failing ones (README "Reliability"). Throws InputError when no component can
+/// fail or the options are out of range. Results do not depend on `threads`.
+Reliability AnalyzeReliability(const Mechanism& mechanism, const FailureRates& rates,
+                               const ReliabilityOptions& options);
+
+}  // namespace ocmb
