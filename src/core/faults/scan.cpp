@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "number_text.hpp"
+#include "scan_figures.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/kinematics/fast.hpp"
 #include "ocmb/kinematics/manipulability.hpp"
@@ -107,6 +108,16 @@ std::vector<Fault> FaultUniverse(const Mechanism& m, const ScanOptions& o) {
   return universe;
 }
 
+TaskReference ScanReference(const Mechanism& m, const Options& o) {
+  return MakeTaskReference(m, Solve(m, ApplyFaults(m, {}), o), o.rank_tol);
+}
+
+FastAnalyzer::Figures ScanFigures(FastAnalyzer& analyzer, const Mechanism& m, const FaultedState& state,
+                                  const TaskReference& reference, const Options& o) {
+  return o.method == Method::kDense ? FiguresOf(m, state, SolveDense(m, state, o), reference, o.rank_tol)
+                                    : analyzer.Evaluate(state, reference);
+}
+
 namespace {
 
 std::uint64_t Binomial(int n, int k) {
@@ -199,10 +210,7 @@ struct Worker {
   }
 
   void Figures(SetResult& r) {
-    const FastAnalyzer::Figures f =
-        options.analysis.method == Method::kDense
-            ? FiguresOf(m, state, SolveDense(m, state, options.analysis), reference, options.analysis.rank_tol)
-            : analyzer.Evaluate(state, reference);
+    const FastAnalyzer::Figures f = ScanFigures(analyzer, m, state, reference, options.analysis);
     r.stable = f.stable;
     r.dof = f.dof;
     r.redundant_constraints = f.redundant_constraints;
@@ -304,7 +312,7 @@ Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   summary.shard_count = o.shard_count;
   for (const Fault& f : s.universe) summary.universe.push_back(FaultName(m, f));
   const Kinematics nominal = Solve(m, ApplyFaults(m, {}), o.analysis);
-  s.reference = MakeTaskReference(m, nominal, o.analysis.rank_tol);
+  s.reference = ScanReference(m, o.analysis);
   s.nominal_dof = nominal.dof;
   s.nominal_volume = nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0;
   summary.cauchy_binet_struts = CauchyBinetStruts(m, s.universe);

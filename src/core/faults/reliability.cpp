@@ -1,0 +1,377 @@
+// Reliability (README "Reliability"): states of independent components with
+// competing failure modes, each state's fault set judged once by the scan's
+// verdict, probabilities summed exactly (ExactSum) in enumeration order.
+#include "ocmb/faults/reliability.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numeric>
+#include <thread>
+#include <unordered_map>
+
+#include "number_text.hpp"
+#include "ocmb/error.hpp"
+#include "scan_figures.hpp"
+
+namespace ocmb {
+
+const std::optional<double>& ModeRates::Of(FaultKind kind) const {
+  return kind == FaultKind::kStuck ? stuck : kind == FaultKind::kTorque ? torque : lost;
+}
+std::optional<double>& ModeRates::Of(FaultKind kind) {
+  return kind == FaultKind::kStuck ? stuck : kind == FaultKind::kTorque ? torque : lost;
+}
+
+namespace {
+
+// The component a fault belongs to: its joint (`strut4-top`) or its chain (`strut4`).
+std::string ComponentName(const Mechanism& m, const Fault& f) {
+  if (f.kind == FaultKind::kLost) return m.chains[f.chain].name;
+  return FaultName(m, Fault{FaultKind::kStuck, f.chain, f.joint, -1});
+}
+
+// More states than this would not fit a run (memory: one verdict id per state).
+constexpr double kMaxStates = 2e7;
+
+}  // namespace
+
+double FailureRate(const Mechanism& m, const FailureRates& r, const Fault& f) {
+  const ModeRates& role = f.kind == FaultKind::kLost                 ? r.chain
+                          : m.chains[f.chain].joints[f.joint].IsActive() ? r.actuator
+                                                                         : r.passive;
+  std::optional<double> rate = role.Of(f.kind);
+  const std::string name = ComponentName(m, f);
+  for (const RateOverride& o : r.per)
+    if (o.rates.Of(f.kind) && GlobMatch(o.pattern, name)) rate = o.rates.Of(f.kind);
+  return rate.value_or(0);
+}
+
+bool ReliabilityOptions::IsValid(std::string* error) const {
+  if (max_faults < 0) {
+    *error = "max_faults " + std::to_string(max_faults) + " is negative; give K ≥ 0 or 'all'";
+    return false;
+  }
+  if (!(mission_time >= 0) || !std::isfinite(mission_time)) {
+    *error = "mission time " + Significant(mission_time, 6) + " h must be a positive number of hours";
+    return false;
+  }
+  if (time_steps < 0 || time_steps > 100000) {
+    *error = "time_steps " + std::to_string(time_steps) + " is outside 0..100000";
+    return false;
+  }
+  ScanOptions s = scan;  // what a scan checks of the rest: threads, rank_tol
+  s.max_faults = 1;
+  s.shard_index = 0;
+  s.shard_count = 1;
+  return s.IsValid(error);
+}
+
+namespace {
+
+struct Component {
+  std::vector<int> modes;  // indices into the mode list, ascending
+  int chain = 0;
+  bool is_chain = false;
+  double total_rate = 0;   // Λ, per hour
+};
+
+// The failure model at one time: log P(every component works) and, per mode,
+// log(P(mode by t) / P(component works at t)), so that a state's probability is
+// exp(log_all_work + Σ its modes' log_odds) without underflow.
+struct Weights {
+  double log_all_work = 0;
+  std::vector<double> log_odds;
+  std::vector<double> fail;  // per component, P(it failed by t)
+};
+
+Weights WeightsAt(const std::vector<Component>& components, const std::vector<ComponentMode>& modes, double t) {
+  Weights w;
+  w.log_odds.resize(modes.size());
+  for (const Component& c : components) {
+    const double lt = c.total_rate * t;
+    const double failed = -std::expm1(-lt);
+    w.log_all_work -= lt;
+    w.fail.push_back(failed);
+    for (int i : c.modes) w.log_odds[i] = std::log(modes[i].rate / c.total_rate * failed) + lt;
+  }
+  return w;
+}
+
+// P(more than K components failed), a Poisson-binomial tail without cancellation:
+// the buckets 0..K then "more", each update adding non-negative terms.
+double TailAbove(const std::vector<double>& fail, int K) {
+  std::vector<double> exactly(static_cast<size_t>(K) + 1, 0.0);
+  exactly[0] = 1;
+  double more = 0;
+  for (double f : fail) {
+    more += exactly[K] * f;
+    for (int k = K; k >= 1; --k) exactly[k] = exactly[k] * (1 - f) + exactly[k - 1] * f;
+    exactly[0] *= 1 - f;
+  }
+  return more;
+}
+
+// Every state with at most K failed components, in a fixed order: by size,
+// components in lexicographic order, modes in mixed radix. `visit(modes)`
+// gets the failed modes, ascending.
+template <typename Visit>
+void ForEachState(const std::vector<Component>& components, int K, Visit&& visit) {
+  const int n = static_cast<int>(components.size());
+  std::vector<int> chosen, digit, modes;
+  for (int k = 0; k <= K; ++k) {
+    chosen.resize(static_cast<size_t>(k));
+    std::iota(chosen.begin(), chosen.end(), 0);
+    while (true) {
+      digit.assign(static_cast<size_t>(k), 0);
+      while (true) {
+        modes.clear();
+        for (int i = 0; i < k; ++i) modes.push_back(components[chosen[i]].modes[digit[i]]);
+        visit(modes);
+        int i = k - 1;
+        for (; i >= 0; --i) {
+          if (++digit[i] < static_cast<int>(components[chosen[i]].modes.size())) break;
+          digit[i] = 0;
+        }
+        if (i < 0) break;
+      }
+      int i = k - 1;
+      while (i >= 0 && chosen[i] == n - k + i) --i;
+      if (i < 0) break;
+      ++chosen[i];
+      for (int j = i + 1; j < k; ++j) chosen[j] = chosen[j - 1] + 1;
+    }
+  }
+}
+
+// The number of states with at most K failed components: Σ_k e_k(mode counts).
+double StateCount(const std::vector<Component>& components, int K) {
+  std::vector<double> e(static_cast<size_t>(K) + 1, 0.0);
+  e[0] = 1;
+  for (const Component& c : components)
+    for (int k = K; k >= 1; --k) e[k] += e[k - 1] * static_cast<double>(c.modes.size());
+  return std::accumulate(e.begin(), e.end(), 0.0);
+}
+
+struct SetKey {
+  std::size_t operator()(const std::vector<int>& v) const {
+    std::size_t h = 1469598103934665603ull;
+    for (int x : v) h = (h ^ static_cast<std::size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+
+// The state's fault set: its lost chains, and its joint faults on the chains not lost.
+void FaultSetOf(const std::vector<int>& state, const std::vector<ComponentMode>& modes, std::vector<int>& set) {
+  set.clear();
+  for (int i : state) {
+    const Fault& f = modes[i].fault;
+    if (f.kind != FaultKind::kLost &&
+        std::any_of(state.begin(), state.end(), [&](int j) {
+          return modes[j].fault.kind == FaultKind::kLost && modes[j].fault.chain == f.chain;
+        }))
+      continue;
+    set.push_back(i);
+  }
+}
+
+// The verdict of every distinct fault set, decided once, by `threads` workers.
+std::vector<VerdictStatus> Decide(const Mechanism& m, const std::vector<std::vector<int>>& sets,
+                                  const std::vector<ComponentMode>& modes, const ReliabilityOptions& o) {
+  const TaskReference reference = ScanReference(m, o.scan.analysis);
+  std::vector<VerdictStatus> status(sets.size());
+  std::atomic<size_t> next{0};
+  auto run = [&] {
+    FastAnalyzer analyzer(m, o.scan.analysis);
+    FaultedState state;
+    FaultSet faults;
+    for (size_t i; (i = next++) < sets.size();) {
+      faults.clear();
+      for (int mode : sets[i]) faults.push_back(modes[mode].fault);
+      ApplyFaults(m, faults, state);
+      status[i] = ScanFigures(analyzer, m, state, reference, o.scan.analysis).status;
+    }
+  };
+  std::vector<std::thread> pool;
+  const int threads = std::min<int>(ThreadCount(o.scan.threads), static_cast<int>(std::max<size_t>(1, sets.size() / 64)));
+  for (int t = 1; t < threads; ++t) pool.emplace_back(run);
+  run();
+  for (std::thread& th : pool) th.join();
+  return status;
+}
+
+bool Failing(VerdictStatus s) { return s != VerdictStatus::kTolerated; }
+
+// The model: the modes that can fail (in the scan's universe, with a rate > 0)
+// grouped into components.
+void BuildModel(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o, double t,
+                std::vector<ComponentMode>& modes, std::vector<Component>& components) {
+  ScanOptions scan = o.scan;
+  scan.granularity = Granularity::kJoint;
+  std::unordered_map<std::string, int> index;
+  for (const Fault& f : FaultUniverse(m, scan)) {
+    const double rate = FailureRate(m, rates, f);
+    if (!(rate > 0)) continue;
+    ComponentMode cm;
+    cm.component = ComponentName(m, f);
+    cm.mode = f.kind;
+    cm.fault = f;
+    cm.rate = rate;
+    auto [it, added] = index.emplace(cm.component, static_cast<int>(components.size()));
+    if (added) components.push_back(Component{{}, f.chain, f.kind == FaultKind::kLost, 0});
+    cm.component_index = it->second;
+    components[it->second].modes.push_back(static_cast<int>(modes.size()));
+    components[it->second].total_rate += rate;
+    modes.push_back(cm);
+  }
+  if (modes.empty())
+    throw InputError("no component can fail: every fault of the universe (--kinds, --only) has a rate of 0 or none "
+                     "in 'reliability'");
+  for (ComponentMode& cm : modes) {
+    const double total = components[cm.component_index].total_rate;
+    cm.probability = cm.rate / total * -std::expm1(-total * t);  // competing risks
+  }
+}
+
+}  // namespace
+
+std::vector<int> ImportanceRanking(const Reliability& r) {
+  std::vector<int> order(r.modes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const ComponentMode &x = r.modes[a], &y = r.modes[b];
+    return x.fussell_vesely != y.fussell_vesely ? x.fussell_vesely > y.fussell_vesely : x.birnbaum > y.birnbaum;
+  });
+  return order;
+}
+
+Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o) {
+  RequireValid(o);
+  Reliability r;
+  r.mission_time = o.mission_time > 0 ? o.mission_time : rates.mission_time;
+  if (!(r.mission_time > 0)) throw InputError("the mission time must be positive: give --mission-time H (hours)");
+  const double T = r.mission_time;
+  std::vector<Component> components;
+  BuildModel(m, rates, o, T, r.modes, components);
+  for (const ComponentMode& cm : r.modes)
+    if (r.components.empty() || r.components.back() != cm.component) r.components.push_back(cm.component);
+  const int n = static_cast<int>(components.size());
+  const int K = std::min(o.max_faults, n);
+  r.max_faults = K;
+  if (const double count = StateCount(components, K); count > kMaxStates)
+    throw InputError("--max-faults " + std::to_string(K) + " enumerates " + Significant(count, 3) + " states, more than " +
+                     Significant(kMaxStates, 3) + "; lower K (the upper bound covers the states left out)");
+
+  // Pass 1: each state's fault set, the distinct ones numbered.
+  std::unordered_map<std::vector<int>, std::uint32_t, SetKey> ids;
+  std::vector<std::vector<int>> sets;
+  std::vector<std::uint32_t> state_set;
+  std::vector<int> set;
+  ForEachState(components, K, [&](const std::vector<int>& state) {
+    FaultSetOf(state, r.modes, set);
+    auto [it, added] = ids.emplace(set, static_cast<std::uint32_t>(sets.size()));
+    if (added) sets.push_back(set);
+    state_set.push_back(it->second);
+  });
+  ids.clear();
+  r.states = state_set.size();
+  r.verdicts = sets.size();
+  const std::vector<VerdictStatus> status = Decide(m, sets, r.modes, o);
+
+  // Pass 2: the sums at the mission time.
+  const Weights w = WeightsAt(components, r.modes, T);
+  ExactSum lost;
+  std::vector<ExactSum> per_k(static_cast<size_t>(K) + 1), with_mode(r.modes.size()), without(components.size());
+  std::vector<std::uint64_t> states_of_set(sets.size(), 0);
+  std::vector<int> failing_modes;  // the failing states' modes, flat, for the curve
+  std::vector<int> failing_sizes;
+  std::uint64_t s = 0;
+  ForEachState(components, K, [&](const std::vector<int>& state) {
+    const std::uint32_t id = state_set[s++];
+    ++states_of_set[id];
+    if (!Failing(status[id])) return;
+    double log_p = w.log_all_work;
+    for (int i : state) log_p += w.log_odds[i];
+    const double p = std::exp(log_p);
+    lost.Add(p);
+    per_k[state.size()].Add(p);
+    for (int i : state) with_mode[i].Add(p);
+    size_t next = 0;
+    for (int c = 0; c < n; ++c) {
+      if (next < state.size() && r.modes[state[next]].component_index == c) {
+        ++next;
+        continue;
+      }
+      without[c].Add(p);
+    }
+    if (o.time_steps > 0) {
+      failing_modes.insert(failing_modes.end(), state.begin(), state.end());
+      failing_sizes.push_back(static_cast<int>(state.size()));
+    }
+  });
+  r.p_lower = lost.Value();
+  r.p_upper = K >= n ? r.p_lower : std::min(1.0, r.p_lower + TailAbove(w.fail, K));
+  for (const ExactSum& e : per_k) r.per_k.push_back(e.Value());
+
+  // Importance per component-mode (README "Reliability").
+  const double p = r.p_lower;
+  for (size_t i = 0; i < r.modes.size(); ++i) {
+    ComponentMode& cm = r.modes[i];
+    const double works = std::exp(-components[cm.component_index].total_rate * T);
+    const double if_occurred = with_mode[i].Value() / cm.probability;
+    const double if_works = without[cm.component_index].Value() / works;
+    cm.birnbaum = if_occurred - if_works;
+    cm.fussell_vesely = p > 0 ? with_mode[i].Value() / p : 0;
+    cm.raw = p > 0 ? if_occurred / p : 0;
+    if (if_works > 0) cm.rrw = p / if_works;
+  }
+
+  // Minimal failing sets: failing, no failing set inside (sizes ascending).
+  std::vector<std::uint32_t> order(sets.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return sets[a].size() != sets[b].size() ? sets[a].size() < sets[b].size() : sets[a] < sets[b];
+  });
+  std::vector<std::uint32_t> minimal;
+  auto contains_minimal = [&](const std::vector<int>& x) {
+    return std::any_of(minimal.begin(), minimal.end(), [&](std::uint32_t id) {
+      return sets[id].size() < x.size() && std::includes(x.begin(), x.end(), sets[id].begin(), sets[id].end());
+    });
+  };
+  for (std::uint32_t id : order) {
+    const bool inside = contains_minimal(sets[id]);
+    if (Failing(status[id]) && !inside) minimal.push_back(id);
+    if (!Failing(status[id]) && inside) r.non_coherent_states += states_of_set[id];
+  }
+  for (std::uint32_t id : minimal) {
+    MinimalFailingSet mfs;
+    mfs.modes = sets[id];
+    mfs.status = status[id];
+    double log_p = w.log_all_work;
+    for (int i : mfs.modes) log_p += w.log_odds[i];
+    mfs.probability = std::exp(log_p);
+    mfs.share = p > 0 ? mfs.probability / p : 0;
+    r.minimal_failing_sets.push_back(mfs);
+  }
+  std::stable_sort(r.minimal_failing_sets.begin(), r.minimal_failing_sets.end(),
+                   [](const MinimalFailingSet& a, const MinimalFailingSet& b) { return a.probability > b.probability; });
+
+  // The curve: the same failing states re-weighted at each time.
+  for (int step = 1; step <= o.time_steps; ++step) {
+    const double t = T * step / o.time_steps;
+    const Weights wt = WeightsAt(components, r.modes, t);
+    ExactSum at;
+    size_t offset = 0;
+    for (int size : failing_sizes) {
+      double log_p = wt.log_all_work;
+      for (int i = 0; i < size; ++i) log_p += wt.log_odds[failing_modes[offset + static_cast<size_t>(i)]];
+      offset += static_cast<size_t>(size);
+      at.Add(std::exp(log_p));
+    }
+    const double lower = at.Value();
+    r.curve.push_back(CurvePoint{t, lower, K >= n ? lower : std::min(1.0, lower + TailAbove(wt.fail, K))});
+  }
+  return r;
+}
+
+}  // namespace ocmb

@@ -1,0 +1,16 @@
+#pragma once
+// Internal to the core's fault scans (scan.cpp, reliability.cpp): the one way a
+// fault set is judged (README "Fault scans"): against the nominal mechanism's
+// task reference, by the fast path or, with --method dense, SolveDense.
+#include "ocmb/kinematics/fast.hpp"
+
+namespace ocmb {
+
+/// The reference every fault set of a scan is measured against.
+TaskReference ScanReference(const Mechanism& mechanism, const Options& options);
+
+/// The figures and verdict of the faulted `state`.
+FastAnalyzer::Figures ScanFigures(FastAnalyzer& analyzer, const Mechanism& mechanism, const FaultedState& state,
+                                  const TaskReference& reference, const Options& options);
+
+}  // namespace ocmb
