@@ -114,6 +114,7 @@ add_library(ocmb_io
   src/io/report_json.cpp
   src/io/report_text.cpp
   src/io/report_yaml.cpp
+  src/io/reliability_report.cpp
   src/io/scan_report.cpp
   src/io/scan_shards.cpp
   src/io/scan_svg.cpp
@@ -163,6 +164,7 @@ add_executable(ocmb
   src/cli/analyze.cpp
   src/cli/validate.cpp
   src/cli/scan.cpp
+  src/cli/reliability.cpp
   src/cli/scan_args.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp

@@ -72,6 +72,12 @@ target_link_libraries(optimize_cli_test PRIVATE Eigen3::Eigen)
 add_test(NAME readme_samples_are_current
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
 
+# ocmb reliability's open-psa export read by Debian's SCRAM: the same probability
+# and importance (README "Reliability").
+add_test(NAME reliability_matches_scram
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/reliability_scram.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+          ${OCMB_TEST_TMP}/reliability_scram)
+
 # The public headers include only public headers, without cycles.
 add_test(NAME public_headers_include_graph
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/include_graph.py ${PROJECT_SOURCE_DIR})

@@ -60,6 +60,7 @@ void PrintWarnings(const io::LoadedMechanism& loaded);
 void RegisterAnalyze(CLI::App& app, int& exit_code);
 void RegisterValidate(CLI::App& app, int& exit_code);
 void RegisterScan(CLI::App& app, int& exit_code);
+void RegisterReliability(CLI::App& app, int& exit_code);
 void RegisterMerge(CLI::App& app, int& exit_code);
 void RegisterPlot(CLI::App& app, int& exit_code);
 void RegisterTrack(CLI::App& app, int& exit_code);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::RegisterAnalyze(app, exit_code);
   cli::RegisterValidate(app, exit_code);
   cli::RegisterScan(app, exit_code);
+  cli::RegisterReliability(app, exit_code);
   cli::RegisterMerge(app, exit_code);
   cli::RegisterPlot(app, exit_code);
   cli::RegisterTrack(app, exit_code);

@@ -1,0 +1,211 @@
+// Reliability reports (include/ocmb/io/reliability_report.hpp; README "Reliability").
+#include "ocmb/io/reliability_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "number_text.hpp"
+#include "ocmb/analysis.hpp"
+#include "xml_escape.hpp"
+
+namespace ocmb::io {
+
+using nlohmann::ordered_json;
+
+namespace {
+
+// A probability with the reported digits: no snapping to zero (1e-20 is a value here).
+ordered_json Probability(double x) {
+  if (!std::isfinite(x)) return nullptr;
+  return RoundedToReported(x);
+}
+
+// "1.23e-04": probabilities in the text, four significant digits.
+std::string P(double x) { return Scientific(x, 3); }
+
+// XML comments may not hold "--".
+std::string CommentText(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '-' && !out.empty() && out.back() == '-' ? ' ' : c;
+  return out;
+}
+
+std::string ModeName(const ComponentMode& m) { return m.component + ":" + ToString(m.mode); }
+
+}  // namespace
+
+ordered_json ReliabilityReportTree(const Reliability& r, const Mechanism& m, const ReliabilityOptions& o) {
+  ordered_json t;
+  t["format"] = "ocmb-reliability";
+  t["version"] = 1;
+  t["mechanism"] = m.name;
+  ordered_json kinds = ordered_json::array();
+  if (o.scan.stuck) kinds.push_back("stuck");
+  if (o.scan.torque) kinds.push_back("torque");
+  if (o.scan.lost) kinds.push_back("lost");
+  t["options"] = {{"kinds", kinds}, {"only", o.scan.only}, {"method", o.scan.analysis.method == Method::kDense ? "dense" : "fast"},
+                  {"rank_tol", o.scan.analysis.rank_tol}};
+  t["mission_time"] = Probability(r.mission_time);
+  if (o.max_faults >= kAllFaults) t["max_faults"] = "all";
+  else t["max_faults"] = r.max_faults;
+  t["components"] = r.components;
+  t["states"] = r.states;
+  t["verdicts"] = r.verdicts;
+  t["p_mission_lost"] = {{"lower", Probability(r.p_lower)}, {"upper", Probability(r.p_upper)}};
+  t["reliability"] = {{"lower", Probability(1 - r.p_upper)}, {"upper", Probability(1 - r.p_lower)}};
+  t["exact"] = r.exact();
+  ordered_json per_k = ordered_json::array();
+  for (size_t k = 0; k < r.per_k.size(); ++k) per_k.push_back({{"k", k}, {"probability", Probability(r.per_k[k])}});
+  t["per_k"] = per_k;
+  ordered_json sets = ordered_json::array();
+  for (const MinimalFailingSet& s : r.minimal_failing_sets) {
+    ordered_json faults = ordered_json::array();
+    for (int i : s.modes) faults.push_back(FaultName(m, r.modes[i].fault));
+    sets.push_back({{"faults", faults}, {"status", ToString(s.status)}, {"probability", Probability(s.probability)},
+                    {"share", Probability(s.share)}});
+  }
+  t["minimal_failing_sets"] = sets;
+  ordered_json importance = ordered_json::array();
+  for (int i : ImportanceRanking(r)) {
+    const ComponentMode& cm = r.modes[i];
+    importance.push_back({{"component", cm.component}, {"mode", ToString(cm.mode)}, {"rate", Probability(cm.rate)},
+                          {"probability", Probability(cm.probability)}, {"birnbaum", Probability(cm.birnbaum)},
+                          {"fussell_vesely", Probability(cm.fussell_vesely)}, {"raw", Probability(cm.raw)},
+                          {"rrw", cm.rrw ? Probability(*cm.rrw) : ordered_json(nullptr)}});
+  }
+  t["importance"] = importance;
+  t["non_coherent_states"] = r.non_coherent_states;
+  if (!r.curve.empty()) {
+    ordered_json curve = ordered_json::array();
+    for (const CurvePoint& c : r.curve)
+      curve.push_back({{"time", Probability(c.time)}, {"lower", Probability(c.lower)}, {"upper", Probability(c.upper)}});
+    t["curve"] = curve;
+  }
+  return t;
+}
+
+void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
+  const double lower = t["p_mission_lost"]["lower"].get<double>(), upper = t["p_mission_lost"]["upper"].get<double>();
+  out << "ocmb reliability: " << t["mechanism"].get<std::string>() << "\n";
+  out << "  mission " << Significant(t["mission_time"].get<double>(), 6) << " h; " << t["components"].size()
+      << " components, " << t["importance"].size() << " failure modes (kinds " << t["options"]["kinds"].dump()
+      << (t["options"]["only"].empty() ? "" : ", only " + t["options"]["only"].dump()) << ")\n";
+  out << "  states with up to K = " << (t["max_faults"].is_string() ? "all" : t["max_faults"].dump())
+      << " failed components: " << t["states"] << " states, " << t["verdicts"] << " fault sets decided\n\n";
+  if (t["exact"].get<bool>()) {
+    out << "p(mission lost) = " << P(lower) << " (exact)\n";
+    out << "reliability     = " << Significant(1 - lower, 9) << "\n";
+  } else {
+    out << "p(mission lost) in [" << P(lower) << ", " << P(upper) << "] (lower: the failing states enumerated; upper: "
+        << "plus every state with more than K failed components)\n";
+    out << "reliability     in [" << Significant(1 - upper, 9) << ", " << Significant(1 - lower, 9) << "]\n";
+  }
+  out << "  per k:";
+  for (const auto& k : t["per_k"]) out << "  " << k["k"] << ": " << P(k["probability"].get<double>());
+  out << "\n";
+  const auto& sets = t["minimal_failing_sets"];
+  out << "\nMinimal failing sets: " << sets.size() << " (probability that exactly these faults occur, share of p)\n";
+  size_t shown = 0;
+  for (const auto& s : sets) {
+    if (++shown > 10) {
+      out << "  … " << sets.size() - 10 << " more (--format json lists them all)\n";
+      break;
+    }
+    std::string names;
+    for (const auto& f : s["faults"]) names += (names.empty() ? "" : " + ") + f.get<std::string>();
+    out << "  " << P(s["probability"].get<double>()) << "  " << Fixed(100 * s["share"].get<double>(), 2) << " %  "
+        << names << (s["status"] == "indeterminate" ? " (indeterminate)" : "") << "\n";
+  }
+  out << "\nImportance (ranked by Fussell-Vesely; RAW = P(lost | it occurred) / p, RRW = p / P(lost | never fails)):\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-28s %10s %10s %10s %10s %10s %10s\n", "component:mode", "rate/h", "P(by T)",
+                "Birnbaum", "F-V", "RAW", "RRW");
+  out << line;
+  shown = 0;
+  for (const auto& i : t["importance"]) {
+    if (++shown > 15) {
+      out << "  … " << t["importance"].size() - 15 << " more\n";
+      break;
+    }
+    const std::string name = i["component"].get<std::string>() + ":" + i["mode"].get<std::string>();
+    const std::string rrw = i["rrw"].is_null() ? "inf" : Significant(i["rrw"].get<double>(), 4);
+    std::snprintf(line, sizeof line, "  %-28s %10s %10s %10s %10s %10s %10s\n", name.c_str(),
+                  P(i["rate"].get<double>()).c_str(), P(i["probability"].get<double>()).c_str(),
+                  P(i["birnbaum"].get<double>()).c_str(), Significant(i["fussell_vesely"].get<double>(), 4).c_str(),
+                  Significant(i["raw"].get<double>(), 4).c_str(), rrw.c_str());
+    out << line;
+  }
+  const auto non_coherent = t["non_coherent_states"].get<unsigned long long>();
+  out << "\nNon-coherent states: " << non_coherent
+      << (non_coherent == 0 ? " (the fault tree is coherent)\n" : " (tolerated states that contain a failing set)\n");
+  if (t.contains("curve")) {
+    out << "\nCurve p(t):\n  " << "time/h        lower        upper\n";
+    for (const auto& c : t["curve"]) {
+      std::snprintf(line, sizeof line, "  %-10s %12s %12s\n", Significant(c["time"].get<double>(), 6).c_str(),
+                    P(c["lower"].get<double>()).c_str(), P(c["upper"].get<double>()).c_str());
+      out << line;
+    }
+  }
+}
+
+void WriteReliabilityCsv(const Reliability& r, const Mechanism& m, const Options& options, std::ostream& out) {
+  const Analysis nominal = Analyze(m, {}, options);
+  out << "component,mode,rate_per_hour,probability,effect,dof,task_dimensions_lost,load_utilization,rate_utilization,"
+         "birnbaum,fussell_vesely\n";
+  auto csv_number = [](double x) { return std::isfinite(x) ? Significant(x, kReportedDigits) : std::string("inf"); };
+  for (int i : ImportanceRanking(r)) {
+    const ComponentMode& cm = r.modes[i];
+    const Analysis a = Analyze(m, {cm.fault}, options);
+    out << cm.component << "," << ToString(cm.mode) << "," << csv_number(cm.rate) << "," << csv_number(cm.probability)
+        << "," << ToString(a.verdict.status) << "," << a.dof << "," << nominal.task.rank.rank - a.task.rank.rank << ",";
+    if (a.capacity && a.capacity->load) out << csv_number(a.capacity->load_utilization);
+    out << ",";
+    if (a.capacity && a.capacity->rates) out << csv_number(a.capacity->rate_utilization);
+    out << "," << csv_number(cm.birnbaum) << "," << csv_number(cm.fussell_vesely) << "\n";
+  }
+}
+
+std::string OpenPsaName(const ComponentMode& cm) {
+  std::string name = cm.component + "_" + ToString(cm.mode), out;
+  for (char c : name) {
+    if (c == '.' || c == ':' || c == ' ') c = '_';
+    if (c == '-' && (out.empty() || out.back() == '-')) continue;  // no leading or doubled '-'
+    out += c;
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out;
+}
+
+void WriteOpenPsa(const Reliability& r, const Mechanism& m, std::ostream& out) {
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<!-- ocmb reliability (README \"Reliability\"): " << CommentText(m.name) << "; the mission time is "
+      << Significant(r.mission_time, 12) << " h: give it to SCRAM as its mission time -->\n"
+      << "<opsa-mef>\n  <define-fault-tree name=\"ocmb\">\n";
+  auto event = [&](int i) { return "<basic-event name=\"" + OpenPsaName(r.modes[i]) + "\"/>"; };
+  auto set_formula = [&](const MinimalFailingSet& s) {
+    if (s.modes.size() == 1) return event(s.modes[0]);
+    std::string f = "<and>";
+    for (int i : s.modes) f += event(i);
+    return f + "</and>";
+  };
+  out << "    <define-gate name=\"mission_lost\">\n      <label>the mission is lost: OR of the "
+      << r.minimal_failing_sets.size() << " minimal failing sets</label>\n      ";
+  const auto& sets = r.minimal_failing_sets;
+  if (sets.empty()) out << "<constant value=\"false\"/>";
+  else if (sets.size() == 1) out << set_formula(sets[0]);  // <or> needs two arguments
+  else {
+    out << "<or>\n";
+    for (const MinimalFailingSet& s : sets) out << "        " << set_formula(s) << "\n";
+    out << "      </or>";
+  }
+  out << "\n    </define-gate>\n  </define-fault-tree>\n  <model-data>\n";
+  for (size_t i = 0; i < r.modes.size(); ++i) {
+    const ComponentMode& cm = r.modes[i];
+    out << "    <define-basic-event name=\"" << OpenPsaName(cm) << "\">\n      <label>" << XmlEscape(ModeName(cm))
+        << "</label>\n      <exponential><float value=\"" << Significant(cm.rate, 17)
+        << "\"/><system-mission-time/></exponential>\n    </define-basic-event>\n";
+  }
+  out << "  </model-data>\n</opsa-mef>\n";
+}
+
+}  // namespace ocmb::io
