@@ -12,6 +12,7 @@
 #include "ocmb/control/controller.hpp"
 #include "ocmb/kinematics/fast.hpp"
 #include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/faults/reliability.hpp"
 #include "ocmb/faults/scan.hpp"
 
 using namespace ocmb;
@@ -153,6 +154,26 @@ double ScanSeconds(const Mechanism& m, int k, int threads, std::uint64_t& sets) 
   return seconds;
 }
 
+// README "Reliability": the UW (cubic) hexapod, every kind at joint granularity,
+// states of up to K failed components, the curve at `steps` times.
+double ReliabilitySeconds(const Mechanism& m, int k, int steps, int threads, std::uint64_t& states) {
+  FailureRates rates;
+  rates.mission_time = 87600;
+  rates.passive.stuck = 1e-7;
+  rates.actuator.stuck = 1e-6;
+  rates.actuator.torque = 3e-6;
+  rates.chain.lost = 2e-7;
+  ReliabilityOptions o;
+  o.max_faults = k;
+  o.time_steps = steps;
+  o.scan.threads = threads;
+  const auto start = std::chrono::steady_clock::now();
+  const Reliability r = AnalyzeReliability(m, rates, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  states = r.states;
+  return seconds;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -199,6 +220,10 @@ int main(int argc, char** argv) {
   const double s3_capacity = ScanSeconds(WithCapacity(hexapod, true), 3, threads, sets);
   std::printf("scan_axis_k3_capacity_s: %.3f (%llu sets, load box and rates)\n", s3_capacity,
               static_cast<unsigned long long>(sets));
+  std::uint64_t states = 0;
+  const double reliability_s = ReliabilitySeconds(hexapod, 3, 100, 1, states);
+  std::printf("reliability_uw_k3_s: %.3f (%llu states, 100 time steps, 1 thread)\n", reliability_s,
+              static_cast<unsigned long long>(states));
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("peak_rss_mb: %.1f\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
