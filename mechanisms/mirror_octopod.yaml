@@ -31,6 +31,20 @@ load:
   com: [0, 0, 0.12]                      # payload frame, m
   disturbance: [60, 60, 20, 500, 500, 250]   # ± [N·m, N·m, N·m, N, N, N] around the weight
 task: {required: [rx, ry], rates: [1.146, 1.146]}   # ± deg/s
+# Failure rates per hour: illustrative orders of magnitude, not data sheets. An
+# electromechanical actuator jams (stuck) about once in five million hours and
+# loses its drive (torque: motor, amplifier or cable; it then runs free) twice
+# as often; a flexure joint seizes far more rarely; a strut breaks or comes
+# loose (lost) about once in fifty million hours. Strut 3's older actuator
+# loses its drive ten times as often as the others. Mission: 10 years.
+reliability:
+  mission_time: 87600                    # hours
+  rates:
+    passive: {stuck: 1.0e-9}
+    actuator: {stuck: 2.0e-7, torque: 4.0e-7}
+    chain: {lost: 2.0e-8}
+  per:
+    strut3-actuator: {torque: 4.0e-6}
 scenarios:
   strut3-lost: ["strut3:lost"]
   strut3-torque: ["strut3-actuator:torque"]

@@ -85,7 +85,7 @@ add_test(NAME public_headers_include_graph
 add_test(NAME library_only_build_configures
   COMMAND ${PROJECT_SOURCE_DIR}/tests/library_only.sh ${PROJECT_SOURCE_DIR} ${OCMB_TEST_TMP}/library_only)
 set_tests_properties(library_only_build_configures PROPERTIES PASS_REGULAR_EXPRESSION "library-only build configured")
-# Every README section a comment or message cites (README "Name") is a heading of README.md.
+# Every README section that a comment or message cites by name is a heading of README.md.
 add_test(NAME readme_sections_cited_exist
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_sections.py ${PROJECT_SOURCE_DIR})
 

@@ -135,6 +135,17 @@ void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
                   Significant(i["raw"].get<double>(), 4).c_str(), rrw.c_str());
     out << line;
   }
+  // The component whose failures matter most: the largest RRW (p / P(lost | it never fails)).
+  auto rrw = [](const ordered_json& i) { return i["rrw"].is_null() ? HUGE_VAL : i["rrw"].get<double>(); };
+  const ordered_json* first = nullptr;
+  for (const auto& i : t["importance"])
+    if (!first || rrw(i) > rrw(*first)) first = &i;
+  if (first && lower > 0) {
+    const bool never = (*first)["rrw"].is_null();
+    out << "\nImprove first: " << (*first)["component"].get<std::string>() << ": if it never failed, p would be "
+        << (never ? std::string("0") : P(lower / (*first)["rrw"].get<double>())) << " instead of " << P(lower)
+        << (never ? "" : " (RRW " + Significant((*first)["rrw"].get<double>(), 4) + ")") << "\n";
+  }
   const auto non_coherent = t["non_coherent_states"].get<unsigned long long>();
   out << "\nNon-coherent states: " << non_coherent
       << (non_coherent == 0 ? " (the fault tree is coherent)\n" : " (tolerated states that contain a failing set)\n");

@@ -259,8 +259,9 @@ Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, co
   const int K = std::min(o.max_faults, n);
   r.max_faults = K;
   if (const double count = StateCount(components, K); count > kMaxStates)
-    throw InputError("--max-faults " + std::to_string(K) + " enumerates " + Significant(count, 3) + " states, more than " +
-                     Significant(kMaxStates, 3) + "; lower K (the upper bound covers the states left out)");
+    throw InputError("K = " + std::to_string(K) + " failed components enumerate " + Significant(count, 3) +
+                     " states, more than " + Significant(kMaxStates, 3) +
+                     "; lower --max-faults (the upper bound covers the states left out)");
 
   // Pass 1: each state's fault set, the distinct ones numbered.
   std::unordered_map<std::vector<int>, std::uint32_t, SetKey> ids;
