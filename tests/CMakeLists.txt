@@ -57,7 +57,7 @@ add_test(NAME capacity_rate_picture_matches_linear_programmes
           ${OCMB_TEST_TMP})
 
 # CLI tests: the real executable on the shipped files.
-foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test)
+foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test reliability_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

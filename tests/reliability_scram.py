@@ -49,49 +49,53 @@ def close(a, b):
     return abs(a - b) <= TOL * max(abs(a), abs(b))
 
 
+# (struts, kinds, --only): every platform and kind, then a tree of one minimal
+# set of one event (no <or>) and one with none (a constant false top event).
+runs = [(struts, mode, "") for struts in (6, 7, 8) for mode in ("lost", "torque", "lost,torque")]
+runs += [(6, "lost", "strut1:lost"), (8, "lost", "strut1:lost")]
 failures = cases = events = 0
-for struts in (6, 7, 8):
-    for mode in ("lost", "torque", "lost,torque"):
-        cases += 1
-        name = f"p{struts}_{mode.replace(',', '_')}"
-        path = tmp / f"{name}.yaml"
-        path.write_text(yaml.safe_dump(with_rates(platform(struts), mode, struts)))
-        args = [ocmb, "reliability", str(path), "--kinds", mode, "--max-faults", "all"]
-        report = json.loads(subprocess.run(args + ["--format", "json"], check=True, capture_output=True,
-                                           text=True).stdout)
-        assert report["exact"], name
-        if report["non_coherent_states"] != 0:
-            print(f"{name}: not coherent ({report['non_coherent_states']} states); SCRAM would differ")
-            failures += 1
-            continue
-        xml_path = tmp / f"{name}.xml"
-        subprocess.run(args + ["--format", "open-psa", "-o", str(xml_path)], check=True)
-        out_path = tmp / f"{name}.report.xml"
-        subprocess.run(["scram", "--probability", "true", "--importance", "true", "--mission-time", str(MISSION),
-                        "-l", "1000", str(xml_path), "-o", str(out_path)], check=True, capture_output=True)
-        results = ET.parse(out_path).getroot().find("results")
-        sop = results.find("sum-of-products[@name='mission_lost']")
-        p_scram, p_ocmb = float(sop.get("probability")), report["p_mission_lost"]["lower"]
-        if not close(p_scram, p_ocmb):
-            print(f"{name}: probability SCRAM {p_scram} ocmb {p_ocmb}")
-            failures += 1
-        scram_events = {e.get("name"): e for e in results.find("importance[@name='mission_lost']")}
-        ours = {(i["component"] + "_" + i["mode"]): i for i in report["importance"]}
-        # Events outside every minimal set do not appear in SCRAM's importance.
-        relevant = {k: v for k, v in ours.items() if v["birnbaum"] != 0}
-        if set(scram_events) != set(relevant):
-            print(f"{name}: events SCRAM {sorted(scram_events)} ocmb {sorted(relevant)}")
-            failures += 1
-            continue
-        for event, e in scram_events.items():
-            events += 1
-            i = ours[event]
-            for scram_key, ocmb_key in (("MIF", "birnbaum"), ("DIF", "fussell_vesely"), ("RAW", "raw"),
-                                        ("probability", "probability")):
-                if not close(float(e.get(scram_key)), i[ocmb_key]):
-                    print(f"{name}: {event} {scram_key} SCRAM {e.get(scram_key)} ocmb {ocmb_key} {i[ocmb_key]}")
-                    failures += 1
-        print(f"{name}: p = {p_ocmb:.9g} (SCRAM {p_scram}), {len(report['minimal_failing_sets'])} minimal sets, "
-              f"{len(scram_events)} events, {report['states']} states")
+for struts, mode, only in runs:
+    cases += 1
+    name = f"p{struts}_{mode.replace(',', '_')}" + ("_only" if only else "")
+    path = tmp / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(with_rates(platform(struts), mode, struts)))
+    args = [ocmb, "reliability", str(path), "--kinds", mode, "--max-faults", "all"] + (["--only", only] if only else [])
+    report = json.loads(subprocess.run(args + ["--format", "json"], check=True, capture_output=True,
+                                       text=True).stdout)
+    assert report["exact"], name
+    if report["non_coherent_states"] != 0:
+        print(f"{name}: not coherent ({report['non_coherent_states']} states); SCRAM would differ")
+        failures += 1
+        continue
+    xml_path = tmp / f"{name}.xml"
+    subprocess.run(args + ["--format", "open-psa", "-o", str(xml_path)], check=True)
+    out_path = tmp / f"{name}.report.xml"
+    subprocess.run(["scram", "--probability", "true", "--importance", "true", "--mission-time", str(MISSION),
+                    "-l", "1000", str(xml_path), "-o", str(out_path)], check=True, capture_output=True)
+    results = ET.parse(out_path).getroot().find("results")
+    sop = results.find("sum-of-products[@name='mission_lost']")
+    scram_importance = results.find("importance[@name='mission_lost']")
+    p_scram, p_ocmb = float(sop.get("probability")), report["p_mission_lost"]["lower"]
+    if not close(p_scram, p_ocmb):
+        print(f"{name}: probability SCRAM {p_scram} ocmb {p_ocmb}")
+        failures += 1
+    scram_events = {e.get("name"): e for e in (scram_importance if scram_importance is not None else [])}
+    ours = {(i["component"] + "_" + i["mode"]): i for i in report["importance"]}
+    # Events outside every minimal set do not appear in SCRAM's importance.
+    relevant = {k: v for k, v in ours.items() if v["birnbaum"] != 0}
+    if set(scram_events) != set(relevant):
+        print(f"{name}: events SCRAM {sorted(scram_events)} ocmb {sorted(relevant)}")
+        failures += 1
+        continue
+    for event, e in scram_events.items():
+        events += 1
+        i = ours[event]
+        for scram_key, ocmb_key in (("MIF", "birnbaum"), ("DIF", "fussell_vesely"), ("RAW", "raw"),
+                                    ("probability", "probability")):
+            if not close(float(e.get(scram_key)), i[ocmb_key]):
+                print(f"{name}: {event} {scram_key} SCRAM {e.get(scram_key)} ocmb {ocmb_key} {i[ocmb_key]}")
+                failures += 1
+    print(f"{name}: p = {p_ocmb:.9g} (SCRAM {p_scram}), {len(report['minimal_failing_sets'])} minimal sets, "
+          f"{len(scram_events)} events, {report['states']} states")
 print(f"{cases} mechanisms, {events} basic events compared with SCRAM, {failures} failure(s)")
 sys.exit(1 if failures else 0)
