@@ -115,6 +115,7 @@ add_library(ocmb_io
   src/io/report_text.cpp
   src/io/report_yaml.cpp
   src/io/reliability_report.cpp
+  src/io/reliability_svg.cpp
   src/io/scan_report.cpp
   src/io/scan_shards.cpp
   src/io/scan_svg.cpp

@@ -171,6 +171,9 @@ catch_discover_tests(scan_svg_test EXTRA_ARGS --warn NoTests)
 add_test(NAME scan_plot_renders
   COMMAND sh -c "'$<TARGET_FILE:ocmb>' scan '${PROJECT_SOURCE_DIR}/mechanisms/uw_hexapod.yaml' --kinds stuck --only '*-actuator' --max-faults 5 --plot '${OCMB_TEST_TMP}/scan.svg' > /dev/null && ${Python_EXECUTABLE} '${PROJECT_SOURCE_DIR}/tests/svg_check.py' '${OCMB_TEST_TMP}/scan.svg'")
 
+add_test(NAME reliability_plot_renders
+  COMMAND sh -c "'$<TARGET_FILE:ocmb>' reliability '${PROJECT_SOURCE_DIR}/mechanisms/mirror_octopod.yaml' --plot '${OCMB_TEST_TMP}/reliability.svg' > /dev/null && ${Python_EXECUTABLE} '${PROJECT_SOURCE_DIR}/tests/svg_check.py' '${OCMB_TEST_TMP}/reliability.svg'")
+
 # The Python module (python/): pytest over tests/python, one test per file, on
 # the module in the build tree and the real executable; and scripts/python itself.
 if(TARGET ocmb_python)

@@ -1,6 +1,6 @@
 // ocmb reliability FILE [--mission-time H] [--max-faults K|all] [--kinds …] [--only …]
 //                  [--time-steps N] [--threads N] [--method fast|dense] [--rank-tol X]
-//                  [--format text|json|yaml|csv|open-psa] [-o OUT]   (README "Reliability")
+//                  [--format text|json|yaml|csv|open-psa] [-o OUT] [--plot OUT.svg]   (README "Reliability")
 #include <iostream>
 
 #include "common.hpp"
@@ -13,8 +13,10 @@ namespace ocmb::cli {
 
 namespace {
 
+constexpr int kPlotSteps = 50;  // the curve --plot draws when --time-steps is not given
+
 struct ReliabilityArgs {
-  std::string file, max_faults = "3", kinds = "stuck,torque,lost", only, format = "text", output;
+  std::string file, max_faults = "3", kinds = "stuck,torque,lost", only, format = "text", output, plot;
   double mission_time = 0;
   int time_steps = 0, threads = 0;
   AnalysisArgs analysis;
@@ -63,10 +65,12 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", a->format, "text, json, yaml, csv (the FMEA table) or open-psa (a fault tree for SCRAM)")
       ->check(CLI::IsMember({"text", "json", "yaml", "csv", "open-psa"}));
   cmd->add_option("-o,--output", a->output, "write to this file instead of standard output");
+  cmd->add_option("--plot", a->plot, "also draw R(t) with both bounds (SVG; the curve at --time-steps, default 50)");
   cmd->callback([a, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);
-    const ReliabilityOptions options = ToOptions(*a);
+    ReliabilityOptions options = ToOptions(*a);
+    if (!a->plot.empty() && options.time_steps == 0) options.time_steps = kPlotSteps;
     if (!loaded.reliability)
       throw InputError("the file has no 'reliability' key: add reliability: {mission_time: HOURS, rates: {…}} "
                        "(README \"Reliability\")", a->file == "-" ? "<stdin>" : a->file);
@@ -82,6 +86,11 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
       else io::WriteReliabilityText(report, out.stream());
     }
     out.Close();
+    if (!a->plot.empty()) {
+      Output svg(a->plot);
+      io::WriteReliabilitySvg(io::ReliabilityReportTree(r, m, options), svg.stream());
+      svg.Close();
+    }
     exit_code = kOk;
   });
 }
