@@ -4,7 +4,8 @@ self-contained file (no script, nothing fetched: no src/href attribute, no
 url() or @import outside the page), every inline SVG parses; headless Chromium
 (Debian `chromium`) renders it to a screenshot that is not blank, and its DOM
 holds the verdict. A general chain's page says why it has no map; the mirror
-platform's (force and velocity limits) shows the capacity picture.
+platform's (force and velocity limits, failure rates) shows the capacity
+picture and the reliability.
 Usage: html_report_check.py OCMB SOURCE_DIR SCRATCH_DIR"""
 import os
 import re
@@ -96,12 +97,15 @@ def main(ocmb, source, scratch):
     # Limits in the file: the capacity picture too, both sets (rx, ry are its task rows).
     mirror = report(ocmb, source, os.path.join(scratch, "mirror.html"), "mechanisms/mirror_octopod.yaml",
                     "--scenario", "strut3-lost", "--kinds", "lost", "--max-faults", "1", "--map-grid", "5")
-    if self_contained(mirror, "mirror.html") != 5:
-        fail("mirror.html: expected 5 pictures (drawing, ellipses, capacity, scan, map)")
+    if self_contained(mirror, "mirror.html") != 6:
+        fail("mirror.html: expected 6 pictures (drawing, ellipses, capacity, scan, reliability, map)")
     for words in ["<h2>Capacity after faults</h2>", "Available wrench set", "Reachable task rates",
-                  'clip-path="url(#capacity-clip3)"']:
+                  'clip-path="url(#capacity-clip3)"', "<h2>Reliability</h2>", "<th>minimal failing set</th>",
+                  "strut3:lost"]:
         if words not in mirror:
             fail("mirror.html lacks %r" % words)
+    if "<h2>Reliability</h2>" in page:
+        fail("uw.html shows reliability, but its file gives no failure rates")
     if "Capacity after faults</h2>" in page:
         fail("uw.html shows capacity, but its file gives no limits")
     print("ok mirror.html")

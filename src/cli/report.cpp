@@ -1,14 +1,15 @@
 // ocmb report FILE [--fail F]… [--scenario NAME]… [scan options] [--coords rx,ry]
 //             [--map-axes x,y] [--map-grid N] -o report.html
 // One self-contained HTML page: the verdict, the tables, the drawing, the
-// ellipses, the capacity sets when the file gives limits, the scan and a map
-// (README "ocmb report").
+// ellipses, the capacity sets when the file gives limits, the scan, the
+// reliability when it gives failure rates, and a map (README "ocmb report").
 #include <sstream>
 
 #include "common.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/html_report.hpp"
 #include "ocmb/io/map_report.hpp"
+#include "ocmb/io/reliability_report.hpp"
 #include "ocmb/io/report.hpp"
 #include "ocmb/io/svg.hpp"
 #include "ocmb/control/track.hpp"
@@ -18,6 +19,8 @@
 namespace ocmb::cli {
 
 namespace {
+
+constexpr int kReportCurveSteps = 50;  // the R(t) picture's times
 
 struct ReportArgs {
   std::string file, output, coords, map_axes = "x,y";
@@ -83,6 +86,15 @@ void RegisterReport(CLI::App& app, int& exit_code) {
                                 {}, {});
     r.scan_text = ToString([&](std::ostream& s) { io::WriteScanText(r.scan, s); });
     r.scan_svg = ToString([&](std::ostream& s) { io::WriteScanSvg(r.scan, s); });
+    if (loaded.reliability) {  // README "Reliability": K = 3 and the curve, the scan's kinds and globs
+      ReliabilityOptions o;
+      o.scan = scan_options;
+      o.time_steps = kReportCurveSteps;
+      r.reliability = io::ReliabilityReportTree(AnalyzeReliability(loaded.mechanism, *loaded.reliability, o),
+                                                loaded.mechanism, o);
+      r.reliability_text = ToString([&](std::ostream& s) { io::WriteReliabilityText(r.reliability, s); });
+      r.reliability_svg = ToString([&](std::ostream& s) { io::WriteReliabilitySvg(r.reliability, s); });
+    }
     if (!loaded.hexapod_spec) {
       r.map_note = "No map: the platform is rebuilt at each pose of a slice, which needs a hexapod file.";
     } else if (LargestStroke(*loaded.hexapod_spec) <= 0) {

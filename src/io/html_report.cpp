@@ -104,6 +104,38 @@ void ScanTable(std::ostream& out, const ordered_json& s) {
   out << "</table>\n";
 }
 
+// README "Reliability": p with its bounds, the curve, the dominant minimal
+// failing sets and the importance ranking (the first rows of each).
+void ReliabilitySection(std::ostream& out, const HtmlReport& r) {
+  const ordered_json& t = r.reliability;
+  const double lower = t["p_mission_lost"]["lower"], upper = t["p_mission_lost"]["upper"];
+  out << "<h2>Reliability</h2>\n<p>Probability that the mission is lost within " << E(Value(t["mission_time"]))
+      << " h: <b>" << E(lower == upper ? Significant(lower, 4) + " (exact)"
+                                       : "between " + Significant(lower, 4) + " and " + Significant(upper, 4))
+      << "</b>, from the states with up to K = " << E(Value(t["max_faults"])) << " failed components ("
+      << E(Value(t["states"])) << " states); non-coherent states: " << E(Value(t["non_coherent_states"]))
+      << ".</p>\n";
+  Figure(out, r.reliability_svg, "reliability", "R(t) with both bounds over the mission (ocmb reliability --plot).");
+  out << "<table>\n<tr><th>minimal failing set</th><th>probability</th><th>share of p</th></tr>\n";
+  size_t shown = 0;
+  for (const auto& s : t["minimal_failing_sets"]) {
+    if (++shown > 8) break;
+    out << "<tr><td>" << E(Value(s["faults"])) << "</td><td class=\"n\">" << E(Value(s["probability"]))
+        << "</td><td class=\"n\">" << E(Fixed(100 * s["share"].get<double>(), 2) + " %") << "</td></tr>\n";
+  }
+  out << "</table>\n<table>\n<tr><th>component:mode</th><th>rate/h</th><th>P(by T)</th><th>Birnbaum</th>"
+         "<th>Fussell–Vesely</th><th>RAW</th><th>RRW</th></tr>\n";
+  shown = 0;
+  for (const auto& i : t["importance"]) {
+    if (++shown > 10) break;
+    out << "<tr><td>" << E(i["component"].get<std::string>() + ":" + i["mode"].get<std::string>()) << "</td>";
+    for (const char* key : {"rate", "probability", "birnbaum", "fussell_vesely", "raw", "rrw"})
+      out << "<td class=\"n\">" << E(i[key].is_null() ? std::string("∞") : Value(i[key])) << "</td>";
+    out << "</tr>\n";
+  }
+  out << "</table>\n";
+}
+
 }  // namespace
 
 void WriteHtmlReport(const HtmlReport& r, std::ostream& out) {
@@ -131,11 +163,14 @@ void WriteHtmlReport(const HtmlReport& r, std::ostream& out) {
   out << "<h2>Fault scan</h2>\n";
   ScanTable(out, r.scan);
   Figure(out, r.scan_svg, "scan", "Tolerated fraction and worst manipulability per number of faults (ocmb scan --plot).");
+  if (!r.reliability.is_null()) ReliabilitySection(out, r);
   out << "<h2>Workspace map</h2>\n";
   if (!r.map_svg.empty()) Figure(out, r.map_svg, "map", "The same scan at every pose of a slice (ocmb map).");
   else out << "<p>" << E(r.map_note) << "</p>\n";
   out << "<h2>Full reports</h2>\n<details><summary>ocmb analyze</summary><pre>" << E(r.text_report)
       << "</pre></details>\n<details><summary>ocmb scan</summary><pre>" << E(r.scan_text) << "</pre></details>\n";
+  if (!r.reliability.is_null())
+    out << "<details><summary>ocmb reliability</summary><pre>" << E(r.reliability_text) << "</pre></details>\n";
   out << "</body>\n</html>\n";
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// `ocmb report` (README "ocmb report"): one self-contained HTML page —
 /// inline SVG and CSS, no script, nothing fetched — with the verdict, the
-/// tables, the pictures and the scan.
+/// tables, the pictures, the scan and, when the file has failure rates, the reliability.
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -18,6 +18,10 @@ struct HtmlReport {
   std::string drawing_svg, ellipse_svg, scan_svg, map_svg, map_note;
   /// WriteCapacitySvg of the sets the file's limits give (CapacitySetsFor); empty: none.
   std::string capacity_svg, capacity_note;
+  /// ReliabilityReportTree with a curve when the file has `reliability` (README
+  /// "Reliability"), else null; its R(t) picture and text report.
+  nlohmann::ordered_json reliability;
+  std::string reliability_svg, reliability_text;
 };
 
 /// Writes the page. Each SVG goes inline (its XML declaration dropped, its ids
