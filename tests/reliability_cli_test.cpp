@@ -31,7 +31,7 @@ TEST_CASE("reliability JSON has the ocmb-reliability keys and consistent figures
   CHECK(j["format"] == "ocmb-reliability");
   CHECK(j["version"] == 1);
   const std::vector<std::string> top = {"format", "version", "mechanism", "options", "mission_time", "max_faults",
-                                        "components", "states", "verdicts", "p_mission_lost", "reliability",
+                                        "components", "states", "fault_sets", "p_mission_lost", "reliability",
                                         "exact", "per_k", "minimal_failing_sets", "importance",
                                         "non_coherent_states", "curve"};
   std::vector<std::string> keys = Keys(j);
@@ -133,4 +133,26 @@ TEST_CASE("reliability: bad input exits 2 with the fix", "[reliability-cli]") {
   CHECK(huge.err.find("lower --max-faults") != std::string::npos);
   const auto nothing = Run(kMirror + " --only 'nothing*'");
   CHECK(nothing.code == 2);
+}
+
+TEST_CASE("reliability shards merge into exactly the unsharded report", "[reliability-cli]") {
+  for (const std::string& run : {kMirror + " --time-steps 7", kMirror + " --kinds lost,torque --max-faults all",
+                                 kMirror + " --max-faults 2 --only 'strut1*,strut2*,strut3*,strut4*'"}) {
+    const auto whole = Run(run + " --format json");
+    REQUIRE(whole.code == 0);
+    for (int n : {2, 3}) {
+      std::string shards;
+      for (int i = 0; i < n; ++i) {
+        const std::string path = ocmb::test::TempPath("reliability_shard" + std::to_string(i) + ".json");
+        REQUIRE(Run(run + " --format json --shard " + std::to_string(i) + "/" + std::to_string(n) + " -o " + path).code == 0);
+        shards = path + " " + shards;  // any order
+      }
+      const auto merged = Run("merge " + shards);
+      INFO(run << ", " << n << " shards: " << merged.err);
+      REQUIRE(merged.code == 0);
+      CHECK(merged.out == whole.out);
+      CHECK(Run("merge " + ocmb::test::TempPath("reliability_shard0.json")).code == 2);  // one of n is missing
+    }
+  }
+  CHECK(Run(kMirror + " --shard 0/2").code == 2);  // shards write JSON
 }

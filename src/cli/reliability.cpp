@@ -1,6 +1,7 @@
 // ocmb reliability FILE [--mission-time H] [--max-faults K|all] [--kinds …] [--only …]
-//                  [--time-steps N] [--threads N] [--method fast|dense] [--rank-tol X]
+//                  [--time-steps N] [--threads N] [--shard I/N] [--method fast|dense] [--rank-tol X]
 //                  [--format text|json|yaml|csv|open-psa] [-o OUT] [--plot OUT.svg]   (README "Reliability")
+#include <cstdio>
 #include <iostream>
 
 #include "common.hpp"
@@ -16,7 +17,7 @@ namespace {
 constexpr int kPlotSteps = 50;  // the curve --plot draws when --time-steps is not given
 
 struct ReliabilityArgs {
-  std::string file, max_faults = "3", kinds = "stuck,torque,lost", only, format = "text", output, plot;
+  std::string file, max_faults = "3", kinds = "stuck,torque,lost", only, format = "text", output, plot, shard = "0/1";
   double mission_time = 0;
   int time_steps = 0, threads = 0;
   AnalysisArgs analysis;
@@ -40,6 +41,9 @@ ReliabilityOptions ToOptions(const ReliabilityArgs& a) {
                        "command line");
     }
   }
+  char extra = 0;
+  if (std::sscanf(a.shard.c_str(), "%d/%d%c", &o.shard_index, &o.shard_count, &extra) != 2)
+    throw InputError("--shard '" + a.shard + "': write I/N with 0 ≤ I < N, e.g. --shard 0/4", "command line");
   o.mission_time = a.mission_time;
   o.time_steps = a.time_steps;
   RequireValid(o, "command line");
@@ -61,6 +65,7 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-steps", a->time_steps, "also the curve p(t) at N times up to the mission time")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--threads", a->threads, "worker threads (default: all cores); output does not depend on it");
+  cmd->add_option("--shard", a->shard, "I/N: this run takes every N-th state from the I-th (JSON); combine with 'ocmb merge'");
   AddAnalysisOptions(cmd, a->analysis);
   cmd->add_option("--format", a->format, "text, json, yaml, csv (the FMEA table) or open-psa (a fault tree for SCRAM)")
       ->check(CLI::IsMember({"text", "json", "yaml", "csv", "open-psa"}));
@@ -70,6 +75,8 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);
     ReliabilityOptions options = ToOptions(*a);
+    if (options.shard_count > 1 && a->format != "json")
+      throw InputError("--shard writes the JSON that 'ocmb merge' adds up: give --format json", "command line");
     if (!a->plot.empty() && options.time_steps == 0) options.time_steps = kPlotSteps;
     if (!loaded.reliability)
       throw InputError("the file has no 'reliability' key: add reliability: {mission_time: HOURS, rates: {…}} "
@@ -78,9 +85,9 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
     const Reliability r = AnalyzeReliability(m, *loaded.reliability, options);
     Output out(a->output);
     if (a->format == "csv") io::WriteReliabilityCsv(r, m, options.scan.analysis, out.stream());
-    else if (a->format == "open-psa") io::WriteOpenPsa(r, m, out.stream());
+    else if (a->format == "open-psa") io::WriteOpenPsa(r, out.stream());
     else {
-      const nlohmann::ordered_json report = io::ReliabilityReportTree(r, m, options);
+      const nlohmann::ordered_json report = io::ReliabilityReportTree(r, options);
       if (a->format == "json") out.stream() << report.dump(2) << "\n";
       else if (a->format == "yaml") io::WriteYaml(report, out.stream());
       else io::WriteReliabilityText(report, out.stream());
@@ -88,7 +95,7 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
     out.Close();
     if (!a->plot.empty()) {
       Output svg(a->plot);
-      io::WriteReliabilitySvg(io::ReliabilityReportTree(r, m, options), svg.stream());
+      io::WriteReliabilitySvg(io::ReliabilityReportTree(r, options), svg.stream());
       svg.Close();
     }
     exit_code = kOk;

@@ -90,8 +90,7 @@ void RegisterReport(CLI::App& app, int& exit_code) {
       ReliabilityOptions o;
       o.scan = scan_options;
       o.time_steps = kReportCurveSteps;
-      r.reliability = io::ReliabilityReportTree(AnalyzeReliability(loaded.mechanism, *loaded.reliability, o),
-                                                loaded.mechanism, o);
+      r.reliability = io::ReliabilityReportTree(AnalyzeReliability(loaded.mechanism, *loaded.reliability, o), o);
       r.reliability_text = ToString([&](std::ostream& s) { io::WriteReliabilityText(r.reliability, s); });
       r.reliability_svg = ToString([&](std::ostream& s) { io::WriteReliabilitySvg(r.reliability, s); });
     }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "number_text.hpp"
+#include "ocmb/error.hpp"
 #include "ocmb/analysis.hpp"
 #include "xml_escape.hpp"
 
@@ -32,13 +33,40 @@ std::string CommentText(const std::string& text) {
 
 std::string ModeName(const ComponentMode& m) { return m.component + ":" + ToString(m.mode); }
 
+// Exact: the digits that give the same double back.
+std::string Exact(double x) { return Significant(x, 17); }
+
+ordered_json Hex(const std::vector<ExactSum>& sums) {
+  ordered_json out = ordered_json::array();
+  for (const ExactSum& s : sums) out.push_back(s.ToHex());
+  return out;
+}
+
+// What `ocmb merge` needs of a shard (README "Reliability", shards): the model
+// with exact rates and the exact sums; the figures beside it are the shard's own.
+ordered_json ShardTree(const Reliability& r) {
+  ordered_json modes = ordered_json::array();
+  for (const ComponentMode& cm : r.modes)
+    modes.push_back({{"name", cm.name}, {"component", cm.component}, {"component_index", cm.component_index},
+                     {"mode", ToString(cm.mode)}, {"rate", Exact(cm.rate)}});
+  ordered_json minimal = ordered_json::array();
+  for (const MinimalFailingSet& m : r.sums.minimal) minimal.push_back({{"modes", m.modes}, {"status", ToString(m.status)}});
+  const ReliabilitySums& s = r.sums;
+  return {{"index", r.shard_index}, {"count", r.shard_count}, {"mission_time", Exact(r.mission_time)},
+          {"k", r.max_faults}, {"time_steps", r.time_steps}, {"modes", modes},
+          {"sums", {{"lost", s.lost.ToHex()}, {"per_k", Hex(s.per_k)}, {"with_mode", Hex(s.with_mode)},
+                    {"without", Hex(s.without)}, {"curve", Hex(s.curve)}, {"states", s.states},
+                    {"non_coherent_states", s.non_coherent_states}}},
+          {"minimal", minimal}};
+}
+
 }  // namespace
 
-ordered_json ReliabilityReportTree(const Reliability& r, const Mechanism& m, const ReliabilityOptions& o) {
+ordered_json ReliabilityReportTree(const Reliability& r, const ReliabilityOptions& o) {
   ordered_json t;
   t["format"] = "ocmb-reliability";
   t["version"] = 1;
-  t["mechanism"] = m.name;
+  t["mechanism"] = r.mechanism;
   ordered_json kinds = ordered_json::array();
   if (o.scan.stuck) kinds.push_back("stuck");
   if (o.scan.torque) kinds.push_back("torque");
@@ -50,7 +78,7 @@ ordered_json ReliabilityReportTree(const Reliability& r, const Mechanism& m, con
   else t["max_faults"] = r.max_faults;
   t["components"] = r.components;
   t["states"] = r.states;
-  t["verdicts"] = r.verdicts;
+  t["fault_sets"] = r.fault_sets;
   t["p_mission_lost"] = {{"lower", Probability(r.p_lower)}, {"upper", Probability(r.p_upper)}};
   t["reliability"] = {{"lower", Probability(1 - r.p_upper)}, {"upper", Probability(1 - r.p_lower)}};
   t["exact"] = r.exact();
@@ -60,7 +88,7 @@ ordered_json ReliabilityReportTree(const Reliability& r, const Mechanism& m, con
   ordered_json sets = ordered_json::array();
   for (const MinimalFailingSet& s : r.minimal_failing_sets) {
     ordered_json faults = ordered_json::array();
-    for (int i : s.modes) faults.push_back(FaultName(m, r.modes[i].fault));
+    for (int i : s.modes) faults.push_back(r.modes[i].name);
     sets.push_back({{"faults", faults}, {"status", ToString(s.status)}, {"probability", Probability(s.probability)},
                     {"share", Probability(s.share)}});
   }
@@ -81,6 +109,7 @@ ordered_json ReliabilityReportTree(const Reliability& r, const Mechanism& m, con
       curve.push_back({{"time", Probability(c.time)}, {"lower", Probability(c.lower)}, {"upper", Probability(c.upper)}});
     t["curve"] = curve;
   }
+  if (r.shard_count > 1) t["shard"] = ShardTree(r);
   return t;
 }
 
@@ -91,7 +120,12 @@ void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
       << " components, " << t["importance"].size() << " failure modes (kinds " << t["options"]["kinds"].dump()
       << (t["options"]["only"].empty() ? "" : ", only " + t["options"]["only"].dump()) << ")\n";
   out << "  states with up to K = " << (t["max_faults"].is_string() ? "all" : t["max_faults"].dump())
-      << " failed components: " << t["states"] << " states, " << t["verdicts"] << " fault sets decided\n\n";
+      << " failed components: " << t["states"] << " states, " << t["fault_sets"]
+      << " distinct fault sets (each decided once)\n";
+  if (t.contains("shard"))
+    out << "  shard " << t["shard"]["index"] << " of " << t["shard"]["count"]
+        << ": the figures below are this shard's part; 'ocmb merge' adds the shards' JSON\n";
+  out << "\n";
   if (t["exact"].get<bool>()) {
     out << "p(mission lost) = " << P(lower) << " (exact)\n";
     out << "reliability     = " << Significant(1 - lower, 9) << "\n";
@@ -187,9 +221,9 @@ std::string OpenPsaName(const ComponentMode& cm) {
   return out;
 }
 
-void WriteOpenPsa(const Reliability& r, const Mechanism& m, std::ostream& out) {
+void WriteOpenPsa(const Reliability& r, std::ostream& out) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<!-- ocmb reliability (README \"Reliability\"): " << CommentText(m.name) << "; the mission time is "
+      << "<!-- ocmb reliability (README \"Reliability\"): " << CommentText(r.mechanism) << "; the mission time is "
       << Significant(r.mission_time, 12) << " h: give it to SCRAM as its mission time -->\n"
       << "<opsa-mef>\n  <define-fault-tree name=\"ocmb\">\n";
   auto event = [&](int i) { return "<basic-event name=\"" + OpenPsaName(r.modes[i]) + "\"/>"; };
@@ -217,6 +251,85 @@ void WriteOpenPsa(const Reliability& r, const Mechanism& m, std::ostream& out) {
         << "\"/><system-mission-time/></exponential>\n    </define-basic-event>\n";
   }
   out << "  </model-data>\n</opsa-mef>\n";
+}
+
+namespace {
+
+std::vector<ExactSum> SumsOf(const ordered_json& hex, const std::string& name) {
+  std::vector<ExactSum> out(hex.size());
+  for (size_t i = 0; i < hex.size(); ++i)
+    if (!hex[i].is_string() || !ExactSum::FromHex(hex[i].get<std::string>(), &out[i]))
+      throw InputError(name + ": a shard's sum is not a hexadecimal exact sum");
+  return out;
+}
+
+}  // namespace
+
+ordered_json MergeReliabilityReports(const std::vector<ordered_json>& shards, const std::vector<std::string>& names) {
+  for (size_t i = 0; i < shards.size(); ++i)
+    if (!shards[i].is_object() || !shards[i].contains("shard") || shards[i].value("format", "") != "ocmb-reliability")
+      throw InputError(names[i] + ": not a reliability shard (write it with 'ocmb reliability FILE --shard I/N --format json')");
+  const ordered_json& first = shards.at(0);
+  const auto count = static_cast<size_t>(first["shard"]["count"].get<int>());
+  if (shards.size() != count)
+    throw InputError("merge: " + std::to_string(shards.size()) + " reliability shard(s) given of " + std::to_string(count) +
+                     "; give all of them, 0/" + std::to_string(count) + " to " + std::to_string(count - 1) + "/" +
+                     std::to_string(count));
+  std::vector<bool> seen(count, false);
+  Reliability r;
+  r.mechanism = first["mechanism"].get<std::string>();
+  const ordered_json& shard = first["shard"];
+  r.mission_time = std::strtod(shard["mission_time"].get<std::string>().c_str(), nullptr);
+  r.max_faults = shard["k"].get<int>();
+  r.time_steps = shard["time_steps"].get<int>();
+  r.components = first["components"].get<std::vector<std::string>>();
+  r.fault_sets = first["fault_sets"].get<std::uint64_t>();
+  for (const auto& m : shard["modes"]) {
+    ComponentMode cm;
+    cm.name = m["name"].get<std::string>();
+    cm.component = m["component"].get<std::string>();
+    cm.component_index = m["component_index"].get<int>();
+    StringToFaultKind(m["mode"].get<std::string>(), &cm.mode);
+    cm.rate = std::strtod(m["rate"].get<std::string>().c_str(), nullptr);
+    r.modes.push_back(cm);
+  }
+  for (size_t i = 0; i < shards.size(); ++i) {
+    const ordered_json& t = shards[i];
+    const std::string& name = names[i];
+    const ordered_json& s = t["shard"];
+    for (const char* key : {"count", "mission_time", "k", "time_steps", "modes"})
+      if (s[key] != shard[key])
+        throw InputError(name + ": its shard." + key + " differs from " + names[0] + "'s: shards of one run only");
+    for (const char* key : {"mechanism", "options", "max_faults", "components", "fault_sets"})
+      if (t[key] != first[key])
+        throw InputError(name + ": its " + std::string(key) + " differs from " + names[0] + "'s: shards of one run only");
+    const auto index = static_cast<size_t>(s["index"].get<int>());
+    if (index >= count || seen[index])
+      throw InputError(name + ": shard " + std::to_string(index) + "/" + std::to_string(count) + " is given twice or out of range");
+    seen[index] = true;
+    ReliabilitySums part;
+    const ordered_json& sums = s["sums"];
+    std::vector<ExactSum> lost = SumsOf(ordered_json::array({sums["lost"]}), name);
+    part.lost = lost[0];
+    part.per_k = SumsOf(sums["per_k"], name);
+    part.with_mode = SumsOf(sums["with_mode"], name);
+    part.without = SumsOf(sums["without"], name);
+    part.curve = SumsOf(sums["curve"], name);
+    part.states = sums["states"].get<std::uint64_t>();
+    part.non_coherent_states = sums["non_coherent_states"].get<std::uint64_t>();
+    for (const auto& m : s["minimal"]) {
+      MinimalFailingSet mfs;
+      mfs.modes = m["modes"].get<std::vector<int>>();
+      StringToVerdictStatus(m["status"].get<std::string>(), &mfs.status);
+      part.minimal.push_back(mfs);
+    }
+    r.sums.Add(part);
+  }
+  FinishReliability(r);
+  ordered_json merged = ReliabilityReportTree(r, ReliabilityOptions{});
+  merged["options"] = first["options"];  // as the run wrote them
+  merged["max_faults"] = first["max_faults"];
+  return merged;
 }
 
 }  // namespace ocmb::io

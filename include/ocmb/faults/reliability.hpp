@@ -46,11 +46,13 @@ struct ReliabilityOptions {
   int max_faults = 3;        ///< K: states with at most K failed components; kAllFaults: every state
   double mission_time = 0;   ///< hours; 0: the file's
   int time_steps = 0;        ///< the curve p(t) at N times up to the mission time; 0: none
+  int shard_index = 0, shard_count = 1;  ///< this shard owns state i iff i mod count = index
   bool IsValid(std::string* error) const;
 };
 
 /// One component-mode (a basic event): a joint's stuck or torque fault, or a chain's loss.
 struct ComponentMode {
+  std::string name;       ///< the fault's name (FaultName): `strut4-top`, `strut4-actuator:torque`, `strut4:lost`
   std::string component;  ///< `strut4-top`, `strut4`
   FaultKind mode = FaultKind::kStuck;
   Fault fault;            ///< the fault it causes
@@ -73,7 +75,22 @@ struct CurvePoint {
   double time = 0, lower = 0, upper = 0;  ///< hours; p(mission lost by time) bounds
 };
 
+/// What shards add up (README "Reliability"): exact sums over the failing states
+/// a shard owns, and the minimal failing sets it found (any order, repeats allowed).
+struct ReliabilitySums {
+  ExactSum lost;
+  std::vector<ExactSum> per_k;      ///< [k], k = 0..K
+  std::vector<ExactSum> with_mode;  ///< [mode]: the failing states in which it occurred
+  std::vector<ExactSum> without;    ///< [component]: the failing states in which it works
+  std::vector<ExactSum> curve;      ///< [time step]: the failing states at that time
+  std::uint64_t states = 0, non_coherent_states = 0;
+  std::vector<MinimalFailingSet> minimal;  ///< modes and status only
+  /// Another shard's: sums and counts add, minimal sets join.
+  void Add(const ReliabilitySums& other);
+};
+
 struct Reliability {
+  std::string mechanism;
   double mission_time = 0;
   int max_faults = 0;                  ///< K as run (≤ the number of components)
   std::vector<std::string> components; ///< every component that can fail, in universe order
@@ -82,14 +99,23 @@ struct Reliability {
   bool exact() const { return p_lower == p_upper; }
   std::vector<double> per_k;           ///< [k] = P(failing states with exactly k failed components), k = 0..K
   std::vector<MinimalFailingSet> minimal_failing_sets;  ///< largest probability first
-  std::uint64_t states = 0;            ///< enumerated
-  std::uint64_t verdicts = 0;          ///< distinct fault sets decided
+  std::uint64_t states = 0;            ///< enumerated (by this shard)
+  std::uint64_t fault_sets = 0;        ///< distinct fault sets of every state enumerated
+  std::uint64_t verdicts = 0;          ///< fault sets this run decided (each once)
   std::uint64_t non_coherent_states = 0;  ///< tolerated states that contain a failing set
   std::vector<CurvePoint> curve;       ///< with time_steps
+  int time_steps = 0;
+  int shard_index = 0, shard_count = 1;
+  ReliabilitySums sums;                ///< what the figures above come from
 };
 
 /// Indices into `modes`, Fussell–Vesely largest first, then Birnbaum, then universe order.
 std::vector<int> ImportanceRanking(const Reliability& reliability);
+
+/// The figures of `r` from r.sums and the model (r.modes' names, components,
+/// rates; r.mission_time, max_faults, time_steps, components): what a run and
+/// a merge of shards both finish with, so that merged equals unsharded.
+void FinishReliability(Reliability& r);
 
 /// Enumerates every state with at most K failed components and sums P over the
 /// failing ones (README "Reliability"). Throws InputError when no component can

@@ -5,14 +5,20 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "ocmb/faults/reliability.hpp"
 
 namespace ocmb::io {
 
-/// The report as a key tree; `all` when K was asked as `all` (written "all").
-nlohmann::ordered_json ReliabilityReportTree(const Reliability& reliability, const Mechanism& mechanism,
-                                             const ReliabilityOptions& options);
+/// The report as a key tree (`max_faults` "all" when the options ask for every
+/// state); a shard's (shard_count > 1) carries `shard`: its exact sums and model.
+nlohmann::ordered_json ReliabilityReportTree(const Reliability& reliability, const ReliabilityOptions& options);
+
+/// The JSON reports of shards 0..N−1 of one run combined into exactly the report
+/// the unsharded run writes. Throws InputError when they do not belong together.
+nlohmann::ordered_json MergeReliabilityReports(const std::vector<nlohmann::ordered_json>& shards,
+                                               const std::vector<std::string>& names);
 
 void WriteReliabilityText(const nlohmann::ordered_json& report, std::ostream& out);
 
@@ -30,6 +36,6 @@ std::string OpenPsaName(const ComponentMode& mode);
 /// The fault tree: top event `mission_lost` = OR of the minimal failing sets
 /// (AND of basic events), one basic event per component-mode with an
 /// exponential rate and the system mission time (give it as --mission-time).
-void WriteOpenPsa(const Reliability& reliability, const Mechanism& mechanism, std::ostream& out);
+void WriteOpenPsa(const Reliability& reliability, std::ostream& out);
 
 }  // namespace ocmb::io

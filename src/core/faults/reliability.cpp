@@ -60,10 +60,10 @@ bool ReliabilityOptions::IsValid(std::string* error) const {
     *error = "time_steps " + std::to_string(time_steps) + " is outside 0..100000";
     return false;
   }
-  ScanOptions s = scan;  // what a scan checks of the rest: threads, rank_tol
+  ScanOptions s = scan;  // what a scan checks of the rest: threads, rank_tol, the shard
   s.max_faults = 1;
-  s.shard_index = 0;
-  s.shard_count = 1;
+  s.shard_index = shard_index;
+  s.shard_count = shard_count;
   return s.IsValid(error);
 }
 
@@ -175,17 +175,23 @@ void FaultSetOf(const std::vector<int>& state, const std::vector<ComponentMode>&
   }
 }
 
-// The verdict of every distinct fault set, decided once, by `threads` workers.
+// The verdict of each fault set in `sets` whose `needed` is set, decided once,
+// by `threads` workers (the others stay tolerated and unused).
 std::vector<VerdictStatus> Decide(const Mechanism& m, const std::vector<std::vector<int>>& sets,
-                                  const std::vector<ComponentMode>& modes, const ReliabilityOptions& o) {
+                                  const std::vector<char>& needed, const std::vector<ComponentMode>& modes,
+                                  const ReliabilityOptions& o) {
   const TaskReference reference = ScanReference(m, o.scan.analysis);
-  std::vector<VerdictStatus> status(sets.size());
+  std::vector<VerdictStatus> status(sets.size(), VerdictStatus::kTolerated);
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < sets.size(); ++i)
+    if (needed[i]) todo.push_back(i);
   std::atomic<size_t> next{0};
   auto run = [&] {
     FastAnalyzer analyzer(m, o.scan.analysis);
     FaultedState state;
     FaultSet faults;
-    for (size_t i; (i = next++) < sets.size();) {
+    for (size_t j; (j = next++) < todo.size();) {
+      const size_t i = todo[j];
       faults.clear();
       for (int mode : sets[i]) faults.push_back(modes[mode].fault);
       ApplyFaults(m, faults, state);
@@ -193,7 +199,7 @@ std::vector<VerdictStatus> Decide(const Mechanism& m, const std::vector<std::vec
     }
   };
   std::vector<std::thread> pool;
-  const int threads = std::min<int>(ThreadCount(o.scan.threads), static_cast<int>(std::max<size_t>(1, sets.size() / 64)));
+  const int threads = std::min<int>(ThreadCount(o.scan.threads), static_cast<int>(std::max<size_t>(1, todo.size() / 64)));
   for (int t = 1; t < threads; ++t) pool.emplace_back(run);
   run();
   for (std::thread& th : pool) th.join();
@@ -204,36 +210,72 @@ bool Failing(VerdictStatus s) { return s != VerdictStatus::kTolerated; }
 
 // The model: the modes that can fail (in the scan's universe, with a rate > 0)
 // grouped into components.
-void BuildModel(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o, double t,
-                std::vector<ComponentMode>& modes, std::vector<Component>& components) {
+std::vector<ComponentMode> BuildModes(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o) {
   ScanOptions scan = o.scan;
   scan.granularity = Granularity::kJoint;
   std::unordered_map<std::string, int> index;
+  std::vector<ComponentMode> modes;
   for (const Fault& f : FaultUniverse(m, scan)) {
     const double rate = FailureRate(m, rates, f);
     if (!(rate > 0)) continue;
     ComponentMode cm;
+    cm.name = FaultName(m, f);
     cm.component = ComponentName(m, f);
     cm.mode = f.kind;
     cm.fault = f;
     cm.rate = rate;
-    auto [it, added] = index.emplace(cm.component, static_cast<int>(components.size()));
-    if (added) components.push_back(Component{{}, f.chain, f.kind == FaultKind::kLost, 0});
-    cm.component_index = it->second;
-    components[it->second].modes.push_back(static_cast<int>(modes.size()));
-    components[it->second].total_rate += rate;
+    cm.component_index = index.emplace(cm.component, static_cast<int>(index.size())).first->second;
     modes.push_back(cm);
   }
   if (modes.empty())
     throw InputError("no component can fail: every fault of the universe (--kinds, --only) has a rate of 0 or none "
                      "in 'reliability'");
-  for (ComponentMode& cm : modes) {
-    const double total = components[cm.component_index].total_rate;
-    cm.probability = cm.rate / total * -std::expm1(-total * t);  // competing risks
+  return modes;
+}
+
+// The components of `modes`, their total rates summed in mode order (the same
+// doubles in a run and in a merge).
+std::vector<Component> ComponentsOf(const std::vector<ComponentMode>& modes) {
+  std::vector<Component> components;
+  for (size_t i = 0; i < modes.size(); ++i) {
+    const ComponentMode& cm = modes[i];
+    if (cm.component_index >= static_cast<int>(components.size()))
+      components.resize(static_cast<size_t>(cm.component_index) + 1);
+    Component& c = components[cm.component_index];
+    c.modes.push_back(static_cast<int>(i));
+    c.chain = cm.fault.chain;
+    c.is_chain = cm.mode == FaultKind::kLost;
+    c.total_rate += cm.rate;
   }
+  return components;
+}
+
+// Minimal failing sets ordered for the report: the reported (rounded)
+// probability, largest first, then size, then the modes' order; so a merge of
+// shards, which sees the rounded values, orders them alike.
+bool ReportOrder(const MinimalFailingSet& a, const MinimalFailingSet& b) {
+  const double pa = RoundedToReported(a.probability), pb = RoundedToReported(b.probability);
+  if (pa != pb) return pa > pb;
+  if (a.modes.size() != b.modes.size()) return a.modes.size() < b.modes.size();
+  return a.modes < b.modes;
 }
 
 }  // namespace
+
+void ReliabilitySums::Add(const ReliabilitySums& o) {
+  lost.Add(o.lost);
+  auto add = [](std::vector<ExactSum>& to, const std::vector<ExactSum>& from) {
+    if (to.size() < from.size()) to.resize(from.size());
+    for (size_t i = 0; i < from.size(); ++i) to[i].Add(from[i]);
+  };
+  add(per_k, o.per_k);
+  add(with_mode, o.with_mode);
+  add(without, o.without);
+  add(curve, o.curve);
+  states += o.states;
+  non_coherent_states += o.non_coherent_states;
+  minimal.insert(minimal.end(), o.minimal.begin(), o.minimal.end());
+}
 
 std::vector<int> ImportanceRanking(const Reliability& r) {
   std::vector<int> order(r.modes.size());
@@ -245,122 +287,170 @@ std::vector<int> ImportanceRanking(const Reliability& r) {
   return order;
 }
 
-Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o) {
-  RequireValid(o);
-  Reliability r;
-  r.mission_time = o.mission_time > 0 ? o.mission_time : rates.mission_time;
-  if (!(r.mission_time > 0)) throw InputError("the mission time must be positive: give --mission-time H (hours)");
-  const double T = r.mission_time;
-  std::vector<Component> components;
-  BuildModel(m, rates, o, T, r.modes, components);
-  for (const ComponentMode& cm : r.modes)
-    if (r.components.empty() || r.components.back() != cm.component) r.components.push_back(cm.component);
+void FinishReliability(Reliability& r) {
+  const std::vector<Component> components = ComponentsOf(r.modes);
   const int n = static_cast<int>(components.size());
-  const int K = std::min(o.max_faults, n);
-  r.max_faults = K;
-  if (const double count = StateCount(components, K); count > kMaxStates)
-    throw InputError("K = " + std::to_string(K) + " failed components enumerate " + Significant(count, 3) +
-                     " states, more than " + Significant(kMaxStates, 3) +
-                     "; lower --max-faults (the upper bound covers the states left out)");
-
-  // Pass 1: each state's fault set, the distinct ones numbered.
-  std::unordered_map<std::vector<int>, std::uint32_t, SetKey> ids;
-  std::vector<std::vector<int>> sets;
-  std::vector<std::uint32_t> state_set;
-  std::vector<int> set;
-  ForEachState(components, K, [&](const std::vector<int>& state) {
-    FaultSetOf(state, r.modes, set);
-    auto [it, added] = ids.emplace(set, static_cast<std::uint32_t>(sets.size()));
-    if (added) sets.push_back(set);
-    state_set.push_back(it->second);
-  });
-  ids.clear();
-  r.states = state_set.size();
-  r.verdicts = sets.size();
-  const std::vector<VerdictStatus> status = Decide(m, sets, r.modes, o);
-
-  // Pass 2: the sums at the mission time.
+  const int K = r.max_faults;
+  const double T = r.mission_time;
+  ReliabilitySums& sums = r.sums;
+  sums.per_k.resize(static_cast<size_t>(K) + 1);
+  sums.with_mode.resize(r.modes.size());
+  sums.without.resize(components.size());
+  sums.curve.resize(static_cast<size_t>(r.time_steps));
   const Weights w = WeightsAt(components, r.modes, T);
-  ExactSum lost;
-  std::vector<ExactSum> per_k(static_cast<size_t>(K) + 1), with_mode(r.modes.size()), without(components.size());
-  std::vector<std::uint64_t> states_of_set(sets.size(), 0);
-  std::vector<int> failing_modes;  // the failing states' modes, flat, for the curve
-  std::vector<int> failing_sizes;
-  std::uint64_t s = 0;
-  ForEachState(components, K, [&](const std::vector<int>& state) {
-    const std::uint32_t id = state_set[s++];
-    ++states_of_set[id];
-    if (!Failing(status[id])) return;
-    double log_p = w.log_all_work;
-    for (int i : state) log_p += w.log_odds[i];
-    const double p = std::exp(log_p);
-    lost.Add(p);
-    per_k[state.size()].Add(p);
-    for (int i : state) with_mode[i].Add(p);
-    size_t next = 0;
-    for (int c = 0; c < n; ++c) {
-      if (next < state.size() && r.modes[state[next]].component_index == c) {
-        ++next;
-        continue;
-      }
-      without[c].Add(p);
-    }
-    if (o.time_steps > 0) {
-      failing_modes.insert(failing_modes.end(), state.begin(), state.end());
-      failing_sizes.push_back(static_cast<int>(state.size()));
-    }
-  });
-  r.p_lower = lost.Value();
+  for (ComponentMode& cm : r.modes) {
+    const double total = components[cm.component_index].total_rate;
+    cm.probability = cm.rate / total * -std::expm1(-total * T);  // competing risks
+  }
+  r.states = sums.states;
+  r.non_coherent_states = sums.non_coherent_states;
+  r.p_lower = sums.lost.Value();
   r.p_upper = K >= n ? r.p_lower : std::min(1.0, r.p_lower + TailAbove(w.fail, K));
-  for (const ExactSum& e : per_k) r.per_k.push_back(e.Value());
+  r.per_k.clear();
+  for (const ExactSum& e : sums.per_k) r.per_k.push_back(e.Value());
 
   // Importance per component-mode (README "Reliability").
   const double p = r.p_lower;
   for (size_t i = 0; i < r.modes.size(); ++i) {
     ComponentMode& cm = r.modes[i];
     const double works = std::exp(-components[cm.component_index].total_rate * T);
-    const double if_occurred = with_mode[i].Value() / cm.probability;
-    const double if_works = without[cm.component_index].Value() / works;
+    const double if_occurred = sums.with_mode[i].Value() / cm.probability;
+    const double if_works = sums.without[cm.component_index].Value() / works;
     cm.birnbaum = if_occurred - if_works;
-    cm.fussell_vesely = p > 0 ? with_mode[i].Value() / p : 0;
+    cm.fussell_vesely = p > 0 ? sums.with_mode[i].Value() / p : 0;
     cm.raw = p > 0 ? if_occurred / p : 0;
+    cm.rrw.reset();
     if (if_works > 0) cm.rrw = p / if_works;
   }
 
-  // Minimal failing sets: failing, no failing set inside (sizes ascending).
-  std::vector<std::uint32_t> order(sets.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return sets[a].size() != sets[b].size() ? sets[a].size() < sets[b].size() : sets[a] < sets[b];
-  });
-  std::vector<std::uint32_t> minimal;
-  auto contains_minimal = [&](const std::vector<int>& x) {
-    return std::any_of(minimal.begin(), minimal.end(), [&](std::uint32_t id) {
-      return sets[id].size() < x.size() && std::includes(x.begin(), x.end(), sets[id].begin(), sets[id].end());
-    });
-  };
-  for (std::uint32_t id : order) {
-    const bool inside = contains_minimal(sets[id]);
-    if (Failing(status[id]) && !inside) minimal.push_back(id);
-    if (!Failing(status[id]) && inside) r.non_coherent_states += states_of_set[id];
-  }
-  for (std::uint32_t id : minimal) {
-    MinimalFailingSet mfs;
-    mfs.modes = sets[id];
-    mfs.status = status[id];
+  // The minimal failing sets, each once, with the probability that exactly its faults occur.
+  std::vector<MinimalFailingSet> sets = sums.minimal;
+  std::sort(sets.begin(), sets.end(), [](const MinimalFailingSet& a, const MinimalFailingSet& b) { return a.modes < b.modes; });
+  sets.erase(std::unique(sets.begin(), sets.end(),
+                         [](const MinimalFailingSet& a, const MinimalFailingSet& b) { return a.modes == b.modes; }),
+             sets.end());
+  for (MinimalFailingSet& mfs : sets) {
     double log_p = w.log_all_work;
     for (int i : mfs.modes) log_p += w.log_odds[i];
     mfs.probability = std::exp(log_p);
     mfs.share = p > 0 ? mfs.probability / p : 0;
-    r.minimal_failing_sets.push_back(mfs);
   }
-  std::stable_sort(r.minimal_failing_sets.begin(), r.minimal_failing_sets.end(),
-                   [](const MinimalFailingSet& a, const MinimalFailingSet& b) { return a.probability > b.probability; });
+  std::sort(sets.begin(), sets.end(), ReportOrder);
+  r.minimal_failing_sets = sets;
+
+  r.curve.clear();
+  for (int step = 1; step <= r.time_steps; ++step) {
+    const double t = T * step / r.time_steps;
+    const double lower = sums.curve[static_cast<size_t>(step - 1)].Value();
+    r.curve.push_back(CurvePoint{t, lower, K >= n ? lower : std::min(1.0, lower + TailAbove(WeightsAt(components, r.modes, t).fail, K))});
+  }
+}
+
+Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o) {
+  RequireValid(o);
+  Reliability r;
+  r.mechanism = m.name;
+  r.mission_time = o.mission_time > 0 ? o.mission_time : rates.mission_time;
+  if (!(r.mission_time > 0)) throw InputError("the mission time must be positive: give --mission-time H (hours)");
+  const double T = r.mission_time;
+  r.modes = BuildModes(m, rates, o);
+  const std::vector<Component> components = ComponentsOf(r.modes);
+  for (const ComponentMode& cm : r.modes)
+    if (r.components.empty() || r.components.back() != cm.component) r.components.push_back(cm.component);
+  const int n = static_cast<int>(components.size());
+  const int K = std::min(o.max_faults, n);
+  r.max_faults = K;
+  r.time_steps = o.time_steps;
+  r.shard_index = o.shard_index;
+  r.shard_count = o.shard_count;
+  if (const double count = StateCount(components, K); count > kMaxStates)
+    throw InputError("K = " + std::to_string(K) + " failed components enumerate " + Significant(count, 3) +
+                     " states, more than " + Significant(kMaxStates, 3) +
+                     "; lower --max-faults (the upper bound covers the states left out)");
+  const auto N = static_cast<std::uint64_t>(o.shard_count), I = static_cast<std::uint64_t>(o.shard_index);
+
+  // Pass 1: each state's fault set, the distinct ones numbered. A shard decides
+  // the sets of its own states and every set smaller than K, which every
+  // minimality and coherence test looks inside (README "Reliability", shards).
+  std::unordered_map<std::vector<int>, std::uint32_t, SetKey> ids;
+  std::vector<std::vector<int>> sets;
+  std::vector<std::uint32_t> state_set;
+  std::vector<char> needed;
+  std::vector<int> set;
+  ForEachState(components, K, [&](const std::vector<int>& state) {
+    FaultSetOf(state, r.modes, set);
+    auto [it, added] = ids.emplace(set, static_cast<std::uint32_t>(sets.size()));
+    if (added) {
+      sets.push_back(set);
+      needed.push_back(0);
+    }
+    if (state_set.size() % N == I || static_cast<int>(set.size()) < K) needed[it->second] = 1;
+    state_set.push_back(it->second);
+  });
+  ids.clear();
+  r.fault_sets = sets.size();
+  r.verdicts = static_cast<std::uint64_t>(std::count(needed.begin(), needed.end(), 1));
+  const std::vector<VerdictStatus> status = Decide(m, sets, needed, r.modes, o);
+
+  // Minimal failing sets (sizes ascending: a set is minimal when no smaller
+  // failing set is inside it) and the tolerated sets that contain one.
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t id = 0; id < sets.size(); ++id)
+    if (needed[id]) order.push_back(id);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return sets[a].size() != sets[b].size() ? sets[a].size() < sets[b].size() : sets[a] < sets[b];
+  });
+  std::vector<std::uint32_t> minimal;
+  std::vector<char> non_coherent(sets.size(), 0);
+  for (std::uint32_t id : order) {
+    const std::vector<int>& x = sets[id];
+    const bool inside = std::any_of(minimal.begin(), minimal.end(), [&](std::uint32_t mid) {
+      return sets[mid].size() < x.size() && std::includes(x.begin(), x.end(), sets[mid].begin(), sets[mid].end());
+    });
+    if (Failing(status[id]) && !inside) minimal.push_back(id);
+    if (!Failing(status[id]) && inside) non_coherent[id] = 1;
+  }
+  ReliabilitySums& sums = r.sums;
+  for (std::uint32_t id : minimal) sums.minimal.push_back(MinimalFailingSet{sets[id], 0, 0, status[id]});
+
+  // Pass 2: the sums over this shard's states at the mission time.
+  const Weights w = WeightsAt(components, r.modes, T);
+  sums.per_k.resize(static_cast<size_t>(K) + 1);
+  sums.with_mode.resize(r.modes.size());
+  sums.without.resize(components.size());
+  std::vector<int> failing_modes;  // the failing states' modes, flat, for the curve
+  std::vector<int> failing_sizes;
+  std::uint64_t s = 0;
+  ForEachState(components, K, [&](const std::vector<int>& state) {
+    const std::uint64_t index = s++;
+    if (index % N != I) return;
+    const std::uint32_t id = state_set[index];
+    ++sums.states;
+    if (non_coherent[id]) ++sums.non_coherent_states;
+    if (!Failing(status[id])) return;
+    double log_p = w.log_all_work;
+    for (int i : state) log_p += w.log_odds[i];
+    const double p = std::exp(log_p);
+    sums.lost.Add(p);
+    sums.per_k[state.size()].Add(p);
+    for (int i : state) sums.with_mode[i].Add(p);
+    size_t next = 0;
+    for (int c = 0; c < n; ++c) {
+      if (next < state.size() && r.modes[state[next]].component_index == c) {
+        ++next;
+        continue;
+      }
+      sums.without[c].Add(p);
+    }
+    if (o.time_steps > 0) {
+      failing_modes.insert(failing_modes.end(), state.begin(), state.end());
+      failing_sizes.push_back(static_cast<int>(state.size()));
+    }
+  });
 
   // The curve: the same failing states re-weighted at each time.
   for (int step = 1; step <= o.time_steps; ++step) {
-    const double t = T * step / o.time_steps;
-    const Weights wt = WeightsAt(components, r.modes, t);
+    const Weights wt = WeightsAt(components, r.modes, T * step / o.time_steps);
     ExactSum at;
     size_t offset = 0;
     for (int size : failing_sizes) {
@@ -369,9 +459,9 @@ Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, co
       offset += static_cast<size_t>(size);
       at.Add(std::exp(log_p));
     }
-    const double lower = at.Value();
-    r.curve.push_back(CurvePoint{t, lower, K >= n ? lower : std::min(1.0, lower + TailAbove(wt.fail, K))});
+    sums.curve.push_back(at);
   }
+  FinishReliability(r);
   return r;
 }
 
