@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
+#include <fstream>
 #include <sstream>
 
 #include "cli_util.hpp"
@@ -155,4 +156,10 @@ TEST_CASE("reliability shards merge into exactly the unsharded report", "[reliab
     }
   }
   CHECK(Run(kMirror + " --shard 0/2").code == 2);  // shards write JSON
+  // An edited shard is bad input, not a crash.
+  const std::string edited = ocmb::test::TempPath("reliability_edited.json");
+  { std::ofstream(edited) << R"({"format": "ocmb-reliability", "shard": {"index": 0}})"; }
+  const auto bad = Run("merge " + edited);
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("incomplete or edited") != std::string::npos);
 }

@@ -265,71 +265,91 @@ std::vector<ExactSum> SumsOf(const ordered_json& hex, const std::string& name) {
 
 }  // namespace
 
-ordered_json MergeReliabilityReports(const std::vector<ordered_json>& shards, const std::vector<std::string>& names) {
+namespace {
+
+ordered_json MergeShards(const std::vector<ordered_json>& shards, const std::vector<std::string>& names) {
   for (size_t i = 0; i < shards.size(); ++i)
     if (!shards[i].is_object() || !shards[i].contains("shard") || shards[i].value("format", "") != "ocmb-reliability")
       throw InputError(names[i] + ": not a reliability shard (write it with 'ocmb reliability FILE --shard I/N --format json')");
   const ordered_json& first = shards.at(0);
-  const auto count = static_cast<size_t>(first["shard"]["count"].get<int>());
+  const int shard_count = first.at("shard").at("count").get<int>();
+  if (shard_count < 1) throw InputError(names[0] + ": shard.count must be at least 1");
+  const auto count = static_cast<size_t>(shard_count);
   if (shards.size() != count)
     throw InputError("merge: " + std::to_string(shards.size()) + " reliability shard(s) given of " + std::to_string(count) +
                      "; give all of them, 0/" + std::to_string(count) + " to " + std::to_string(count - 1) + "/" +
                      std::to_string(count));
   std::vector<bool> seen(count, false);
   Reliability r;
-  r.mechanism = first["mechanism"].get<std::string>();
-  const ordered_json& shard = first["shard"];
-  r.mission_time = std::strtod(shard["mission_time"].get<std::string>().c_str(), nullptr);
-  r.max_faults = shard["k"].get<int>();
-  r.time_steps = shard["time_steps"].get<int>();
-  r.components = first["components"].get<std::vector<std::string>>();
-  r.fault_sets = first["fault_sets"].get<std::uint64_t>();
-  for (const auto& m : shard["modes"]) {
+  r.mechanism = first.at("mechanism").get<std::string>();
+  const ordered_json& shard = first.at("shard");
+  r.mission_time = std::strtod(shard.at("mission_time").get<std::string>().c_str(), nullptr);
+  r.max_faults = shard.at("k").get<int>();
+  r.time_steps = shard.at("time_steps").get<int>();
+  r.components = first.at("components").get<std::vector<std::string>>();
+  r.fault_sets = first.at("fault_sets").get<std::uint64_t>();
+  for (const auto& m : shard.at("modes")) {
     ComponentMode cm;
-    cm.name = m["name"].get<std::string>();
-    cm.component = m["component"].get<std::string>();
-    cm.component_index = m["component_index"].get<int>();
-    StringToFaultKind(m["mode"].get<std::string>(), &cm.mode);
-    cm.rate = std::strtod(m["rate"].get<std::string>().c_str(), nullptr);
+    cm.name = m.at("name").get<std::string>();
+    cm.component = m.at("component").get<std::string>();
+    cm.component_index = m.at("component_index").get<int>();
+    StringToFaultKind(m.at("mode").get<std::string>(), &cm.mode);
+    cm.rate = std::strtod(m.at("rate").get<std::string>().c_str(), nullptr);
+    if (cm.component_index < 0 || cm.component_index >= static_cast<int>(shard.at("modes").size()) || !(cm.rate > 0))
+      throw InputError(names[0] + ": a mode of the shard's model is not one a run writes");
     r.modes.push_back(cm);
   }
   for (size_t i = 0; i < shards.size(); ++i) {
     const ordered_json& t = shards[i];
     const std::string& name = names[i];
-    const ordered_json& s = t["shard"];
+    const ordered_json& s = t.at("shard");
     for (const char* key : {"count", "mission_time", "k", "time_steps", "modes"})
-      if (s[key] != shard[key])
+      if (s.at(key) != shard.at(key))
         throw InputError(name + ": its shard." + key + " differs from " + names[0] + "'s: shards of one run only");
     for (const char* key : {"mechanism", "options", "max_faults", "components", "fault_sets"})
-      if (t[key] != first[key])
+      if (t.at(key) != first.at(key))
         throw InputError(name + ": its " + std::string(key) + " differs from " + names[0] + "'s: shards of one run only");
-    const auto index = static_cast<size_t>(s["index"].get<int>());
+    const auto index = static_cast<size_t>(s.at("index").get<int>());
     if (index >= count || seen[index])
       throw InputError(name + ": shard " + std::to_string(index) + "/" + std::to_string(count) + " is given twice or out of range");
     seen[index] = true;
     ReliabilitySums part;
-    const ordered_json& sums = s["sums"];
-    std::vector<ExactSum> lost = SumsOf(ordered_json::array({sums["lost"]}), name);
+    const ordered_json& sums = s.at("sums");
+    std::vector<ExactSum> lost = SumsOf(ordered_json::array({sums.at("lost")}), name);
     part.lost = lost[0];
-    part.per_k = SumsOf(sums["per_k"], name);
-    part.with_mode = SumsOf(sums["with_mode"], name);
-    part.without = SumsOf(sums["without"], name);
-    part.curve = SumsOf(sums["curve"], name);
-    part.states = sums["states"].get<std::uint64_t>();
-    part.non_coherent_states = sums["non_coherent_states"].get<std::uint64_t>();
-    for (const auto& m : s["minimal"]) {
+    part.per_k = SumsOf(sums.at("per_k"), name);
+    part.with_mode = SumsOf(sums.at("with_mode"), name);
+    part.without = SumsOf(sums.at("without"), name);
+    part.curve = SumsOf(sums.at("curve"), name);
+    part.states = sums.at("states").get<std::uint64_t>();
+    part.non_coherent_states = sums.at("non_coherent_states").get<std::uint64_t>();
+    for (const auto& m : s.at("minimal")) {
       MinimalFailingSet mfs;
-      mfs.modes = m["modes"].get<std::vector<int>>();
-      StringToVerdictStatus(m["status"].get<std::string>(), &mfs.status);
+      mfs.modes = m.at("modes").get<std::vector<int>>();
+      for (int mode : mfs.modes)
+        if (mode < 0 || mode >= static_cast<int>(r.modes.size()))
+          throw InputError(name + ": a minimal failing set names mode " + std::to_string(mode) + ", which the model lacks");
+      StringToVerdictStatus(m.at("status").get<std::string>(), &mfs.status);
       part.minimal.push_back(mfs);
     }
     r.sums.Add(part);
   }
   FinishReliability(r);
   ordered_json merged = ReliabilityReportTree(r, ReliabilityOptions{});
-  merged["options"] = first["options"];  // as the run wrote them
-  merged["max_faults"] = first["max_faults"];
+  merged["options"] = first.at("options");  // as the run wrote them
+  merged["max_faults"] = first.at("max_faults");
   return merged;
+}
+
+}  // namespace
+
+ordered_json MergeReliabilityReports(const std::vector<ordered_json>& shards, const std::vector<std::string>& names) {
+  try {
+    return MergeShards(shards, names);
+  } catch (const nlohmann::json::exception& e) {  // a key missing or of the wrong type
+    throw InputError("merge: a reliability shard is incomplete or edited (" + std::string(e.what()) +
+                     "); use the JSON that 'ocmb reliability FILE --shard I/N --format json' wrote");
+  }
 }
 
 }  // namespace ocmb::io
