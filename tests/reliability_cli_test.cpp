@@ -68,7 +68,7 @@ TEST_CASE("reliability output does not depend on the thread count", "[reliabilit
   CHECK(one.out == two.out);
 }
 
-TEST_CASE("a mission time on the command line overrides the file's; the curve's midpoint is that run", "[reliability-cli]") {
+TEST_CASE("a mission time on the command line overrides the file's, and the curve's midpoint is that run", "[reliability-cli]") {
   const json half = json::parse(Run(kMirror + " --format json --mission-time 43800").out);
   const json curve = json::parse(Run(kMirror + " --format json --time-steps 2").out);
   CHECK(half["mission_time"] == 43800.0);

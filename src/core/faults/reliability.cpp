@@ -71,8 +71,6 @@ namespace {
 
 struct Component {
   std::vector<int> modes;  // indices into the mode list, ascending
-  int chain = 0;
-  bool is_chain = false;
   double total_rate = 0;   // Λ, per hour
 };
 
@@ -243,8 +241,6 @@ std::vector<Component> ComponentsOf(const std::vector<ComponentMode>& modes) {
       components.resize(static_cast<size_t>(cm.component_index) + 1);
     Component& c = components[cm.component_index];
     c.modes.push_back(static_cast<int>(i));
-    c.chain = cm.fault.chain;
-    c.is_chain = cm.mode == FaultKind::kLost;
     c.total_rate += cm.rate;
   }
   return components;
