@@ -6,7 +6,7 @@
 
 #include "load_schema.hpp"
 #include "names.hpp"
-#include "ocmb/faults/scan.hpp"
+#include "ocmb/faults/fault.hpp"
 
 namespace ocmb::io::loader {
 

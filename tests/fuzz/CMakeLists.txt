@@ -14,6 +14,7 @@ add_library(ocmb_fuzz_lib OBJECT
   ${src}/core/error.cpp ${src}/core/kinematics/linalg.cpp ${src}/core/kinematics/mechanism.cpp
   ${src}/core/kinematics/hexapod.cpp ${src}/core/faults/fault.cpp ${src}/core/kinematics/kinematics.cpp
   ${src}/io/yaml_node.cpp ${src}/io/load.cpp ${src}/io/load_chains.cpp ${src}/io/load_hexapod.cpp
+  ${src}/io/load_reliability.cpp
   ${src}/io/load_source.cpp ${src}/io/read.cpp)
 target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${src}/core)  # names.hpp
 target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp)

@@ -34,6 +34,9 @@ Fault ParseFault(const Mechanism& mechanism, const std::string& text);
 /// items dropped: the list syntax of --fail, --kinds, --only and --coords.
 std::vector<std::string> SplitList(const std::string& text);
 
+/// Shell-style glob: `*` any run, `?` one character (--only, reliability overrides).
+bool GlobMatch(const std::string& pattern, const std::string& text);
+
 /// Parses a comma-separated list (SplitList) of faults.
 FaultSet ParseFaultList(const Mechanism& mechanism, const std::string& text);
 

@@ -17,8 +17,12 @@ namespace ocmb {
 /// Failure rates per hour of one role's (or one override's) modes; absent: never.
 struct ModeRates {
   std::optional<double> stuck, torque, lost;
-  const std::optional<double>& Of(FaultKind kind) const;
-  std::optional<double>& Of(FaultKind kind);
+  const std::optional<double>& Of(FaultKind kind) const {
+    return kind == FaultKind::kStuck ? stuck : kind == FaultKind::kTorque ? torque : lost;
+  }
+  std::optional<double>& Of(FaultKind kind) {
+    return kind == FaultKind::kStuck ? stuck : kind == FaultKind::kTorque ? torque : lost;
+  }
 };
 
 /// One `per:` entry: a glob on joint names (`strut2-actuator`) or chain names (`strut6`).

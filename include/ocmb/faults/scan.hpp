@@ -135,7 +135,4 @@ int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_to
 /// shards and an unsharded run pick the same set.
 double RoundToReported(double x);
 
-/// Shell-style glob: `*` any run, `?` one character.
-bool GlobMatch(const std::string& pattern, const std::string& text);
-
 }  // namespace ocmb

@@ -16,13 +16,6 @@
 
 namespace ocmb {
 
-const std::optional<double>& ModeRates::Of(FaultKind kind) const {
-  return kind == FaultKind::kStuck ? stuck : kind == FaultKind::kTorque ? torque : lost;
-}
-std::optional<double>& ModeRates::Of(FaultKind kind) {
-  return kind == FaultKind::kStuck ? stuck : kind == FaultKind::kTorque ? torque : lost;
-}
-
 namespace {
 
 // The component a fault belongs to: its joint (`strut4-top`) or its chain (`strut4`).
