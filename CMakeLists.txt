@@ -61,6 +61,7 @@ add_library(ocmb_core
   src/core/faults/verdict.cpp
   src/core/faults/scan.cpp
   src/core/faults/scan_merge.cpp
+  src/core/faults/reliability.cpp
   # capacity/: static forces, capacity after faults, its slices
   src/core/capacity/statics.cpp
   src/core/capacity/capacity.cpp
@@ -105,6 +106,7 @@ add_library(ocmb_io
   src/io/load.cpp
   src/io/load_chains.cpp
   src/io/load_hexapod.cpp
+  src/io/load_reliability.cpp
   src/io/load_source.cpp
   src/io/map_report.cpp
   src/io/map_svg.cpp
@@ -112,6 +114,8 @@ add_library(ocmb_io
   src/io/report_json.cpp
   src/io/report_text.cpp
   src/io/report_yaml.cpp
+  src/io/reliability_report.cpp
+  src/io/reliability_svg.cpp
   src/io/scan_report.cpp
   src/io/scan_shards.cpp
   src/io/scan_svg.cpp
@@ -161,6 +165,7 @@ add_executable(ocmb
   src/cli/analyze.cpp
   src/cli/validate.cpp
   src/cli/scan.cpp
+  src/cli/reliability.cpp
   src/cli/scan_args.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp

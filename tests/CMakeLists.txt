@@ -25,7 +25,7 @@ target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
     fast_test scan_test manipulability_test edge_test alloc_test small_qr_test statics_test capacity_test controller_test
-    strut_basis_test)
+    strut_basis_test reliability_test)
 foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)
@@ -57,7 +57,8 @@ add_test(NAME capacity_rate_picture_matches_linear_programmes
           ${OCMB_TEST_TMP})
 
 # CLI tests: the real executable on the shipped files.
-foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test edges_cli_test)
+foreach(t cli_test invalid_input_test scan_cli_test report_cli_test optimize_cli_test edges_cli_test
+        reliability_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -72,6 +73,12 @@ target_link_libraries(edges_cli_test PRIVATE Eigen3::Eigen)
 # `tests/readme_samples.py build/ocmb . --update` rewrites them for review).
 add_test(NAME readme_samples_are_current
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
+
+# ocmb reliability's open-psa export read by Debian's SCRAM: the same probability
+# and importance (README "Reliability").
+add_test(NAME reliability_matches_scram
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/reliability_scram.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+          ${OCMB_TEST_TMP}/reliability_scram)
 
 # The public headers include only public headers, without cycles.
 add_test(NAME public_headers_include_graph
@@ -165,6 +172,9 @@ catch_discover_tests(scan_svg_test EXTRA_ARGS --warn NoTests)
 # ocmb scan --plot writes an SVG that parses and renders.
 add_test(NAME scan_plot_renders
   COMMAND sh -c "'$<TARGET_FILE:ocmb>' scan '${PROJECT_SOURCE_DIR}/mechanisms/uw_hexapod.yaml' --kinds stuck --only '*-actuator' --max-faults 5 --plot '${OCMB_TEST_TMP}/scan.svg' > /dev/null && ${Python_EXECUTABLE} '${PROJECT_SOURCE_DIR}/tests/svg_check.py' '${OCMB_TEST_TMP}/scan.svg'")
+
+add_test(NAME reliability_plot_renders
+  COMMAND sh -c "'$<TARGET_FILE:ocmb>' reliability '${PROJECT_SOURCE_DIR}/mechanisms/mirror_octopod.yaml' --plot '${OCMB_TEST_TMP}/reliability.svg' > /dev/null && ${Python_EXECUTABLE} '${PROJECT_SOURCE_DIR}/tests/svg_check.py' '${OCMB_TEST_TMP}/reliability.svg'")
 
 # The Python module (python/): pytest over tests/python, one test per file, on
 # the module in the build tree and the real executable; and scripts/python itself.

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "number_text.hpp"
+#include "scan_figures.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/kinematics/fast.hpp"
 #include "ocmb/kinematics/manipulability.hpp"
@@ -45,26 +46,6 @@ bool ScanOptions::IsValid(std::string* error) const {
 
 int ThreadCount(int threads) {
   return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-bool GlobMatch(const std::string& pattern, const std::string& text) {
-  size_t p = 0, t = 0, star = std::string::npos, mark = 0;
-  while (t < text.size()) {
-    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == text[t])) {
-      ++p;
-      ++t;
-    } else if (p < pattern.size() && pattern[p] == '*') {
-      star = p++;
-      mark = t;
-    } else if (star != std::string::npos) {
-      p = star + 1;
-      t = ++mark;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
 }
 
 void SelectKinds(ScanOptions& o, const std::vector<std::string>& kinds, const std::string& what,
@@ -106,6 +87,16 @@ std::vector<Fault> FaultUniverse(const Mechanism& m, const ScanOptions& o) {
     if (o.lost) add(Fault{FaultKind::kLost, static_cast<int>(c), -1, -1});
   }
   return universe;
+}
+
+TaskReference ScanReference(const Mechanism& m, const Options& o) {
+  return MakeTaskReference(m, Solve(m, ApplyFaults(m, {}), o), o.rank_tol);
+}
+
+FastAnalyzer::Figures ScanFigures(FastAnalyzer& analyzer, const Mechanism& m, const FaultedState& state,
+                                  const TaskReference& reference, const Options& o) {
+  return o.method == Method::kDense ? FiguresOf(m, state, SolveDense(m, state, o), reference, o.rank_tol)
+                                    : analyzer.Evaluate(state, reference);
 }
 
 namespace {
@@ -200,10 +191,7 @@ struct Worker {
   }
 
   void Figures(SetResult& r) {
-    const FastAnalyzer::Figures f =
-        options.analysis.method == Method::kDense
-            ? FiguresOf(m, state, SolveDense(m, state, options.analysis), reference, options.analysis.rank_tol)
-            : analyzer.Evaluate(state, reference);
+    const FastAnalyzer::Figures f = ScanFigures(analyzer, m, state, reference, options.analysis);
     r.stable = f.stable;
     r.dof = f.dof;
     r.redundant_constraints = f.redundant_constraints;
@@ -305,7 +293,7 @@ Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   summary.shard_count = o.shard_count;
   for (const Fault& f : s.universe) summary.universe.push_back(FaultName(m, f));
   const Kinematics nominal = Solve(m, ApplyFaults(m, {}), o.analysis);
-  s.reference = MakeTaskReference(m, nominal, o.analysis.rank_tol);
+  s.reference = ScanReference(m, o.analysis);
   s.nominal_dof = nominal.dof;
   s.nominal_volume = nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0;
   summary.cauchy_binet_struts = CauchyBinetStruts(m, s.universe);
