@@ -1,5 +1,6 @@
 #include "common.hpp"
 
+#include <cstdio>
 #include <iostream>
 
 #include "names.hpp"
@@ -92,6 +93,12 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args) {
   cmd->add_option("--method", args.method,
                   "fast (per-chain reciprocal wrenches, default) or dense (the paper's stacked J_C form)")
       ->check(CLI::IsMember({"fast", "dense"}));
+}
+
+void ParseShard(const std::string& text, int& index, int& count) {
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &extra) != 2)
+    throw InputError("--shard '" + text + "': write I/N with 0 ≤ I < N, e.g. --shard 0/4", "command line");
 }
 
 }  // namespace ocmb::cli

@@ -50,6 +50,10 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args);
 /// did you mean '--fail'? valid options: …" (the question only when one is close); else "".
 std::string UnknownOptionMessage(const CLI::App& app);
 
+/// `--shard I/N` (scan, reliability) into index and count; InputError unless it reads
+/// as two integers (their range is the options' IsValid).
+void ParseShard(const std::string& text, int& index, int& count);
+
 /// The plane of `ocmb plot`: the file's first two task coordinates, in its
 /// order, when it lists two or more (said on stderr, as "COMMAND: …", when it
 /// lists more), else rx, ry.

@@ -41,9 +41,7 @@ ReliabilityOptions ToOptions(const ReliabilityArgs& a) {
                        "command line");
     }
   }
-  char extra = 0;
-  if (std::sscanf(a.shard.c_str(), "%d/%d%c", &o.shard_index, &o.shard_count, &extra) != 2)
-    throw InputError("--shard '" + a.shard + "': write I/N with 0 ≤ I < N, e.g. --shard 0/4", "command line");
+  ParseShard(a.shard, o.shard_index, o.shard_count);
   o.mission_time = a.mission_time;
   o.time_steps = a.time_steps;
   RequireValid(o, "command line");

@@ -26,9 +26,7 @@ struct ScanArgs {
 
 ScanOptions ScanCommandOptions(const ScanArgs& a) {
   ScanOptions o = ToScanOptions(a.set);
-  char extra = 0;
-  if (std::sscanf(a.shard.c_str(), "%d/%d%c", &o.shard_index, &o.shard_count, &extra) != 2)
-    throw InputError("--shard '" + a.shard + "': write I/N with 0 ≤ I < N, e.g. --shard 0/4", "command line");
+  ParseShard(a.shard, o.shard_index, o.shard_count);
   RequireValid(o, "command line");
   return o;
 }
