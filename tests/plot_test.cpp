@@ -355,3 +355,16 @@ TEST_CASE("plot --capacity: the rate-set slice under the wrench set, nominal and
   const auto bad = Run("plot mechanisms/mirror_octopod.yaml --capacity speeds -o /dev/null");
   CHECK(bad.code != 0);
 }
+
+TEST_CASE("labels stay apart: an overlay whose faulted semi-axis equals the nominal's labels it at its other end",
+          "[plot]") {
+  // svg_check.py (run by Svg) fails when two labels overlap: before, '0.09957' stood on '0.09957'.
+  for (const char* kind : {"velocity", "force"})
+    for (const char* fault : {"s3:lost", "s3-actuator:torque"}) {
+      INFO(kind << " " << fault);
+      const std::string svg = Svg(std::string("plot mechanisms/redundant_octopod.yaml --overlay --kind ") + kind +
+                                      " --fail " + fault + " -o",
+                                  "overlay_labels.svg");
+      CHECK(Has(svg, "With faults"));
+    }
+}

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks SVG pictures written by ocmb: each file must parse as XML with an <svg>
 root, carry no NaN or infinite number, keep every <text> inside its viewBox
-(advance widths of DejaVu Sans, the font the pictures ask for first and the one
+and apart from every other <text> (advance widths of DejaVu Sans, the font the pictures ask for first and the one
 rsvg-convert uses here), and render to PNG with rsvg-convert (Debian package
 librsvg2-bin). Usage: svg_check.py FILE.svg... [--png-dir DIR]
 Exit 0 when every file passes, 1 otherwise (each failure is printed)."""
@@ -86,12 +86,9 @@ def load_fonts():
 FONTS = load_fonts()
 
 
-def text_outside(root):
-    """The first <text> whose box runs outside the viewBox, described, or None."""
-    box = [float(v) for v in root.get("viewBox", "0 0 0 0").replace(",", " ").split()]
-    if len(box) != 4 or box[2] <= 0 or FONTS is None:
-        return None
-    x_min, y_min, x_max, y_max = box[0], box[1], box[0] + box[2], box[1] + box[3]
+def text_boxes(root):
+    """Each <text>'s content and box (left, right, top, bottom), or an error string."""
+    boxes = []
     for t in root.iter(SVG_NS + "text"):
         content = "".join(t.itertext())
         size = float(t.get("font-size", "16"))
@@ -108,9 +105,31 @@ def text_outside(root):
             cx, cy = float(turn.group(2)), float(turn.group(3))
             # (px, py) → (cx + (py − cy), cy − (px − cx)) turns the box a quarter anticlockwise.
             left, right, top, bottom = cx + (top - cy), cx + (bottom - cy), cy - (right - cx), cy - (left - cx)
+        if content.strip():
+            boxes.append((content, left, right, top, bottom))
+    return boxes
+
+
+def text_outside(root, boxes):
+    """The first <text> whose box runs outside the viewBox, described, or None."""
+    box = [float(v) for v in root.get("viewBox", "0 0 0 0").replace(",", " ").split()]
+    if len(box) != 4 or box[2] <= 0:
+        return None
+    x_min, y_min, x_max, y_max = box[0], box[1], box[0] + box[2], box[1] + box[3]
+    for content, left, right, top, bottom in boxes:
         if left < x_min - SLACK or right > x_max + SLACK or top < y_min - SLACK or bottom > y_max + SLACK:
             return ("text %r runs outside the picture: its box x %.1f..%.1f, y %.1f..%.1f; the viewBox is "
                     "x %.1f..%.1f, y %.1f..%.1f" % (content, left, right, top, bottom, x_min, x_max, y_min, y_max))
+    return None
+
+
+def texts_overlapping(boxes):
+    """The first two labels whose boxes overlap (more than the writers' rounding), described, or None."""
+    for i, (a, al, ar, at, ab) in enumerate(boxes):
+        for b, bl, br, bt, bb in boxes[i + 1:]:
+            if min(ar, br) - max(al, bl) > 2 * SLACK and min(ab, bb) - max(at, bt) > 2 * SLACK:
+                return "labels %r and %r overlap (x %.1f..%.1f and %.1f..%.1f, y %.1f..%.1f and %.1f..%.1f)" % (
+                    a, b, al, ar, bl, br, at, ab, bt, bb)
     return None
 
 
@@ -124,9 +143,13 @@ def check(path, png_dir):
                 return "attribute %s=%r of <%s> is not a finite number" % (key, value, element.tag)
     if not any(e.tag == SVG_NS + "text" for e in root.iter()):
         return "no <text>: a picture needs labels"
-    outside = text_outside(root)
-    if outside:
-        return outside
+    if FONTS is not None:
+        boxes = text_boxes(root)
+        if isinstance(boxes, str):
+            return boxes
+        problem = text_outside(root, boxes) or texts_overlapping(boxes)
+        if problem:
+            return problem
     png = os.path.join(png_dir, os.path.splitext(os.path.basename(path))[0] + ".png")
     result = subprocess.run(["rsvg-convert", "-o", png, path], capture_output=True, text=True)
     if result.returncode != 0:

@@ -308,16 +308,19 @@ void LabelChains(Svg& svg, const Projection& pr, const Scene& s, const Vector2d&
     if (out.x() < -0.35) left = p.x() - w;
     double base = p.y() + (out.y() > 0.35 ? h : out.y() < -0.35 ? 0 : 4);
     const double first_base = base;
-    for (int tries = 0; tries < 12; ++tries) {
-      const std::array<double, 4> box = {left - 2, base - h, left + w + 2, base + 3};
-      const bool clash = std::any_of(placed.begin(), placed.end(), [&](const auto& b) {
+    left = std::clamp(left, lo.x() + 3, hi.x() - w - 3);
+    // Clear of the labels placed so far, where it will stand (inside the panel): the first
+    // free line of 0, +1, −1, +2, −2, … label heights from its place.
+    const auto clamped = [&](double y) { return std::clamp(y, lo.y() + h + 2, hi.y() - 4); };
+    const auto clashes = [&](double y) {
+      const std::array<double, 4> box = {left - 2, y - h, left + w + 2, y + 3};
+      return std::any_of(placed.begin(), placed.end(), [&](const auto& b) {
         return box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3];
       });
-      if (!clash) break;
-      base += out.y() < -0.35 ? -13 : 13;
-    }
-    left = std::clamp(left, lo.x() + 3, hi.x() - w - 3);
-    base = std::clamp(base, lo.y() + h + 2, hi.y() - 4);
+    };
+    const double wanted = base;
+    base = clamped(wanted);
+    for (int k = 1; k <= 12 && clashes(base); ++k) base = clamped(wanted + (k % 2 ? 1 : -1) * 13.0 * ((k + 1) / 2));
     p = Vector2d(left + w / 2, base);
     if (std::abs(base - first_base) > 1) {  // moved off its mark by another label: a leader line to the mark
       const Vector2d end(std::clamp(at.x(), left, left + w), base < at.y() ? base + 2 : base - h);

@@ -1,6 +1,7 @@
 #include "ocmb/io/svg.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -66,10 +67,25 @@ std::vector<Vector2d> EllipsePoints(const Panel& p, const PlaneEllipse& e) {
   return points;
 }
 
+// The labels of one panel so far (x0, y0, x1, y1, padded): a new one takes the
+// first of its places that clears them all, else its first.
+using LabelBoxes = std::vector<std::array<double, 4>>;
+bool Clear(const LabelBoxes& placed, const std::array<double, 4>& box) {
+  return std::none_of(placed.begin(), placed.end(), [&](const auto& b) {
+    return box[0] < b[2] && b[0] < box[2] && box[1] < b[3] && b[1] < box[3];
+  });
+}
+// `text` anchored at "middle" or "start" at (x, y), font `size`: its box, padded by 2 px.
+std::array<double, 4> LabelBox(const std::string& text, double x, double y, double size, bool middle) {
+  const double w = TextWidth(text, size), left = middle ? x - w / 2 : x;
+  return {left - 2, y - 0.76 * size - 2, left + w + 2, y + 0.24 * size + 2};
+}
+
 // Draws one ellipse (or its degenerate/unbounded form); `outline_only` for the
 // dashed nominal reference. Returns the note that explains a special case.
+// Labels stay clear of `labels` (the panel's so far) where another place allows.
 std::string DrawEllipse(Svg& svg, const Panel& p, const PlaneEllipse& e, const char* colour, bool outline_only,
-                        const std::array<int, 2>& coordinates) {
+                        const std::array<int, 2>& coordinates, LabelBoxes& labels) {
   const std::string dash = outline_only ? "7,5" : "";
   const double width = outline_only ? 1.6 : 2.2;
   const std::string fill_style = outline_only ? "none" : std::string(colour);
@@ -106,7 +122,16 @@ std::string DrawEllipse(Svg& svg, const Panel& p, const PlaneEllipse& e, const c
         const Vector2d o = p.P(Vector2d::Zero());
         const Vector2d d = (p.P(u2 * p.factor) - o).normalized();  // u2 on the page
         for (double sign : {1.0, -1.0}) Arrow(svg, o + sign * 0.12 * p.size * d, o + sign * 0.42 * p.size * d, colour);
-        const Vector2d label = o + 0.3 * p.size * d + Vector2d(8, 0);
+        // Beside either arrow: the first clear of the other labels.
+        Vector2d label = o + 0.3 * p.size * d + Vector2d(8, 0);
+        for (double sign : {1.0, -1.0}) {
+          const Vector2d at = o + sign * 0.3 * p.size * d + Vector2d(8, 0);
+          if (Clear(labels, LabelBox("unbounded", at.x(), at.y(), 12, false))) {
+            label = at;
+            break;
+          }
+        }
+        labels.push_back(LabelBox("unbounded", label.x(), label.y(), 12, false));
         svg.Text(label.x(), label.y(), "unbounded", 12, "start", "fill=\"" + std::string(colour) + "\"");
       }
       note = "unbounded along " + Direction(u2, coordinates) + ": held by the structure, no actuator force";
@@ -125,11 +150,20 @@ std::string DrawEllipse(Svg& svg, const Panel& p, const PlaneEllipse& e, const c
     // Principal semi-axes with their lengths.
     for (int i = 0; i < 2; ++i) {
       if (!e.Bounded(i) || e.semi_axes[i] <= 0) continue;
-      const Vector2d o = p.P(Vector2d::Zero()), tip = p.P(e.semi_axes[i] * e.axes.col(i));
+      // At the axis' end, or at its other end (the ellipse is symmetric) when only that is clear of the other labels.
+      const std::string text = Short(e.semi_axes[i]);
+      const Vector2d o = p.P(Vector2d::Zero());
+      const auto end_of = [&](double sign) { return p.P(sign * e.semi_axes[i] * e.axes.col(i)); };
+      const auto label_at = [&](const Vector2d& end) {
+        const Vector2d away = (end - o).norm() > 1 ? Vector2d((end - o).normalized()) : Vector2d(1, 0);
+        return Vector2d(end.x() + 22 * away.x(), end.y() + 16 * away.y() + 4);
+      };
+      const auto clear = [&](const Vector2d& at) { return Clear(labels, LabelBox(text, at.x(), at.y(), 11, true)); };
+      const bool other_end = !clear(label_at(end_of(1))) && clear(label_at(end_of(-1)));
+      const Vector2d tip = end_of(other_end ? -1 : 1), at = label_at(tip);
       svg.Line(o.x(), o.y(), tip.x(), tip.y(), Stroke(colour, 1.2));
-      const Vector2d away = (tip - o).norm() > 1 ? Vector2d((tip - o).normalized()) : Vector2d(1, 0);
-      svg.Text(tip.x() + 22 * away.x(), tip.y() + 16 * away.y() + 4, Short(e.semi_axes[i]), 11, "middle",
-               "fill=\"" + std::string(colour) + "\"");
+      labels.push_back(LabelBox(text, at.x(), at.y(), 11, true));
+      svg.Text(at.x(), at.y(), text, 11, "middle", "fill=\"" + std::string(colour) + "\"");
     }
   }
   return note;
@@ -286,10 +320,11 @@ void WriteEllipseSvg(const Analysis& nominal, const Analysis& faulted, const std
     DrawAxes(svg, p, scale.step, x_label, y_label);
     // Overlay: both ellipses in one panel; side by side: the faulted panel also
     // outlines the nominal ellipse for comparison.
-    if (!overlay && k == 1) DrawEllipse(svg, p, cases[0].ellipse, kNominalColour, true, coordinates);
+    LabelBoxes labels;
+    if (!overlay && k == 1) DrawEllipse(svg, p, cases[0].ellipse, kNominalColour, true, coordinates, labels);
     const size_t first = overlay ? 0 : static_cast<size_t>(k), last = overlay ? cases.size() : first + 1;
     for (size_t i = first; i < last; ++i) {
-      const std::string note = DrawEllipse(svg, p, cases[i].ellipse, cases[i].colour, false, coordinates);
+      const std::string note = DrawEllipse(svg, p, cases[i].ellipse, cases[i].colour, false, coordinates, labels);
       if (!note.empty()) notes.push_back((i == 0 ? "nominal: " : "faulted: ") + note);
     }
   }
