@@ -197,3 +197,24 @@ TEST_CASE("physically absurd input loads with a warning that gives the number an
   const auto p = Run("validate '" + far + "'");
   CHECK_THAT(p.err, Catch::Contains("warning: the pose is 1500 m from the base's centre, over 100 × the base's size (1.2 m)"));
 }
+
+TEST_CASE("reliability of a design that fails with no fault: p = 1, the empty set, nothing to improve first",
+          "[edges]") {
+  const std::string file = TempPath("simulator_reliability.yaml");
+  std::ofstream(file) << Slurp(std::string(ocmb::test::kSourceDir) + "/" + kSimulator)
+                      << "reliability:\n  mission_time: 1000\n  rates:\n    actuator: {torque: 1.0e-6}\n"
+                         "    chain: {lost: 1.0e-7}\n";
+  const json r = Json("reliability '" + file + "' --max-faults all --format json");
+  CHECK(r["exact"] == true);
+  CHECK(r["p_mission_lost"]["lower"].get<double>() == Approx(1).epsilon(1e-12));
+  REQUIRE(r["minimal_failing_sets"].size() == 1);
+  CHECK(r["minimal_failing_sets"][0]["faults"].empty());
+  for (const json& i : r["importance"]) CHECK(std::abs(i["birnbaum"].get<double>()) < 1e-12);
+  const auto text = Run("reliability '" + file + "' --max-faults all");
+  CHECK_THAT(text.out, Catch::Contains("The nominal mechanism is not tolerated: the mission is lost with no fault"));
+  CHECK_THAT(text.out, Catch::Contains("{} (no fault: the nominal mechanism already fails)"));
+  CHECK_THAT(text.out, !Catch::Contains("Improve first"));
+  CHECK_THAT(text.out, !Catch::Contains("e-16"));  // Birnbaum's rounding reads as 0
+  CHECK_THAT(Run("reliability '" + file + "' --max-faults 1").out,
+             Catch::Contains("from the states enumerated, so approximate: exact with --max-faults all"));
+}

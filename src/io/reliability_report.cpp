@@ -138,6 +138,11 @@ void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
   for (const auto& k : t["per_k"]) out << "  " << k["k"] << ": " << P(k["probability"].get<double>());
   out << "\n";
   const auto& sets = t["minimal_failing_sets"];
+  // The empty set fails: the design fails with no fault (README "Fault scans"), whatever the rates.
+  const bool nominal_fails = !sets.empty() && sets[0]["faults"].empty();
+  if (nominal_fails)
+    out << "\nThe nominal mechanism is not tolerated: the mission is lost with no fault at all "
+           "('ocmb analyze' says why); no part's reliability changes that.\n";
   out << "\nMinimal failing sets: " << sets.size() << " (probability that exactly these faults occur, share of p)\n";
   size_t shown = 0;
   for (const auto& s : sets) {
@@ -147,10 +152,13 @@ void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
     }
     std::string names;
     for (const auto& f : s["faults"]) names += (names.empty() ? "" : " + ") + f.get<std::string>();
+    if (names.empty()) names = "{} (no fault: the nominal mechanism already fails)";
     out << "  " << P(s["probability"].get<double>()) << "  " << Fixed(100 * s["share"].get<double>(), 2) << " %  "
         << names << (s["status"] == "indeterminate" ? " (indeterminate)" : "") << "\n";
   }
-  out << "\nImportance (ranked by Fussell-Vesely; RAW = P(lost | it occurred) / p, RRW = p / P(lost | never fails)):\n";
+  out << "\nImportance (ranked by Fussell-Vesely; RAW = P(lost | it occurred) / p, RRW = p / P(lost | never fails)"
+      << (t["exact"].get<bool>() ? "" : "; from the states enumerated, so approximate: exact with --max-faults all")
+      << "):\n";
   char line[200];
   std::snprintf(line, sizeof line, "  %-28s %10s %10s %10s %10s %10s %10s\n", "component:mode", "rate/h", "P(by T)",
                 "Birnbaum", "F-V", "RAW", "RRW");
@@ -163,9 +171,10 @@ void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
     }
     const std::string name = i["component"].get<std::string>() + ":" + i["mode"].get<std::string>();
     const std::string rrw = i["rrw"].is_null() ? "inf" : Significant(i["rrw"].get<double>(), 4);
+    // Birnbaum is a difference of probabilities: its rounding reads as 0.
     std::snprintf(line, sizeof line, "  %-28s %10s %10s %10s %10s %10s %10s\n", name.c_str(),
                   P(i["rate"].get<double>()).c_str(), P(i["probability"].get<double>()).c_str(),
-                  P(i["birnbaum"].get<double>()).c_str(), Significant(i["fussell_vesely"].get<double>(), 4).c_str(),
+                  P(SnapToZero(i["birnbaum"].get<double>())).c_str(), Significant(i["fussell_vesely"].get<double>(), 4).c_str(),
                   Significant(i["raw"].get<double>(), 4).c_str(), rrw.c_str());
     out << line;
   }
@@ -174,7 +183,7 @@ void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
   const ordered_json* first = nullptr;
   for (const auto& i : t["importance"])
     if (!first || rrw(i) > rrw(*first)) first = &i;
-  if (first && lower > 0) {
+  if (first && lower > 0 && !nominal_fails) {
     const bool never = (*first)["rrw"].is_null();
     out << "\nImprove first: " << (*first)["component"].get<std::string>() << ": if it never failed, p would be "
         << (never ? std::string("0") : P(lower / (*first)["rrw"].get<double>())) << " instead of " << P(lower)
