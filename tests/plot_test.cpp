@@ -368,3 +368,17 @@ TEST_CASE("labels stay apart: an overlay whose faulted semi-axis equals the nomi
       CHECK(Has(svg, "With faults"));
     }
 }
+
+TEST_CASE("a faulted set far larger than the nominal gets a scale of its own, so neither is a dot", "[plot]") {
+  // The simulator's leg1-top, leg2-top: z is held by the structure, and the one remaining DOF has
+  // a small rz part, so the faulted set reaches thousands of times further in rz.
+  const std::string own = Svg("plot tests/data/flight_simulator.yaml --capacity wrench --coords rz,z --fail "
+                              "leg1-top,leg2-top -o",
+                              "own_scales.svg");
+  CHECK(Has(own, "The panels have scales of their own: with faults the set reaches "));
+  CHECK(Has(own, "moment m_z (rz) [×10³ N·m]"));  // the nominal panel
+  CHECK(Has(own, "moment m_z (rz) [×10⁶ N·m]"));  // the faulted one
+  const std::string shared = Svg("plot mechanisms/mirror_octopod.yaml --capacity wrench --coords rx,z --fail strut3:lost -o",
+                                 "shared_scale.svg");
+  CHECK(!Has(shared, "scales of their own: with faults"));
+}

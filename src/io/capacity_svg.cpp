@@ -87,12 +87,15 @@ std::vector<Vector2d> Boundary(const Panel& p, const Slice& s) {
 struct Section {
   double top = 0;
   int first_id = 0;  // clip ids first_id, first_id + 1
-  std::string title, subtitle, set_class, x_label, y_label;
+  std::string title, subtitle, set_class;
+  std::string x_name, y_name, x_unit, y_unit;  // an axis label: name [scale prefix + unit]
   Slice slices[2];  // nominal, with faults
   std::string summaries[2];
   std::string empty_note[2];  // said in a panel whose slice is the origin alone
-  Scale x_scale, y_scale;
+  Scale x_scale[2], y_scale[2];  // per panel: equal unless own_scales
   bool shared_scale = true;  // one scale for both axes
+  bool own_scales = false;   // each panel its own scale: one set is far larger than the other
+  double extent_ratio = 1;   // faulted over nominal extent, when own_scales
   std::function<void(const Panel&)> marks;  // drawn in each panel, inside its clip
 };
 
@@ -111,25 +114,39 @@ Scale AxisScale(double extent) {
 // The slices of a section and their scales: one for both axes when the rows
 // share a unit (the set's true shape), else one per axis, the directions then
 // resampled evenly on the page. `marks`: points the panels must show too.
+// Past this ratio of the two sets' finite extents the smaller would be a dot on a
+// shared scale: each panel then gets its own, and the legend says so.
+constexpr double kOwnScales = 20;
+
 void Fit(Section& s, bool same_unit, const RadiiOf& nominal, const RadiiOf& faulted,
          const std::vector<Vector2d>& marks) {
-  s.slices[0] = Sample(nominal, Directions());
-  s.slices[1] = Sample(faulted, Directions());
+  const RadiiOf* radii[2] = {&nominal, &faulted};
+  for (int i = 0; i < 2; ++i) s.slices[i] = Sample(*radii[i], Directions());
   s.shared_scale = same_unit;
-  if (same_unit) {
-    double extent = std::max(s.slices[0].largest_finite(), s.slices[1].largest_finite());
-    for (const Vector2d& m : marks) extent = std::max(extent, m.norm());
-    s.x_scale = s.y_scale = ChooseScale(extent);
-    return;
+  const double e0 = s.slices[0].largest_finite(), e1 = s.slices[1].largest_finite();
+  s.own_scales = e0 > 0 && e1 > 0 && std::max(e0 / e1, e1 / e0) > kOwnScales;
+  s.extent_ratio = e0 > 0 ? e1 / e0 : 1;
+  for (int i = 0; i < 2; ++i) {
+    // The slices this panel's scale must show: its own, or both.
+    const int from = s.own_scales ? i : 0, to = s.own_scales ? i : 1;
+    if (same_unit) {
+      double extent = 0;
+      for (int j = from; j <= to; ++j) extent = std::max(extent, s.slices[j].largest_finite());
+      for (const Vector2d& m : marks) extent = std::max(extent, m.norm());
+      s.x_scale[i] = s.y_scale[i] = ChooseScale(extent);
+      continue;
+    }
+    Vector2d extent = Vector2d::Zero();
+    for (int j = from; j <= to; ++j) extent = extent.cwiseMax(s.slices[j].extent());
+    for (const Vector2d& m : marks) extent = extent.cwiseMax(m.cwiseAbs());
+    s.x_scale[i] = AxisScale(extent.x());
+    s.y_scale[i] = AxisScale(extent.y());
   }
-  Vector2d extent = s.slices[0].extent().cwiseMax(s.slices[1].extent());
-  for (const Vector2d& m : marks) extent = extent.cwiseMax(m.cwiseAbs());
-  s.x_scale = AxisScale(extent.x());
-  s.y_scale = AxisScale(extent.y());
-  const std::vector<Vector2d> even =
-      Directions(s.x_scale.range * s.x_scale.factor, s.y_scale.range * s.y_scale.factor);
-  s.slices[0] = Sample(nominal, even);
-  s.slices[1] = Sample(faulted, even);
+  if (same_unit) return;
+  // Directions resampled evenly on each panel's page (both panels' when they share one).
+  for (int i = 0; i < 2; ++i)
+    s.slices[i] = Sample(*radii[i], Directions(s.x_scale[i].range * s.x_scale[i].factor,
+                                               s.y_scale[i].range * s.y_scale[i].factor));
 }
 
 void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Analysis& faulted) {
@@ -143,11 +160,11 @@ void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Anal
     p.x0 = 110 + i * (kSize + 110);
     p.y0 = y0;
     p.size = kSize;
-    p.range = s.x_scale.range;
-    p.factor = s.x_scale.factor;
+    p.range = s.x_scale[i].range;
+    p.factor = s.x_scale[i].factor;
     if (!s.shared_scale) {
-      p.y_range = s.y_scale.range;
-      p.y_factor = s.y_scale.factor;
+      p.y_range = s.y_scale[i].range;
+      p.y_factor = s.y_scale[i].factor;
     }
     p.id = s.first_id + i;
     if (i == 1 && faulted.faults.empty()) {  // the same set twice would say nothing
@@ -161,7 +178,8 @@ void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Anal
              14, "middle", std::string("font-weight=\"bold\" fill=\"") + colour + "\"");
     svg.Text(p.x0 + kSize / 2, y0 - 24, i == 0 ? "no faults" : faults_text, 12, "middle");
     svg.Text(p.x0 + kSize / 2, y0 - 8, s.summaries[i], 12, "middle");
-    DrawAxes(svg, p, s.x_scale.step, s.x_label, s.y_label, s.shared_scale ? 0 : s.y_scale.step);
+    DrawAxes(svg, p, s.x_scale[i].step, s.x_name + " [" + s.x_scale[i].prefix + s.x_unit + "]",
+             s.y_name + " [" + s.y_scale[i].prefix + s.y_unit + "]", s.shared_scale ? 0 : s.y_scale[i].step);
     svg.Raw(ClipOpen(p));
     if (i == 1)
       svg.Poly(Boundary(p, s.slices[0]), true, "class=\"nominal-outline\" " + Stroke(kNominalColour, 1.6, "7,5"));
@@ -186,6 +204,12 @@ double Legend(Svg& svg, const Section& s) {
   y += 22;
   if (!s.shared_scale) {
     svg.Text(110, y, "The axes have scales of their own: the two rows' units differ.", 12);
+    y += 20;
+  }
+  if (s.own_scales) {
+    svg.Text(110, y, "The panels have scales of their own: with faults the set reaches " +
+                         (s.extent_ratio >= 100 ? Fixed(std::round(s.extent_ratio), 0) : Significant(s.extent_ratio, 3)) +
+                         " × as far as without.", 12);
     y += 20;
   }
   return y;
@@ -232,8 +256,10 @@ double WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const
   const auto unit = [&](int coordinate) {
     return coordinate < 3 ? m.force_unit + "·" + m.length_unit : m.force_unit;
   };
-  s.x_label = RateSymbol(c[0], EllipseKind::kForce) + " (" + RowName(c[0]) + ") [" + s.x_scale.prefix + unit(c[0]) + "]";
-  s.y_label = RateSymbol(c[1], EllipseKind::kForce) + " (" + RowName(c[1]) + ") [" + s.y_scale.prefix + unit(c[1]) + "]";
+  s.x_name = RateSymbol(c[0], EllipseKind::kForce) + " (" + RowName(c[0]) + ")";
+  s.y_name = RateSymbol(c[1], EllipseKind::kForce) + " (" + RowName(c[1]) + ")";
+  s.x_unit = unit(c[0]);
+  s.y_unit = unit(c[1]);
   const Analysis* cases[2] = {&nominal, &faulted};
   for (int i = 0; i < 2; ++i) {
     const CapacityResult* cap = cases[i]->capacity ? &*cases[i]->capacity : nullptr;
@@ -302,8 +328,10 @@ double RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const A
                "within their limits reach";
   s.set_class = "rate-set";
   const auto unit = [&](int coordinate) { return (coordinate < 3 ? angle_unit : m.length_unit) + "/s"; };
-  s.x_label = RateSymbol(c[0], EllipseKind::kVelocity) + " (" + RowName(c[0]) + ") [" + s.x_scale.prefix + unit(c[0]) + "]";
-  s.y_label = RateSymbol(c[1], EllipseKind::kVelocity) + " (" + RowName(c[1]) + ") [" + s.y_scale.prefix + unit(c[1]) + "]";
+  s.x_name = RateSymbol(c[0], EllipseKind::kVelocity) + " (" + RowName(c[0]) + ")";
+  s.y_name = RateSymbol(c[1], EllipseKind::kVelocity) + " (" + RowName(c[1]) + ")";
+  s.x_unit = unit(c[0]);
+  s.y_unit = unit(c[1]);
   const Analysis* cases[2] = {&nominal, &faulted};
   for (int i = 0; i < 2; ++i) {
     const CapacityResult* cap = cases[i]->capacity ? &*cases[i]->capacity : nullptr;
