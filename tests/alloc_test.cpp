@@ -63,11 +63,7 @@ TEST_CASE("Evaluate does not allocate once the chain variants are cached", "[fas
     c.joints[1].axes[0].force_limit = Range{-50, 60};
     c.joints[1].axes[0].velocity_limit = Range{-1, 1};
   }
-  PayloadLoad load;
-  load.mass = 2;
-  load.disturbance << 10, 10, 5, 1, 1, 1;
-  loaded.load = load;
-  loaded.task_rates.setConstant(2, 0.01);
+  test::AddLoadAndRates(loaded);
   FastAnalyzer capacity(loaded, {});
   const TaskReference loaded_ref = capacity.Reference();
   for (const FaultedState& s : states) capacity.Evaluate(s, loaded_ref);
@@ -88,21 +84,10 @@ TEST_CASE("a controller cycle (pose update, evaluation, command map) does not al
   for (JointType base : {JointType::kSpherical, JointType::kUniversal})
   for (bool physical : {false, true}) {  // with a stroke, limits, a load and rates the verdict judges them too
     HexapodSpec spec = MakeCubicHexapod(100, 0.1, base, JointType::kSpherical);
-    if (physical)
-      for (StrutSpec& s : spec.struts) {
-        s.stroke = std::array<double, 2>{-5, 5};
-        s.force_limit = Range{-50, 60};
-        s.velocity_limit = Range{-1, 1};
-      }
+    if (physical) test::LimitStruts(spec, 5);
     Mechanism m = BuildHexapod(spec, spec.home, "cubic");
     m.task_required = {0, 1};
-    if (physical) {
-      PayloadLoad load;
-      load.mass = 2;
-      load.disturbance << 10, 10, 5, 1, 1, 1;
-      m.load = load;
-      m.task_rates.setConstant(2, 0.01);
-    }
+    if (physical) test::AddLoadAndRates(m);
     for (const char* faults : {"", "strut4-top", "strut2-actuator:torque"}) {
       INFO(faults << (physical ? " with a load" : ""));
       Controller controller(m, ParseFaultList(m, faults));

@@ -83,18 +83,10 @@ TEST_CASE("controller: a general mechanism moved by editing its axes, then Refre
 
 TEST_CASE("controller status is Analyze's verdict at every pose: the stroke, the load and the rates", "[controller]") {
   HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kUniversal, JointType::kSpherical);
-  for (StrutSpec& s : spec.struts) {
-    s.stroke = std::array<double, 2>{-1.5, 1.5};
-    s.force_limit = Range{-50, 60};
-    s.velocity_limit = Range{-1, 1};
-  }
+  test::LimitStruts(spec, 1.5);
   Mechanism m = BuildHexapod(spec, spec.home, "cubic");
   m.task_required = {0, 1};
-  PayloadLoad load;
-  load.mass = 2;
-  load.disturbance << 10, 10, 5, 1, 1, 1;
-  m.load = load;
-  m.task_rates.setConstant(2, 0.01);
+  test::AddLoadAndRates(m);
   int out_of_stroke = 0, tolerated = 0, rejected_in_stroke = 0;
   for (const char* faults : {"", "strut4-top", "strut2-actuator:torque"}) {
     INFO(faults);

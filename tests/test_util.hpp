@@ -2,6 +2,7 @@
 // Shared test helpers: mechanisms with known answers, seeded random mechanisms,
 // and subspace comparisons. Seeded randomness only.
 #include <Eigen/Dense>
+#include <array>
 #include <random>
 
 #include "ocmb/analysis.hpp"
@@ -34,6 +35,25 @@ inline Mechanism CubicHexapod(JointType base = JointType::kSpherical, double edg
   Mechanism m = BuildHexapod(spec, spec.home, "cubic");
   m.length_unit = "mm";
   return m;
+}
+
+/// Every strut of `spec` with a stroke of ±`stroke`, a force limit [−50, 60] and a
+/// rate limit ±1 (the capacity tests' actuators).
+inline void LimitStruts(HexapodSpec& spec, double stroke) {
+  for (StrutSpec& s : spec.struts) {
+    s.stroke = std::array<double, 2>{-stroke, stroke};
+    s.force_limit = Range{-50, 60};
+    s.velocity_limit = Range{-1, 1};
+  }
+}
+
+/// A 2 kg payload with a disturbance box, and ±0.01 rates on the two task rows.
+inline void AddLoadAndRates(Mechanism& m) {
+  PayloadLoad load;
+  load.mass = 2;
+  load.disturbance << 10, 10, 5, 1, 1, 1;
+  m.load = load;
+  m.task_rates.setConstant(2, 0.01);
 }
 
 /// A general n-strut platform: base points on a circle of radius 1, top points

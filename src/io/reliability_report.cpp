@@ -7,6 +7,7 @@
 #include "number_text.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/analysis.hpp"
+#include "ocmb/io/scan_report.hpp"
 #include "xml_escape.hpp"
 
 namespace ocmb::io {
@@ -67,11 +68,7 @@ ordered_json ReliabilityReportTree(const Reliability& r, const ReliabilityOption
   t["format"] = "ocmb-reliability";
   t["version"] = 1;
   t["mechanism"] = r.mechanism;
-  ordered_json kinds = ordered_json::array();
-  if (o.scan.stuck) kinds.push_back("stuck");
-  if (o.scan.torque) kinds.push_back("torque");
-  if (o.scan.lost) kinds.push_back("lost");
-  t["options"] = {{"kinds", kinds}, {"only", o.scan.only}, {"method", o.scan.analysis.method == Method::kDense ? "dense" : "fast"},
+  t["options"] = {{"kinds", KindsTree(o.scan)}, {"only", o.scan.only}, {"method", ToString(o.scan.analysis.method)},
                   {"rank_tol", o.scan.analysis.rank_tol}};
   t["mission_time"] = Probability(r.mission_time);
   if (o.max_faults >= kAllFaults) t["max_faults"] = "all";

@@ -123,13 +123,16 @@ void AddWorkspaceFractions(ordered_json& r) {
   w["failure_tolerant_fraction"] = fractions;
 }
 
-ordered_json ScanOptionsTree(const ScanOptions& o) {
+ordered_json KindsTree(const ScanOptions& o) {
   ordered_json kinds = ordered_json::array();
   if (o.stuck) kinds.push_back("stuck");
   if (o.torque) kinds.push_back("torque");
   if (o.lost) kinds.push_back("lost");
-  return {{"max_faults", o.max_faults}, {"kinds", kinds},
-          {"granularity", o.granularity == Granularity::kJoint ? "joint" : "axis"},
+  return kinds;
+}
+
+ordered_json ScanOptionsTree(const ScanOptions& o) {
+  return {{"max_faults", o.max_faults}, {"kinds", KindsTree(o)}, {"granularity", ToString(o.granularity)},
           {"only", o.only}, {"method", ToString(o.analysis.method)}, {"rank_tol", o.analysis.rank_tol}};
 }
 

@@ -20,6 +20,8 @@ struct ReportUnits {
 
 /// The scan's options as the report writes them (`options`).
 nlohmann::ordered_json ScanOptionsTree(const ScanOptions& options);
+/// The fault kinds a scan (or a reliability run) takes, as the reports list them: ["stuck", "torque", "lost"].
+nlohmann::ordered_json KindsTree(const ScanOptions& options);
 /// Radians to the file's angle unit (1 or 180/π).
 double ToFileAngle(const ReportUnits& units);
 /// A pose as {position, rpy} in the file's units (angles rounded to 12 significant digits).
