@@ -172,8 +172,37 @@ add_executable(ocmb
   src/cli/report.cpp
   src/cli/track.cpp
   src/cli/track_args.cpp
-  src/cli/optimize.cpp)
+  src/cli/optimize.cpp
+  src/cli/import.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design CLI11::CLI11)
+# import: SDFormat and MJCF models (README "From a simulator's model"), its own
+# library, built when Debian's libsdformat-dev and libmujoco-dev are installed
+# (OCMB_IMPORT=AUTO; ON requires them, OFF leaves it out). MuJoCo by
+# find_path/find_library: its CMake config wants OpenGL and libqhull's headers,
+# which reading a model does not need.
+set(OCMB_IMPORT AUTO CACHE STRING "Build the SDFormat/MJCF importer: AUTO (when its libraries are found), ON, OFF")
+set_property(CACHE OCMB_IMPORT PROPERTY STRINGS AUTO ON OFF)
+if(NOT OCMB_IMPORT STREQUAL "OFF")
+  find_package(sdformat12 QUIET)
+  find_path(OCMB_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(OCMB_MUJOCO_LIBRARY NAMES mujoco)
+  if(sdformat12_FOUND AND OCMB_MUJOCO_INCLUDE_DIR AND OCMB_MUJOCO_LIBRARY)
+    add_library(ocmb_import STATIC src/import/import.cpp src/import/chains.cpp src/import/sdf_reader.cpp
+                src/import/mjcf_reader.cpp)
+    target_include_directories(ocmb_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/import ${OCMB_MUJOCO_INCLUDE_DIR})
+    target_link_libraries(ocmb_import PUBLIC ocmb_io PRIVATE sdformat12::sdformat12 ${OCMB_MUJOCO_LIBRARY})
+    target_compile_options(ocmb_import PRIVATE ${OCMB_WARNINGS})
+    target_link_libraries(ocmb PRIVATE ocmb_import)
+    target_compile_definitions(ocmb PRIVATE OCMB_HAVE_IMPORT)
+    set(OCMB_HAVE_IMPORT ON)
+    message(STATUS "SDFormat/MJCF importer: built (libsdformat12, ${OCMB_MUJOCO_LIBRARY})")
+  elseif(OCMB_IMPORT STREQUAL "ON")
+    message(FATAL_ERROR "OCMB_IMPORT=ON needs libsdformat-dev (12) and libmujoco-dev: run scripts/setup")
+  else()
+    message(STATUS "SDFormat/MJCF importer: not built (apt-get install libsdformat-dev libmujoco-dev, or scripts/setup)")
+  endif()
+endif()
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -74,5 +74,8 @@ void RegisterDraw(CLI::App& app, int& exit_code);
 void RegisterMap(CLI::App& app, int& exit_code);
 void RegisterReport(CLI::App& app, int& exit_code);
 void RegisterOptimize(CLI::App& app, int& exit_code);
+void RegisterImport(CLI::App& app, int& exit_code);
+/// Lets every command's loader read .sdf and .xml (when the importer is built).
+void RegisterImporter();
 
 }  // namespace ocmb::cli

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   cli::RegisterMap(app, exit_code);
   cli::RegisterReport(app, exit_code);
   cli::RegisterOptimize(app, exit_code);
+  cli::RegisterImport(app, exit_code);
+  cli::RegisterImporter();
   try {
     app.parse(argc, argv);
     return exit_code;

@@ -13,6 +13,8 @@
 #include "load_schema.hpp"
 #include "load_source.hpp"
 #include "names.hpp"
+#include "ocmb/error.hpp"
+#include "ocmb/io/read.hpp"
 #include "ocmb/units.hpp"
 #include "yaml_node.hpp"
 
@@ -306,7 +308,27 @@ LoadedMechanism LoadMechanismText(const std::string& text, const std::string& di
   return loader::Read(loader::ParseTree(text, display_name, json), display_name);
 }
 
+namespace {
+ModelImporter model_importer = nullptr;
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+}  // namespace
+
+void SetModelImporter(ModelImporter importer) { model_importer = importer; }
+
 LoadedMechanism LoadMechanismFile(const std::string& path) {
+  if (EndsWith(path, ".sdf") || EndsWith(path, ".xml")) {
+    if (!model_importer)
+      throw InputError("reading SDFormat (.sdf) and MJCF (.xml) needs ocmb built with its importer (libsdformat-dev and "
+                       "libmujoco-dev): run scripts/setup, which installs them and rebuilds",
+                       DisplayName(path));
+    std::vector<std::string> notes;
+    const std::string yaml = model_importer(path, &notes);
+    LoadedMechanism loaded = LoadMechanismText(yaml, DisplayName(path) + " (imported)", false);
+    loaded.warnings.insert(loaded.warnings.begin(), notes.begin(), notes.end());
+    return loaded;
+  }
   const loader::Source s = loader::ReadSource(path);
   return LoadMechanismText(s.text, s.name, s.json);
 }

@@ -25,8 +25,17 @@ struct LoadedMechanism {
 };
 
 /// Loads `path` ("-" reads standard input). JSON when the name ends in .json
-/// or, on standard input, when the text starts with '{'.
+/// or, on standard input, when the text starts with '{'. A model file (.sdf,
+/// .xml) goes through the importer set by SetModelImporter.
 LoadedMechanism LoadMechanismFile(const std::string& path);
+
+/// A simulator's model file to ocmb YAML text (README "From a simulator's
+/// model"), with notes for stderr; throws InputError.
+using ModelImporter = std::string (*)(const std::string& path, std::vector<std::string>* notes);
+/// The importer that LoadMechanismFile uses for .sdf and .xml files: the
+/// executable links it in (library ocmb_import); the io library does not
+/// depend on it. Without one, a model file is an InputError saying how to get it.
+void SetModelImporter(ModelImporter importer);
 
 /// Loads from text; `display_name` is what error messages call the file.
 LoadedMechanism LoadMechanismText(const std::string& text, const std::string& display_name, bool json);

@@ -1,0 +1,99 @@
+// ocmb import MODEL.sdf|MODEL.xml [-o OUT.yaml] [--model NAME] [--ground LINK]
+//             [--payload LINK] [--actuated NAMES]… [--task COORDS]
+// (README "From a simulator's model"); and the importer every command's loader uses.
+#include <iostream>
+
+#include "common.hpp"
+#include "ocmb/error.hpp"
+#ifdef OCMB_HAVE_IMPORT
+#include "ocmb/import/import.hpp"
+#endif
+
+namespace ocmb::cli {
+
+namespace {
+
+const char* const kHowToGet =
+    "this ocmb was built without its importer: run scripts/setup (it installs libsdformat-dev and libmujoco-dev "
+    "and rebuilds)";
+
+struct ImportArgs {
+  std::string file, output, model, ground, payload;
+  std::vector<std::string> actuated, task;
+};
+
+// "a,b" "c" -> a, b, c
+std::vector<std::string> Items(const std::vector<std::string>& values) {
+  std::vector<std::string> out;
+  for (const std::string& v : values) {
+    size_t start = 0;
+    while (start <= v.size()) {
+      const size_t comma = std::min(v.find(',', start), v.size());
+      if (comma > start) out.push_back(v.substr(start, comma - start));
+      start = comma + 1;
+    }
+  }
+  return out;
+}
+
+#ifdef OCMB_HAVE_IMPORT
+std::string ImportForLoader(const std::string& path, std::vector<std::string>* notes) {
+  import::Imported imported = import::ImportModelFile(path);
+  if (notes) *notes = imported.notes;
+  return imported.yaml;
+}
+#endif
+
+}  // namespace
+
+void RegisterImporter() {
+#ifdef OCMB_HAVE_IMPORT
+  io::SetModelImporter(&ImportForLoader);
+#endif
+}
+
+void RegisterImport(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ImportArgs>();
+  CLI::App* cmd = app.add_subcommand("import", "Write an ocmb file (general chains) from a simulator's model: "
+                                               "SDFormat (.sdf) or MJCF (.xml)");
+  cmd->add_option("MODEL", args->file, "the model file: .sdf (SDFormat) or .xml (MJCF)")->required();
+  cmd->add_option("-o,--output", args->output, "write the ocmb file here instead of standard output");
+  cmd->add_option("--model", args->model, "which model of an SDFormat world with several");
+  cmd->add_option("--ground", args->ground, "a link (body) fixed to the ground besides the world");
+  cmd->add_option("--payload", args->payload, "the payload link (body); default: where the chains from the ground meet");
+  cmd->add_option("--actuated", args->actuated,
+                  "active joints, names or globs (repeatable or comma-separated); default: MJCF's actuators, "
+                  "or every prismatic joint of an SDFormat model");
+  cmd->add_option("--task", args->task, "required task coordinates to write (rx,ry,rz,x,y,z; comma-separated)");
+  cmd->callback([args, &exit_code] {
+#ifdef OCMB_HAVE_IMPORT
+    import::ImportOptions options;
+    options.model = args->model;
+    options.ground = args->ground;
+    options.payload = args->payload;
+    options.actuated = Items(args->actuated);
+    options.task = Items(args->task);
+    const import::Imported imported = import::ImportModelFile(args->file, options);
+    // The written file must load: the same loader every command uses checks it.
+    const io::LoadedMechanism loaded = io::LoadMechanismText(imported.yaml, args->file + " (imported)", false);
+    for (const std::string& n : imported.notes) std::cerr << n << "\n";
+    PrintWarnings(loaded);
+    Output out(args->output);
+    out.stream() << imported.yaml;
+    out.Close();
+    if (!args->output.empty())
+      std::cerr << "import: wrote " << args->output << ": " << loaded.mechanism.chains.size() << " chains, "
+                << [&] {
+                     int n = 0;
+                     for (const Chain& c : loaded.mechanism.chains) n += c.AxisCount();
+                     return n;
+                   }()
+                << " joint axes\n";
+    exit_code = kOk;
+#else
+    throw InputError(std::string("ocmb import: ") + kHowToGet, args->file);
+#endif
+  });
+}
+
+}  // namespace ocmb::cli

@@ -1,0 +1,60 @@
+// `ocmb import` and the loader's model files (README "From a simulator's
+// model"): the format from the file's extension, nothing fetched, then the
+// library's reader and the chains.
+#include "ocmb/import/import.hpp"
+
+#include <algorithm>
+
+#include "mjcf_reader.hpp"
+#include "model_graph.hpp"
+#include "ocmb/io/read.hpp"
+#include "sdf_reader.hpp"
+
+namespace ocmb::import {
+
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+int LineAt(const std::string& text, size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// Nothing is downloaded or read from elsewhere: <include> and SDFormat's <uri> are refused.
+void RefuseFetching(const std::string& text, const std::string& file, ModelFormat format) {
+  for (const char* tag : {"<include", "<uri"}) {
+    if (format == ModelFormat::kMjcf && std::string(tag) == "<uri") continue;
+    for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+      const char next = at + std::strlen(tag) < text.size() ? text[at + std::strlen(tag)] : ' ';
+      if (!(std::isspace(static_cast<unsigned char>(next)) || next == '>' || next == '/')) continue;
+      Fail(file, LineAt(text, at), std::string(tag + 1) == "include"
+                                       ? "<include> would read another file or fetch a model; ocmb imports one self-contained file (paste the included model in)"
+                                       : "<uri> would fetch a resource; ocmb imports kinematics only: drop the visual or collision mesh");
+    }
+  }
+}
+
+}  // namespace
+
+bool IsModelPath(const std::string& path) { return EndsWith(path, ".sdf") || EndsWith(path, ".xml"); }
+
+Imported ImportModelText(const std::string& text, const std::string& display_name, ModelFormat format,
+                         const ImportOptions& options) {
+  constexpr size_t kMaxBytes = 64 << 20;
+  if (text.size() > kMaxBytes)
+    Fail(display_name, 0, "the file is " + std::to_string(text.size() >> 20) + " MiB; input files are limited to 64 MiB");
+  if (text.find('\0') != std::string::npos) Fail(display_name, 0, "the file holds a NUL byte; a model file is XML text");
+  RefuseFetching(text, display_name, format);
+  const ModelGraph graph = format == ModelFormat::kSdf ? ReadSdf(text, display_name, options) : ReadMjcf(text, display_name, options);
+  return WriteMechanism(graph, display_name, options);
+}
+
+Imported ImportModelFile(const std::string& path, const ImportOptions& options) {
+  if (!IsModelPath(path)) Fail(io::DisplayName(path), 0, "a model file ends in .sdf (SDFormat) or .xml (MJCF)");
+  return ImportModelText(io::ReadFileText(path), io::DisplayName(path), EndsWith(path, ".sdf") ? ModelFormat::kSdf : ModelFormat::kMjcf,
+                         options);
+}
+
+}  // namespace ocmb::import
