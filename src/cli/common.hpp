@@ -75,7 +75,9 @@ void RegisterMap(CLI::App& app, int& exit_code);
 void RegisterReport(CLI::App& app, int& exit_code);
 void RegisterOptimize(CLI::App& app, int& exit_code);
 void RegisterImport(CLI::App& app, int& exit_code);
-/// Lets every command's loader read .sdf and .xml (when the importer is built).
-void RegisterImporter();
+/// Lets every command's loader read .sdf and .xml (when the importer is built),
+/// and gives every command with a FILE the options of a model file (--model,
+/// --ground, --payload, --actuated, --task). After every command is registered.
+void RegisterImporter(CLI::App& app);
 
 }  // namespace ocmb::cli

@@ -18,9 +18,16 @@ const char* const kHowToGet =
     "and rebuilds)";
 
 struct ImportArgs {
-  std::string file, output, model, ground, payload;
+  std::string file, output;
+};
+
+// What a model file does not say, from the command line of whichever command
+// reads one (one command runs per process).
+struct ModelArgs {
+  std::string model, ground, payload;
   std::vector<std::string> actuated, task;
 };
+ModelArgs model_args;
 
 // "a,b" "c" -> a, b, c
 std::vector<std::string> Items(const std::vector<std::string>& values) {
@@ -36,9 +43,33 @@ std::vector<std::string> Items(const std::vector<std::string>& values) {
   return out;
 }
 
+void AddModelOptions(CLI::App* cmd) {
+  const char* group = "Model files (.sdf SDFormat, .xml MJCF)";
+  cmd->add_option("--model", model_args.model, "which model of an SDFormat world with several")->group(group);
+  cmd->add_option("--ground", model_args.ground, "a link (body) fixed to the ground besides the world")->group(group);
+  cmd->add_option("--payload", model_args.payload, "the payload link (body); default: where the chains from the ground meet")
+      ->group(group);
+  cmd->add_option("--actuated", model_args.actuated,
+                  "active joints, names or globs (repeatable or comma-separated); default: MJCF's actuators, "
+                  "or every prismatic joint of an SDFormat model")
+      ->group(group);
+  cmd->add_option("--task", model_args.task, "required task coordinates (comma-separated: rx,ry,rz,x,y,z); default: none")
+      ->group(group);
+}
+
 #ifdef OCMB_HAVE_IMPORT
+import::ImportOptions Options() {
+  import::ImportOptions options;
+  options.model = model_args.model;
+  options.ground = model_args.ground;
+  options.payload = model_args.payload;
+  options.actuated = Items(model_args.actuated);
+  options.task = Items(model_args.task);
+  return options;
+}
+
 std::string ImportForLoader(const std::string& path, std::vector<std::string>* notes) {
-  import::Imported imported = import::ImportModelFile(path);
+  import::Imported imported = import::ImportModelFile(path, Options());
   if (notes) *notes = imported.notes;
   return imported.yaml;
 }
@@ -46,10 +77,12 @@ std::string ImportForLoader(const std::string& path, std::vector<std::string>* n
 
 }  // namespace
 
-void RegisterImporter() {
+void RegisterImporter(CLI::App& app) {
 #ifdef OCMB_HAVE_IMPORT
   io::SetModelImporter(&ImportForLoader);
 #endif
+  for (CLI::App* cmd : app.get_subcommands([](CLI::App* c) { return c->get_option_no_throw("FILE") != nullptr; }))
+    AddModelOptions(cmd);
 }
 
 void RegisterImport(CLI::App& app, int& exit_code) {
@@ -58,22 +91,10 @@ void RegisterImport(CLI::App& app, int& exit_code) {
                                                "SDFormat (.sdf) or MJCF (.xml)");
   cmd->add_option("MODEL", args->file, "the model file: .sdf (SDFormat) or .xml (MJCF)")->required();
   cmd->add_option("-o,--output", args->output, "write the ocmb file here instead of standard output");
-  cmd->add_option("--model", args->model, "which model of an SDFormat world with several");
-  cmd->add_option("--ground", args->ground, "a link (body) fixed to the ground besides the world");
-  cmd->add_option("--payload", args->payload, "the payload link (body); default: where the chains from the ground meet");
-  cmd->add_option("--actuated", args->actuated,
-                  "active joints, names or globs (repeatable or comma-separated); default: MJCF's actuators, "
-                  "or every prismatic joint of an SDFormat model");
-  cmd->add_option("--task", args->task, "required task coordinates to write (rx,ry,rz,x,y,z; comma-separated)");
+  AddModelOptions(cmd);
   cmd->callback([args, &exit_code] {
 #ifdef OCMB_HAVE_IMPORT
-    import::ImportOptions options;
-    options.model = args->model;
-    options.ground = args->ground;
-    options.payload = args->payload;
-    options.actuated = Items(args->actuated);
-    options.task = Items(args->task);
-    const import::Imported imported = import::ImportModelFile(args->file, options);
+    const import::Imported imported = import::ImportModelFile(args->file, Options());
     // The written file must load: the same loader every command uses checks it.
     const io::LoadedMechanism loaded = io::LoadMechanismText(imported.yaml, args->file + " (imported)", false);
     for (const std::string& n : imported.notes) std::cerr << n << "\n";

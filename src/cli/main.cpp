@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   cli::RegisterReport(app, exit_code);
   cli::RegisterOptimize(app, exit_code);
   cli::RegisterImport(app, exit_code);
-  cli::RegisterImporter();
+  cli::RegisterImporter(app);
   try {
     app.parse(argc, argv);
     return exit_code;
