@@ -192,7 +192,7 @@ if(NOT OCMB_IMPORT STREQUAL "OFF")
     target_include_directories(ocmb_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/import ${OCMB_MUJOCO_INCLUDE_DIR})
     target_link_libraries(ocmb_import PUBLIC ocmb_io PRIVATE sdformat12::sdformat12 ${OCMB_MUJOCO_LIBRARY})
-    target_compile_options(ocmb_import PRIVATE ${OCMB_WARNINGS})
+    target_compile_options(ocmb_import PRIVATE ${OCMB_WARNINGS} $<$<CONFIG:Release>:-O1>)  # off the hot path, as ocmb_io
     target_link_libraries(ocmb PRIVATE ocmb_import)
     target_compile_definitions(ocmb PRIVATE OCMB_HAVE_IMPORT)
     set(OCMB_HAVE_IMPORT ON)

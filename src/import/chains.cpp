@@ -16,7 +16,7 @@
 namespace ocmb::import {
 
 void Fail(const std::string& display_name, int line, const std::string& message) {
-  throw InputError(message, display_name, line, line > 0 ? 1 : 0);
+  throw InputError(message, display_name, line, 0);  // the libraries give lines, not columns
 }
 
 int LineOfName(const std::string& text, const std::string& tag, const std::string& name) {
@@ -104,8 +104,17 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
     require_body(options.payload, "--payload");
     payload_body = options.payload;
   } else {
-    for (const Edge& e : g.edges)
-      if (e.kind == EdgeKind::kFree) payload_body = e.child;
+    // A floating body that two or more joints (connects) hold is the payload.
+    std::vector<std::string> held;
+    for (const Edge& f : g.edges) {
+      if (f.kind != EdgeKind::kFree) continue;
+      int holds = 0;
+      for (const Edge& e : g.edges)
+        if (e.kind == EdgeKind::kJoints && (groups.Find(e.parent) == groups.Find(f.child) || groups.Find(e.child) == groups.Find(f.child)))
+          ++holds;
+      if (holds >= 2) held.push_back(f.child);
+    }
+    if (held.size() == 1) payload_body = held[0];
     if (payload_body.empty()) {
       std::map<std::string, int> arrivals;
       for (const Edge& e : g.edges)
@@ -121,7 +130,12 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
                                            : "chains meet at several links (" + list + ")") +
                           "; name the payload with --payload LINK");
       }
-      payload_body = meeting[0];
+      // The group's first link in file order names it (a weld's body1 may be listed later).
+      for (const std::string& b : g.bodies)
+        if (groups.Find(b) == meeting[0]) {
+          payload_body = b;
+          break;
+        }
     }
   }
   const std::string payload = groups.Find(payload_body);
@@ -142,8 +156,14 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
     const Edge& first = g.edges[i];
     if (first.kind != EdgeKind::kJoints || used[i]) continue;
     if (groups.Find(first.parent) != ground && groups.Find(first.child) != ground) continue;
-    if (groups.Find(first.parent) == ground && groups.Find(first.child) == ground)
-      Fail(file, first.line, first.element + " joins the ground to itself ('" + first.parent + "' and '" + first.child + "' are fixed to it)");
+    if (groups.Find(first.parent) == ground && groups.Find(first.child) == ground) {
+      if (options.ground.empty())
+        Fail(file, first.line, first.element + " joins the ground to itself ('" + first.parent + "' and '" + first.child + "' are fixed to it)");
+      used[i] = true;  // --ground holds that link still: its joints to the world are locked
+      out.notes.push_back(file + ": note: " + first.element + " joins the world to the ground '" + options.ground +
+                          "' and is held fixed (--ground)");
+      continue;
+    }
     Found chain;
     std::string at = ground;
     size_t edge = i;

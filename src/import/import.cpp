@@ -4,6 +4,8 @@
 #include "ocmb/import/import.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cstring>
 
 #include "mjcf_reader.hpp"
 #include "model_graph.hpp"
@@ -23,7 +25,20 @@ int LineAt(const std::string& text, size_t at) {
 }
 
 // Nothing is downloaded or read from elsewhere: <include> and SDFormat's <uri> are refused.
-void RefuseFetching(const std::string& text, const std::string& file, ModelFormat format) {
+// The text with every XML comment blanked (newlines kept, so lines stay).
+std::string WithoutComments(std::string text) {
+  for (size_t open = text.find("<!--"); open != std::string::npos; open = text.find("<!--", open)) {
+    const size_t close = text.find("-->", open + 4);
+    const size_t end = close == std::string::npos ? text.size() : close + 3;
+    for (size_t i = open; i < end; ++i)
+      if (text[i] != '\n') text[i] = ' ';
+    open = end;
+  }
+  return text;
+}
+
+void RefuseFetching(const std::string& raw, const std::string& file, ModelFormat format) {
+  const std::string text = WithoutComments(raw);
   for (const char* tag : {"<include", "<uri"}) {
     if (format == ModelFormat::kMjcf && std::string(tag) == "<uri") continue;
     for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {

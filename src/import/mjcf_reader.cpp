@@ -4,6 +4,7 @@
 // anchor, <weld> rigid; actuators name the active joints.
 #include <mujoco/mujoco.h>
 
+#include <cctype>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -26,9 +27,10 @@ void IgnoreWarning(const char*) {}
   int line = 0;
   static const std::regex kLine("line ([0-9]+)");
   if (std::regex_search(message, m, kLine)) line = std::stoi(m[1]);
-  std::string text = message;
-  for (char& c : text)
-    if (c == '\n') c = ' ';
+  std::string text;  // one line, single spaces
+  for (const char c : message)
+    if (!std::isspace(static_cast<unsigned char>(c))) text += c;
+    else if (!text.empty() && text.back() != ' ') text += ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
   Fail(file, line, "MJCF: " + text);
 }
@@ -86,7 +88,8 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
     for (int k = 0; k < m->body_jntnum[b]; ++k) {
       const int j = m->body_jntadr[b] + k;
       const std::string name = Name(m.get(), m->name_jntadr[j]);
-      const int line = name.empty() ? g.line[body[b]] : LineOfName(text, "joint", name);
+      int line = name.empty() ? g.line[body[b]] : LineOfName(text, "joint", name);
+      if (line == 0 && !name.empty()) line = LineOfName(text, "freejoint", name);
       if (name.empty()) Fail(file, line, "joint " + std::to_string(k + 1) + " of body '" + body[b] + "' has no name; name it (name=\"…\")");
       const Vector3d point = At(d->xanchor, j), axis = At(d->xaxis, j);
       switch (m->jnt_type[j]) {
@@ -117,7 +120,9 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
     const std::string name = Name(m.get(), m->name_eqadr[i]);
     const int b1 = m->eq_obj1id[i], b2 = m->eq_obj2id[i];
     const std::string element = "equality " + (name.empty() ? "#" + std::to_string(i + 1) : "'" + name + "'");
-    const int line = name.empty() ? 0 : LineOfName(text, m->eq_type[i] == mjEQ_WELD ? "weld" : "connect", name);
+    const char* const tags[] = {"connect", "weld", "joint", "tendon", "distance"};
+    const int type = m->eq_type[i];
+    const int line = name.empty() || type < 0 || type > 4 ? 0 : LineOfName(text, tags[type], name);
     if (!m->eq_active[i]) continue;  // an inactive constraint closes nothing
     Edge e;
     e.element = element;
