@@ -69,6 +69,19 @@ target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
 target_link_libraries(optimize_cli_test PRIVATE Eigen3::Eigen)
 target_link_libraries(edges_cli_test PRIVATE Eigen3::Eigen)
 
+# The importer (README "From a simulator's model"), when it is built: its bad
+# models, and the models of tests/data/import/ against the YAML mechanisms.
+if(TARGET ocmb_import)
+  add_executable(import_cli_test import_cli_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+  target_link_libraries(import_cli_test PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
+  target_include_directories(import_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(import_cli_test ocmb)
+  catch_discover_tests(import_cli_test EXTRA_ARGS --warn NoTests)
+  add_test(NAME import_models_match_the_yaml_mechanisms
+    COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/import_models.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+            ${OCMB_TEST_TMP}/import_models)
+endif()
+
 # Every sample output in the README is what the tool prints (tests/readme_samples.py;
 # `tests/readme_samples.py build/ocmb . --update` rewrites them for review).
 add_test(NAME readme_samples_are_current

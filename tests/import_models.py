@@ -4,7 +4,7 @@ in tests/data/import/, against mechanisms and rules checked independently.
 
 1. Stewart platforms (stewart.sdf; stewart.xml, the payload on a free joint;
    stewart_leg.xml, the payload a child of strut1): for ten fault sets, the
-   analyze report of the model file read directly and of its imported YAML must
+   analyze report of its imported YAML (and, for three, of the model file read directly) must
    equal (`ocmb diff` exits 0) the report of mechanisms/uw_hexapod.yaml turned
    into metres here (every length × 0.0254: the models are SI), less its
    `hexapod` section (strut lengths, M: the general-chains format has none).
@@ -81,6 +81,7 @@ with open(uw_m_path, "w") as f:
 STEWART_FAULTS = ["", "strut4-top", "strut4-actuator", "strut1-actuator,strut4-actuator", "strut4-actuator:torque",
                   "strut4:lost", "strut1-base.2", "strut2-top.1,strut5-base.3", "strut3:lost,strut6-top",
                   "strut6-actuator:torque,strut1-top"]
+DIRECT = ["", "strut4-top", "strut4:lost"]
 stewart_diffs = 0
 models = ["tests/data/import/stewart.sdf", "tests/data/import/stewart.xml", "tests/data/import/stewart_leg.xml"]
 imported = {}
@@ -99,10 +100,11 @@ for fault in STEWART_FAULTS:
           f"metre copy, {fault}: dimensionless semi-axes")
     del ref["hexapod"]
     for model in models:
-        stewart_diffs += same(ref, report(model, fault, "--task", "rx,ry"), f"{model} --fail '{fault}'")
         stewart_diffs += same(ref, report(imported[model], fault), f"{imported[model]} --fail '{fault}'")
-print(f"Stewart platforms: {stewart_diffs} of {len(models) * len(STEWART_FAULTS) * 2} reports equal the UW hexapod's "
-      f"({len(models)} models × {len(STEWART_FAULTS)} fault sets × direct and imported)")
+        if fault in DIRECT:  # read directly: the same YAML text, so the same report (part 3); a few suffice
+            stewart_diffs += same(ref, report(model, fault, "--task", "rx,ry"), f"{model} --fail '{fault}'")
+print(f"Stewart platforms: {stewart_diffs} of {len(models) * (len(STEWART_FAULTS) + len(DIRECT))} reports equal the "
+      f"UW hexapod's ({len(models)} models × {len(STEWART_FAULTS)} fault sets imported, {len(DIRECT)} read directly)")
 
 # ---- 2. 3-RRR planar -------------------------------------------------------------
 # Links: ground, platform, and per leg a proximal and a distal link: n = 8; joints j = 9.

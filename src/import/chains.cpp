@@ -99,7 +99,7 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
 
   // The payload: named, or the body a free joint floats (MJCF), or the one
   // where the chains meet: the child of two or more joints.
-  std::string payload_body;
+  std::string payload_body, payload_how = " (--payload)";
   if (!options.payload.empty()) {
     require_body(options.payload, "--payload");
     payload_body = options.payload;
@@ -114,8 +114,12 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
           ++holds;
       if (holds >= 2) held.push_back(f.child);
     }
-    if (held.size() == 1) payload_body = held[0];
+    if (held.size() == 1) {
+      payload_body = held[0];
+      payload_how = " (the body on a free joint that the chains hold; the free joint ignored)";
+    }
     if (payload_body.empty()) {
+      payload_how = " (where the chains from the ground meet)";
       std::map<std::string, int> arrivals;
       for (const Edge& e : g.edges)
         if (e.kind == EdgeKind::kJoints && groups.Find(e.child) != ground) ++arrivals[groups.Find(e.child)];
@@ -207,6 +211,15 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
                                       "' (each joint must be; a branch or a dangling link cannot be analysed)");
   if (chains.empty()) Fail(file, 0, "model '" + g.model + "' has no joint to the ground '" + g.ground + "': no path to the payload (name the ground with --ground LINK)");
 
+  // A configuration the libraries could not resolve (NaN, inf) is no mechanism.
+  for (const Found& c : chains)
+    for (const Joint& j : c.joints) {
+      bool finite = !j.p_BJ_B || j.p_BJ_B->allFinite();
+      for (const Axis& a : j.axes) finite = finite && a.u_B.allFinite() && a.p_BQ_B.allFinite();
+      if (!finite) Fail(file, 0, "joint '" + j.name + "': its position or axis is not a finite number; check the poses on its chain");
+    }
+  if (!g.origin.at(payload_body).allFinite()) Fail(file, body_line(payload_body), "the payload '" + payload_body + "' has no finite position");
+
   // Names: the file's, less a leading "CHAIN_" (files need them unique model-wide, ocmb per chain).
   for (Found& c : chains) {
     if (!ValidName(c.name))
@@ -256,12 +269,16 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
   if (options.actuated.empty() && !g.actuated)
     out.notes.push_back(file + ": note: active joints: every prismatic joint, " + std::to_string(active_names.size()) +
                         " (SDFormat has no actuators; choose with --actuated NAMES)");
-  if (active_names.empty()) Fail(file, 0, "no active joint: " + active_how + " found none; name them with --actuated NAMES");
+  if (active_names.empty())
+    Fail(file, 0, std::string("no active joint: ") +
+                      (g.actuated ? "the file's actuators drive no joint on a chain"
+                                  : "SDFormat names no actuators and the model has no prismatic joint") +
+                      "; name the active joints with --actuated NAMES (names or globs, e.g. --actuated '*_base')");
 
   std::ostringstream y;
   y << "# Imported by 'ocmb import' from " << file << " (" << g.format << ", model '" << g.model << "').\n"
     << "# Ground: " << (options.ground.empty() ? g.ground : options.ground) << "; payload: " << payload_body
-    << (options.payload.empty() ? " (where the chains from the ground meet)" : " (--payload)") << ".\n"
+    << payload_how << ".\n"
     << "# Active joints: " << active_how << ".\n"
     << "# Points and axes in the model frame at the file's configuration; fixed joints and welds merged.\n"
     << "ocmb: 1\n"

@@ -21,6 +21,12 @@ std::mutex mujoco_mutex;  // mju_user_warning is one global
 
 void IgnoreWarning(const char*) {}
 
+// MuJoCo's fatal errors end the process by default: here they become exceptions.
+struct MujocoFatal {
+  std::string message;
+};
+void ThrowError(const char* message) { throw MujocoFatal{message ? message : "fatal error"}; }
+
 // MuJoCo's message, located: "… Element 'body', line 7" or "XML parse error at line 3".
 [[noreturn]] void LibraryError(const std::string& message, const std::string& file) {
   std::smatch m;
@@ -43,23 +49,35 @@ Vector3d At(const mjtNum* v, int i) { return {v[3 * i], v[3 * i + 1], v[3 * i + 
 
 ModelGraph ReadMjcf(const std::string& text, const std::string& file, const ImportOptions& options) {
   if (!options.model.empty()) Fail(file, 0, "--model is for SDFormat worlds; an MJCF file holds one model");
-  mjModel* model = nullptr;
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(nullptr, mj_deleteModel);
+  std::unique_ptr<mjData, void (*)(mjData*)> d(nullptr, mj_deleteData);
   char error[1000] = "";
   {
     std::lock_guard<std::mutex> lock(mujoco_mutex);
     mju_user_warning = IgnoreWarning;
+    mju_user_error = ThrowError;
     auto vfs = std::make_unique<mjVFS>();
     mj_defaultVFS(vfs.get());
-    const char* name = "model.xml";
-    if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(text.size())) != 0) Fail(file, 0, "MJCF: the model text could not be held in memory");
-    std::memcpy(vfs->filedata[0], text.data(), text.size());
-    model = mj_loadXML(name, vfs.get(), error, sizeof error);
+    try {
+      const char* name = "model.xml";
+      if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(text.size())) != 0)
+        throw MujocoFatal{"the model text could not be held in memory"};
+      std::memcpy(vfs->filedata[0], text.data(), text.size());
+      m.reset(mj_loadXML(name, vfs.get(), error, sizeof error));
+      if (m) {
+        d.reset(mj_makeData(m.get()));
+        if (!d) throw MujocoFatal{"could not allocate the model's data"};
+        mj_kinematics(m.get(), d.get());
+      }
+    } catch (const MujocoFatal& fatal) {
+      mj_deleteVFS(vfs.get());
+      mju_user_error = nullptr;
+      LibraryError(fatal.message, file);
+    }
     mj_deleteVFS(vfs.get());
+    mju_user_error = nullptr;
   }
-  if (!model) LibraryError(error[0] ? error : "the model did not compile", file);
-  std::unique_ptr<mjModel, void (*)(mjModel*)> m(model, mj_deleteModel);
-  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
-  mj_kinematics(m.get(), d.get());
+  if (!m) LibraryError(error[0] ? error : "the model did not compile", file);
 
   ModelGraph g;
   g.format = "MJCF";

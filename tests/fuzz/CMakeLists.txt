@@ -31,3 +31,18 @@ foreach(f fuzz_load_yaml fuzz_load_json fuzz_fault_list)
 endforeach()
 # Only the fault-grammar fuzzer reads a file of the tree; the library stays path-free (ccache).
 target_compile_definitions(fuzz_fault_list PRIVATE OCMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The importer's fuzzers (SDFormat, MJCF), when it is built (libsdformat-dev,
+# libmujoco-dev): its sources instrumented, the libraries as Debian ships them.
+if(TARGET ocmb_import)
+  add_library(ocmb_fuzz_import OBJECT ${src}/import/import.cpp ${src}/import/chains.cpp ${src}/import/sdf_reader.cpp
+              ${src}/import/mjcf_reader.cpp)
+  target_include_directories(ocmb_fuzz_import PRIVATE ${src}/import ${OCMB_MUJOCO_INCLUDE_DIR})
+  target_link_libraries(ocmb_fuzz_import PUBLIC ocmb_fuzz_lib sdformat12::sdformat12 ${OCMB_MUJOCO_LIBRARY})
+  foreach(f fuzz_import_sdf fuzz_import_mjcf)
+    add_executable(${f} ${f}.cpp $<TARGET_OBJECTS:ocmb_fuzz_lib> $<TARGET_OBJECTS:ocmb_fuzz_import>)
+    target_link_libraries(${f} PRIVATE ocmb_fuzz_import)
+    target_compile_options(${f} PRIVATE ${OCMB_FUZZ_FLAGS} ${OCMB_WARNINGS})
+    target_link_options(${f} PRIVATE ${OCMB_FUZZ_FLAGS})
+  endforeach()
+endif()
