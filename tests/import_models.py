@@ -144,6 +144,13 @@ for model in models:
     v = run("validate", imported[model])
     check(v.returncode == 0, f"validate {imported[model]}: {v.stderr}")
 
+# The written files follow the format's JSON Schema (as every shipped file does).
+import jsonschema
+validator = jsonschema.Draft202012Validator(json.load(open("schema/ocmb-mechanism.schema.json")))
+for path in imported.values():
+    errors = list(validator.iter_errors(yaml.safe_load(open(path))))
+    check(not errors, f"{path} against the schema: {[e.message for e in errors]}")
+
 # ---- 4. the command line ---------------------------------------------------------
 r = run("import", "tests/data/import/stewart.sdf")
 check(r.returncode == 0 and "active joints: every prismatic joint, 6" in r.stderr, "SDFormat's default actuators said")
@@ -172,6 +179,14 @@ check(r.returncode == 2 and "in two chains" in r.stderr, "a payload that splits 
 r = run("import", "tests/data/import/three_rrr.xml", "--ground", "leg1", "--actuated", "leg2_base,leg3_base")
 check(r.returncode == 0 and "- name: leg1_distal" in r.stdout and "base, type: revolute, axis: [0.0, 0.0, 1.0], point: [0.0, 1.0" not in r.stdout,
       "--ground: " + r.stderr)
+# A <connect> without a name: its spherical joint is BODY1_connect ('-' is the
+# fault grammar's separator), here strut1_rod_connect, in chain strut1: rod_connect.
+unnamed = os.path.join(TMP, "unnamed_connect.xml")
+with open(unnamed, "w") as f:
+    f.write(open("tests/data/import/stewart.xml").read().replace('<connect name="strut1_top" ', "<connect "))
+r = run("import", unnamed)
+check(r.returncode == 0 and r.stdout.count("name: rod_connect, type: spherical") == 1 and r.stdout.count("name: top,") == 5,
+      "an unnamed connect: " + r.stderr)
 out = os.path.join(TMP, "written.yaml")
 r = run("import", "tests/data/import/three_rrr.xml", "-o", out)
 check(r.returncode == 0 and r.stdout == "" and "wrote" in r.stderr and os.path.exists(out), "-o writes the file")

@@ -14,8 +14,8 @@ namespace ocmb::cli {
 namespace {
 
 const char* const kHowToGet =
-    "this ocmb was built without its importer: run scripts/setup (it installs libsdformat-dev and libmujoco-dev "
-    "and rebuilds)";
+    "this ocmb was built without its importer: run scripts/setup --import (it installs libsdformat-dev and "
+    "libmujoco-dev and rebuilds)";
 
 struct ImportArgs {
   std::string file, output;

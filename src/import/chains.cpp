@@ -67,7 +67,6 @@ bool Matches(const std::string& pattern, const std::string& name) {
 struct Found {
   std::string name;       // chain name: its first body below the ground
   std::vector<Joint> joints;
-  std::vector<const Edge*> edges;
 };
 
 }  // namespace
@@ -175,7 +174,6 @@ Imported WriteMechanism(const ModelGraph& g, const std::string& file, const Impo
     while (true) {
       used[edge] = true;
       const Edge& e = g.edges[edge];
-      chain.edges.push_back(&e);
       for (const Joint& j : e.joints) chain.joints.push_back(j);
       const std::string next_body = other_end(e, at);
       at = groups.Find(next_body);

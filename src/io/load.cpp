@@ -321,7 +321,7 @@ LoadedMechanism LoadMechanismFile(const std::string& path) {
   if (EndsWith(path, ".sdf") || EndsWith(path, ".xml")) {
     if (!model_importer)
       throw InputError("reading SDFormat (.sdf) and MJCF (.xml) needs ocmb built with its importer (libsdformat-dev and "
-                       "libmujoco-dev): run scripts/setup, which installs them and rebuilds",
+                       "libmujoco-dev): run scripts/setup --import, which installs them and rebuilds",
                        DisplayName(path));
     std::vector<std::string> notes;
     const std::string yaml = model_importer(path, &notes);
