@@ -237,8 +237,8 @@ TEST_CASE("an unknown option names the nearest option of its command", "[cli]") 
   CHECK(r.out.empty());
   CHECK(r.err ==
         "command line: error: 'ocmb analyze' has no option '--faults'; did you mean '--fail'? valid options: "
-        "--fail, --format, --output, --rank-tol, --method, -o, --scenario, --require-tolerated, "
-        "--export-controller\n"
+        "--fail, --format, --payload, --task, --output, --rank-tol, --method, --model, --ground, --actuated, -o, "
+        "--scenario, …\n"
         "       run 'ocmb --help' or 'ocmb COMMAND --help'\n");
   const auto scan = Run("scan mechanisms/uw_hexapod.yaml --max-fault=2");
   CHECK(scan.code == 2);
