@@ -320,8 +320,9 @@ void SetModelImporter(ModelImporter importer) { model_importer = importer; }
 LoadedMechanism LoadMechanismFile(const std::string& path) {
   if (EndsWith(path, ".sdf") || EndsWith(path, ".xml")) {
     if (!model_importer)
-      throw InputError("reading SDFormat (.sdf) and MJCF (.xml) needs ocmb built with its importer (libsdformat-dev and "
-                       "libmujoco-dev): run scripts/setup --import, which installs them and rebuilds",
+      throw InputError("reading SDFormat (.sdf) and MJCF (.xml) needs the importer, which this build lacks: run "
+                       "scripts/setup --import (it installs libsdformat-dev and libmujoco-dev and rebuilds ocmb), or "
+                       "load the YAML that 'ocmb import' writes",
                        DisplayName(path));
     std::vector<std::string> notes;
     const std::string yaml = model_importer(path, &notes);

@@ -115,3 +115,10 @@ def test_loader_warnings_are_user_warnings_and_kept(ocmb):
     with pytest.warns(UserWarning, match=r"^five_bar\.yaml:\d+:\d+: warning: .* has norm 1\.0000001; normalised"):
         m = ocmb.loads(text, name="five_bar.yaml")
     assert len(m.warnings) == 1 and m.warnings[0].startswith("five_bar.yaml:")
+
+
+def test_a_simulator_model_says_how_to_read_it(ocmb):
+    # The module has no importer (README "From a simulator's model"): it says so, and what to load instead.
+    with pytest.raises(ocmb.InputError, match=r"^tests/data/import/stewart\.sdf: error: reading SDFormat .* needs the "
+                                              r"importer, .* or load the YAML that 'ocmb import' writes$"):
+        ocmb.load("tests/data/import/stewart.sdf")
