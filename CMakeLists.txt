@@ -66,8 +66,10 @@ add_library(ocmb_core
   src/core/capacity/statics.cpp
   src/core/capacity/capacity.cpp
   src/core/capacity/capacity_slice.cpp
-  # workspace/: maps over poses
+  # workspace/: maps over poses, certified boxes of poses
   src/core/workspace/workspace_map.cpp
+  src/core/workspace/certify.cpp
+  src/core/workspace/certify_bound.cpp
   # control/: the per-cycle controller, tracking
   src/core/control/controller.cpp
   src/core/control/track.cpp)
@@ -100,6 +102,8 @@ endif()
 add_library(ocmb_io
   src/io/yaml_node.cpp
   src/io/capacity_svg.cpp
+  src/io/certify_report.cpp
+  src/io/certify_svg.cpp
   src/io/diff.cpp
   src/io/fault_sets.cpp
   src/io/html_report.cpp
@@ -162,6 +166,7 @@ add_executable(ocmb
   src/cli/diff.cpp
   src/cli/draw.cpp
   src/cli/map.cpp
+  src/cli/certify.cpp
   src/cli/analyze.cpp
   src/cli/validate.cpp
   src/cli/scan.cpp

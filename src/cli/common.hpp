@@ -72,6 +72,7 @@ void RegisterTrack(CLI::App& app, int& exit_code);
 void RegisterDiff(CLI::App& app, int& exit_code);
 void RegisterDraw(CLI::App& app, int& exit_code);
 void RegisterMap(CLI::App& app, int& exit_code);
+void RegisterCertify(CLI::App& app, int& exit_code);
 void RegisterReport(CLI::App& app, int& exit_code);
 void RegisterOptimize(CLI::App& app, int& exit_code);
 void RegisterImport(CLI::App& app, int& exit_code);

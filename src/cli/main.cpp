@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   cli::RegisterDiff(app, exit_code);
   cli::RegisterDraw(app, exit_code);
   cli::RegisterMap(app, exit_code);
+  cli::RegisterCertify(app, exit_code);
   cli::RegisterReport(app, exit_code);
   cli::RegisterOptimize(app, exit_code);
   cli::RegisterImport(app, exit_code);
