@@ -120,8 +120,9 @@ if(NOT OCMB_SANITIZE)
 endif()
 
 # ocmb diff (the library and the command) and the golden reports' independent figures;
-# the wrench-set slice of plot --capacity against the analysis' load utilization.
-foreach(t diff_test golden_test capacity_slice_test)
+# the wrench-set slice of plot --capacity against the analysis' load utilization;
+# certify_test: the certified boxes against the dense and fast paths at poses inside them.
+foreach(t diff_test golden_test capacity_slice_test certify_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_io Catch2::Catch2)
   target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})
@@ -151,8 +152,9 @@ target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJ
 target_compile_options(track_test PRIVATE ${OCMB_WARNINGS})
 catch_discover_tests(track_test EXTRA_ARGS --warn NoTests)
 # draw_test: `ocmb draw` against an independent projection of the files' points;
-# map_test: `ocmb map` cells against `ocmb scan` at their poses and the strokes.
-foreach(t plot_test draw_test map_test)
+# map_test: `ocmb map` cells against `ocmb scan` at their poses and the strokes;
+# certify_cli_test: `ocmb certify`'s report, witnesses re-checked by `ocmb analyze`, bad command lines.
+foreach(t plot_test draw_test map_test certify_cli_test)
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_compile_options(${t} PRIVATE ${OCMB_WARNINGS})

@@ -60,20 +60,25 @@ std::vector<std::array<double, 6>> StrutLinesAt(const HexapodSpec& spec, const P
 /// Lower bound on σ_min and upper bound on σ_max of every matrix A(x) whose
 /// entries lie in `entries` (rows × 6, rows ≤ 6), from Weyl's inequality about
 /// the double matrix `centre` (each entry inside its interval): σ_min(A(x)) ≥
-/// σ_min(A_c) − ‖A(x) − A_c‖_F, the SVD's own error allowed for.
+/// σ_min(A_c) − ‖A(x) − A_c‖_F, the eigensolver's own error allowed for.
+inline constexpr int kMaxBoundRows = 64;  ///< struts of a platform the bound handles
 struct SigmaBounds {
   double min_lower = 0, max_upper = 0;
 };
 SigmaBounds BoundSingularValues(const std::vector<std::array<Interval, 6>>& entries,
-                                const std::vector<std::array<double, 6>>& centre, double loosen = 1);
+                                const std::vector<std::array<double, 6>>& centre);
 
-/// The strut-line conditions of one fault set over a box: stable (the lines of
-/// the struts that still transmit a force span the twists) and task available
-/// ([stuck lines; task rows] has full row rank), each with σ_min ≥ margin ×
-/// σ_max. `loosen` scales the perturbation bound (1: sound; the tests use 0 to
-/// show that the soundness test can fail).
+/// The strut-line conditions of one fault set over a box, each with σ_min ≥
+/// margin × σ_max: stable (the lines of the struts that still transmit a force
+/// span the twists) and task available ([stuck lines; task rows] has full row
+/// rank). False for a set with an unbounded fault.
+bool StabilityProven(const StrutFaults& faults, const StrutLineBounds& bounds,
+                     const std::vector<std::array<double, 6>>& centre, double margin);
+bool TaskProven(const StrutFaults& faults, const std::vector<int>& task_rows, const StrutLineBounds& bounds,
+                const std::vector<std::array<double, 6>>& centre, double margin);
+/// Both.
 bool ConditionsProven(const StrutFaults& faults, const std::vector<int>& task_rows, const StrutLineBounds& bounds,
-                      const std::vector<std::array<double, 6>>& centre, double margin, double loosen = 1);
+                      const std::vector<std::array<double, 6>>& centre, double margin);
 
 /// Every strut with a stroke within it at every pose of the box (its length interval
 /// minus its home length inside [min, max]).
@@ -90,7 +95,10 @@ struct CertifyOptions {
   ScanOptions scan;         ///< max_faults, kinds, only, threads, analysis options
   double resolution = 1.0 / 16;  ///< undecided when no side is wider than this, relative to the box's
   double time_limit = 0;    ///< seconds; 0: none
-  double loosen = 1;        ///< the bound's perturbation factor (tests only: < 1 is unsound)
+  /// Tests only: the bound is taken over the box shrunk by this factor about its
+  /// centre, and the margin scaled by it (1: sound; 0 asks only that the centre's
+  /// matrices have full rank, so that the soundness test can fail).
+  double loosen = 1;
   bool IsValid(std::string* error) const;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 /// Interval arithmetic with outward rounding, for the certified workspace
 /// (README "Certified workspace"): every operation rounds its lower end down
-/// and its upper end up by one ulp (std::nextafter), so that an Interval
+/// and its upper end up by at least one ulp, so that an Interval
 /// computed from enclosing intervals encloses the exact real result.
 #include <algorithm>
 #include <cmath>
@@ -19,8 +19,12 @@ struct Interval {
 };
 
 namespace interval_detail {
-inline double Down(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
-inline double Up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
+// At least one ulp down (up): ulp(x) ≤ 2⁻⁵²|x| for a normal x, and 2⁻¹⁰⁷⁴ covers
+// the subnormals; the subtraction's own rounding (to nearest, ≤ ½ ulp) cannot
+// undo a whole ulp. Cheaper than std::nextafter, and as sound (a NaN from an
+// infinite end fails every comparison, so it proves nothing).
+inline double Down(double x) { return x - (std::fabs(x) * 0x1p-52 + 0x1p-1074); }
+inline double Up(double x) { return x + (std::fabs(x) * 0x1p-52 + 0x1p-1074); }
 }  // namespace interval_detail
 
 inline Interval operator+(const Interval& a, const Interval& b) {

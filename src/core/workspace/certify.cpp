@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -48,6 +49,10 @@ bool CertifyOptions::IsValid(std::string* error) const {
     *error = "--time-limit must be a number of seconds ≥ 0 (0: no limit)";
     return false;
   }
+  if (!(loosen >= 0 && loosen <= 1)) {
+    *error = "loosen must lie in [0, 1]";
+    return false;
+  }
   return scan.IsValid(error);
 }
 
@@ -58,7 +63,15 @@ using Clock = std::chrono::steady_clock;
 struct FaultSetCase {
   FaultSet faults;
   StrutFaults struts;
+  std::uint64_t transmitting = 0;  ///< bit i: strut i still transmits a force (not free, not lost)
 };
+
+std::uint64_t Transmitting(const StrutFaults& f) {
+  std::uint64_t bits = 0;
+  for (size_t i = 0; i < f.state.size() && i < 64; ++i)
+    if (f.state[i] != StrutState::kFree && f.state[i] != StrutState::kLost) bits |= std::uint64_t{1} << i;
+  return bits;
+}
 
 // Every set of up to K faults of the universe, in the scan's order (size, then
 // lexicographic), contradictions skipped as the scan skips them.
@@ -71,7 +84,10 @@ std::vector<FaultSetCase> FaultSets(const Mechanism& m, const std::vector<Fault>
     while (true) {
       FaultSet set;
       for (int i : pick) set.push_back(universe[static_cast<size_t>(i)]);
-      if (Contradiction(m, set).empty()) out.push_back({set, ToStrutFaults(m, set)});
+      if (Contradiction(m, set).empty()) {
+        const StrutFaults struts = ToStrutFaults(m, set);
+        out.push_back({set, struts, Transmitting(struts)});
+      }
       int i = k - 1;
       while (i >= 0 && pick[static_cast<size_t>(i)] == n - k + i) --i;
       if (i < 0) break;
@@ -137,11 +153,25 @@ class Search {
     bool strokes = false;
     std::string cause = global_cause_;
     if (cause.empty()) {
-      const StrutLineBounds bounds = BoundStrutLines(spec_, pose_, box, m_.characteristic_length);
+      PoseBox bounded = box;
+      for (Interval& side : bounded) {  // loosen < 1 (tests only): a smaller box than the one decided
+        const double mid = side.mid(), half = 0.5 * (side.hi - side.lo) * o_.loosen;
+        side = o_.loosen == 1 ? side : Interval(mid - half, mid + half);
+      }
+      const StrutLineBounds bounds = BoundStrutLines(spec_, pose_, bounded, m_.characteristic_length);
       const auto lines = StrutLinesAt(spec_, centre, m_.characteristic_length);
       strokes = StrokesProven(m_, bounds);
-      for (size_t s = 0; s < sets_.size(); ++s)
-        if (!ConditionsProven(sets_[s].struts, task_rows_, bounds, lines, margin_, o_.loosen)) pending.push_back(s);
+      std::map<std::uint64_t, bool> stable;  // by the struts that still transmit: shared by many sets
+      for (size_t s = 0; s < sets_.size(); ++s) {
+        const StrutFaults& f = sets_[s].struts;
+        bool proven = f.unbounded.empty();
+        if (proven) {
+          const auto [it, fresh] = stable.try_emplace(sets_[s].transmitting, false);
+          if (fresh) it->second = StabilityProven(f, bounds, lines, margin_ * o_.loosen);
+          proven = it->second && TaskProven(f, task_rows_, bounds, lines, margin_ * o_.loosen);
+        }
+        if (!proven) pending.push_back(s);
+      }
       if (strokes && pending.empty()) {
         leaf.box.status = BoxStatus::kCertified;
         return true;
@@ -149,7 +179,19 @@ class Search {
     } else {
       for (size_t s = 0; s < sets_.size(); ++s) pending.push_back(s);
     }
-    if (FindWitness(centre, box, strokes, pending, leaf)) return true;
+    // The centre first on its own (a box of zero width): a set proven there
+    // needs no look for a witness; the others go to the fast path.
+    std::vector<size_t> suspects;
+    const auto lines = StrutLinesAt(spec_, centre, m_.characteristic_length);
+    StrutLineBounds point;
+    for (const auto& line : lines) {
+      point.lines.push_back({});
+      for (size_t j = 0; j < 6; ++j) point.lines.back()[j] = Interval(line[j]);
+    }
+    for (size_t s : pending)
+      if (!ConditionsProven(sets_[s].struts, task_rows_, point, lines, margin_)) suspects.push_back(s);
+    const bool centre_strokes = strokes || WithinStrokes(spec_, centre);
+    if ((!centre_strokes || !suspects.empty()) && FindWitness(centre, box, centre_strokes, suspects, leaf)) return true;
     // Splitting cannot prove what the bound does not handle: undecided now.
     bool bounded = cause.empty();
     for (size_t s : pending) bounded = bounded && sets_[s].struts.unbounded.empty();
@@ -185,10 +227,21 @@ class Search {
     } catch (const InputError&) {
       return false;  // a degenerate strut at the centre: split, and say so at the resolution
     }
+    if (!strokes && !WithinStrokes(at).value_or(true)) {
+      // Out of a stroke at the centre: every set fails there, by the one stroke
+      // rule (WithinStrokes of the mechanism, as Analyze's verdict decides it),
+      // whatever the kinematics; the nominal set is the witness.
+      Witness w;
+      w.offset = Mid(box);
+      w.pose = centre;
+      leaf.box.status = BoxStatus::kFailing;
+      leaf.box.cause = "out of stroke";
+      leaf.witness = w;
+      return true;
+    }
     FastAnalyzer analyzer(at, o_.scan.analysis);
     const TaskReference ref = analyzer.Reference();
-    std::vector<size_t> order = pending;
-    if (!strokes && (order.empty() || order[0] != 0)) order.insert(order.begin(), 0);  // set 0: the nominal set
+    const std::vector<size_t>& order = pending;
     Options dense = o_.scan.analysis;
     dense.method = Method::kDense;
     for (size_t s : order) {

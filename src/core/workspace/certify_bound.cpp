@@ -3,11 +3,12 @@
 // matrices of the fault set's full-rank conditions.
 #include "ocmb/workspace/certify.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
 #include "kinematics/strut_basis.hpp"
+#include "ocmb/error.hpp"
 #include "ocmb/kinematics/linalg.hpp"
 
 namespace ocmb {
@@ -84,9 +85,11 @@ std::vector<std::array<double, 6>> StrutLinesAt(const HexapodSpec& spec, const P
 }
 
 SigmaBounds BoundSingularValues(const std::vector<std::array<Interval, 6>>& entries,
-                                const std::vector<std::array<double, 6>>& centre, double loosen) {
+                                const std::vector<std::array<double, 6>>& centre) {
   const int rows = static_cast<int>(entries.size());
-  Eigen::MatrixXd A(rows, 6);
+  OCMB_DEMAND(rows <= kMaxBoundRows);
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxBoundRows, 6>;  // on the stack
+  Matrix A(rows, 6);
   double reach2 = 0, frobenius2 = 0;  // ‖A(x) − A_c‖_F² and ‖A_c‖_F², rounded up
   for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < 6; ++j) {
@@ -98,15 +101,22 @@ SigmaBounds BoundSingularValues(const std::vector<std::array<Interval, 6>>& entr
   }
   SigmaBounds b;
   if (rows == 0) return b;
-  const double perturbation = Up(loosen * Up(std::sqrt(reach2)));
-  // One-sided Jacobi SVD of a matrix of at most 6 columns is backward stable:
-  // each computed σ is within p(n)·ε·‖A_c‖₂ of the exact one; 64ε·‖A_c‖_F
-  // exceeds that bound for n ≤ 6 several times over.
-  const double svd_error = Up(64 * std::numeric_limits<double>::epsilon() * Up(std::sqrt(frobenius2)));
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
-  const Eigen::VectorXd& s = svd.singularValues();
-  b.min_lower = Down(Down(s[s.size() - 1] - svd_error) - perturbation);
-  b.max_upper = Up(Up(s[0] + svd_error) + perturbation);
+  const double perturbation = Up(std::sqrt(reach2));
+  // σ(A_c)² are the eigenvalues of the Gram matrix G (AᵀA, or AAᵀ when A is
+  // wide: at most 6×6). Forming G in floating point errs by ≤ γ_m‖A‖_F²
+  // (m = the inner dimension ≤ rows), and the symmetric eigensolver is backward
+  // stable, ≤ p(6)·ε·‖G‖₂ ≤ p(6)·ε·‖A‖_F²: (rows + 1024)·ε·‖A‖_F² exceeds both
+  // many times over.
+  using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  const Gram G = rows >= 6 ? Gram(A.transpose() * A) : Gram(A * A.transpose());
+  const Eigen::SelfAdjointEigenSolver<Gram> eigen(G, Eigen::EigenvaluesOnly);
+  const double error = Up(Up((rows + 1024) * std::numeric_limits<double>::epsilon()) * frobenius2);
+  const double smallest = Down(eigen.eigenvalues()[0] - error), largest = Up(eigen.eigenvalues()[G.rows() - 1] + error);
+  const double sigma_min = smallest > 0 ? Down(std::sqrt(smallest)) : 0.0;
+  const double sigma_max = std::min(Up(std::sqrt(std::max(largest, 0.0))), Up(std::sqrt(frobenius2)));
+  // Weyl: σ_i(A_c + E) lies within ‖E‖₂ ≤ ‖E‖_F of σ_i(A_c).
+  b.min_lower = Down(sigma_min - perturbation);
+  b.max_upper = Up(sigma_max + perturbation);
   return b;
 }
 
@@ -114,18 +124,18 @@ namespace {
 
 // Full rank, clear of the margin: σ_min(A(x)) > margin × σ_max(A(x)) for every x.
 bool Clear(const std::vector<std::array<Interval, 6>>& entries, const std::vector<std::array<double, 6>>& centre,
-           double margin, double loosen) {
-  const SigmaBounds b = BoundSingularValues(entries, centre, loosen);
+           double margin) {
+  const SigmaBounds b = BoundSingularValues(entries, centre);
   return b.min_lower > 0 && b.min_lower > Up(margin * b.max_upper);
 }
 
 }  // namespace
 
-bool ConditionsProven(const StrutFaults& faults, const std::vector<int>& task_rows, const StrutLineBounds& bounds,
-                      const std::vector<std::array<double, 6>>& centre, double margin, double loosen) {
+bool StabilityProven(const StrutFaults& faults, const StrutLineBounds& bounds,
+                     const std::vector<std::array<double, 6>>& centre, double margin) {
   if (!faults.unbounded.empty()) return false;
-  // Stability: the struts that still transmit a force along their line (every
-  // one but the free and the lost) must span the six twist directions.
+  // The struts that still transmit a force along their line (every one but
+  // the free and the lost) must span the six twist directions.
   std::vector<std::array<Interval, 6>> entries;
   std::vector<std::array<double, 6>> values;
   for (size_t i = 0; i < faults.state.size(); ++i) {
@@ -133,12 +143,17 @@ bool ConditionsProven(const StrutFaults& faults, const std::vector<int>& task_ro
     entries.push_back(bounds.lines[i]);
     values.push_back(centre[i]);
   }
-  if (entries.size() < 6 || !Clear(entries, values, margin, loosen)) return false;
-  // Task: the motions left are those no stuck strut's line resists (a stuck
-  // actuator adds its line to the constraints); they reach every task
-  // coordinate iff [stuck lines; task rows] has full row rank.
-  entries.clear();
-  values.clear();
+  return entries.size() >= 6 && Clear(entries, values, margin);
+}
+
+bool TaskProven(const StrutFaults& faults, const std::vector<int>& task_rows, const StrutLineBounds& bounds,
+                const std::vector<std::array<double, 6>>& centre, double margin) {
+  if (!faults.unbounded.empty()) return false;
+  // The motions left are those no stuck strut's line resists (a stuck actuator
+  // adds its line to the constraints); they reach every task coordinate iff
+  // [stuck lines; task rows] has full row rank.
+  std::vector<std::array<Interval, 6>> entries;
+  std::vector<std::array<double, 6>> values;
   for (size_t i = 0; i < faults.state.size(); ++i) {
     if (faults.state[i] != StrutState::kStuck) continue;
     entries.push_back(bounds.lines[i]);
@@ -152,7 +167,12 @@ bool ConditionsProven(const StrutFaults& faults, const std::vector<int>& task_ro
     entries.push_back(row);
     values.push_back(value);
   }
-  return entries.size() <= 6 && Clear(entries, values, margin, loosen);
+  return entries.size() <= 6 && Clear(entries, values, margin);
+}
+
+bool ConditionsProven(const StrutFaults& faults, const std::vector<int>& task_rows, const StrutLineBounds& bounds,
+                      const std::vector<std::array<double, 6>>& centre, double margin) {
+  return StabilityProven(faults, bounds, centre, margin) && TaskProven(faults, task_rows, bounds, centre, margin);
 }
 
 bool StrokesProven(const Mechanism& m, const StrutLineBounds& bounds) {
@@ -184,6 +204,8 @@ StrutFaults ToStrutFaults(const Mechanism& m, const FaultSet& faults) {
 
 std::string UnboundedCriterion(const Mechanism& m) {
   if (!m.hexapod) return "not a hexapod";
+  if (static_cast<int>(m.chains.size()) > kMaxBoundRows)
+    return "more than " + std::to_string(kMaxBoundRows) + " struts are not bounded";
   for (const Chain& c : m.chains) {
     bool shape = HasStrutShape(c) && c.joints[1].axes[0].active;
     for (int j : {0, 2})
