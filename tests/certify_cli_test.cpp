@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "svg_util.hpp"
@@ -68,12 +69,15 @@ TEST_CASE("certify JSON: schema, offsets in file units, fractions of the whole b
 }
 
 TEST_CASE("certify witnesses fail when `ocmb analyze` checks them at their poses", "[certify_cli]") {
-  // Four stuck actuators fail at home (the order is 3 there); the strokes end inside the z range.
-  const json r = Certify(std::string(kUw) + " --box rx=-0.02:0.1,z=-0.03:0.03 --max-faults 4 --resolution 0.25" +
-                         kActuators);
-  REQUIRE(r["witnesses"].size() > 0);
+  // Four stuck actuators fail at home (the order is 3 there); the strokes end inside the second box.
+  json witnesses = json::array();
+  for (const char* box : {" --box x=-0.01:0.01,z=-0.01:0.01 --max-faults 4", " --box x=-0.05:0.05,y=-0.05:0.05"}) {
+    const json r = Certify(std::string(kUw) + box + " --resolution 0.25" + kActuators);
+    REQUIRE(r["witnesses"].size() > 0);
+    for (const auto& w : r["witnesses"]) witnesses.push_back(w);
+  }
   int checked = 0;
-  for (const auto& w : r["witnesses"]) {
+  for (const auto& w : witnesses) {
     const auto& p = w["pose"];
     const std::string pose = "pose: {position: [" + Exact(p["position"][0].get<double>()) + ", " +
                              Exact(p["position"][1].get<double>()) + ", " +
@@ -81,8 +85,15 @@ TEST_CASE("certify witnesses fail when `ocmb analyze` checks them at their poses
                              Exact(p["rpy"][0].get<double>()) + ", " +
                              Exact(p["rpy"][1].get<double>()) + ", " +
                              Exact(p["rpy"][2].get<double>()) + "]}";
-    const std::string file = ocmb::test::Variant("uw_hexapod.yaml", "pose: {position: [0, 0, 1.443376], rpy: [0, 0, 0]}",
-                                                 pose, "certify_witness.yaml");
+    // The file's pose moved to the witness's; home kept where the strokes are measured from.
+    std::string text = Slurp(std::string(ocmb::test::kSourceDir) + "/" + kUw);
+    const std::string stroke = "  stroke: 0.025\n", at = "pose: {position: [0, 0, 1.443376], rpy: [0, 0, 0]}";
+    REQUIRE(text.find(stroke) != std::string::npos);
+    text.replace(text.find(stroke), stroke.size(), stroke + "  home: {position: [0, 0, 1.443376], rpy: [0, 0, 0]}\n");
+    REQUIRE(text.find(at) != std::string::npos);
+    text.replace(text.find(at), at.size(), pose);
+    const std::string file = TempPath("certify_witness.yaml");
+    std::ofstream(file) << text;
     std::string faults;
     for (const auto& f : w["faults"]) faults += (faults.empty() ? "" : ",") + f.get<std::string>();
     const auto a = Run("analyze '" + file + "' --method dense --format json" +
@@ -90,8 +101,9 @@ TEST_CASE("certify witnesses fail when `ocmb analyze` checks them at their poses
     INFO(pose << " " << faults << "\n" << a.err);
     REQUIRE(a.code == 0);
     CHECK(json::parse(a.out)["verdict"]["status"] != "tolerated");
-    if (++checked == 12) break;
+    ++checked;
   }
+  CHECK(checked >= 5);
 }
 
 TEST_CASE("certify --plot: the slice by status, the pose marked, axes in file units", "[certify_cli]") {
