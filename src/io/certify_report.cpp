@@ -77,7 +77,7 @@ ordered_json CertifyReportTree(const Certification& c, const std::string& mechan
 
 namespace {
 
-std::string Percent(double fraction) { return Fixed(100 * fraction, 2) + " %"; }
+std::string Percent(double fraction) { return Fixed(100 * fraction, 4) + " %"; }
 
 std::string BoundsText(const ordered_json& bounds, const ordered_json& units) {
   std::string out;

@@ -107,8 +107,8 @@ void WriteCertifySvg(const ordered_json& r, const std::array<std::string, 2>& ax
     ly += 22;
   };
   const ordered_json& f = r["fractions"];
-  swatch(kCertified, "certified: proven tolerated (" + Short(100 * f["certified"].get<double>(), 4) + " % of the box)");
-  swatch(kFailing, "failing: holds a witness (" + Short(100 * f["failing"].get<double>(), 4) + " %)");
+  swatch(kCertified, "certified, proven (" + Short(100 * f["certified"].get<double>(), 4) + " %)");
+  swatch(kFailing, "failing, a witness (" + Short(100 * f["failing"].get<double>(), 4) + " %)");
   swatch(kUndecided, "undecided (" + Short(100 * f["undecided"].get<double>(), 4) + " %)");
   ly += 6;
   svg.Circle(lx + 9, ly - 5, 6, Stroke("#000000", 2.2));

@@ -14,6 +14,7 @@
 #include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/faults/reliability.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/workspace/certify.hpp"
 
 using namespace ocmb;
 
@@ -174,6 +175,28 @@ double ReliabilitySeconds(const Mechanism& m, int k, int steps, int threads, std
   return seconds;
 }
 
+// README "Certified workspace": the cube (Platform(6), edge 100, struts ±0.5
+// of stroke, as the UW hexapod's ±0.025 in of 5 in) over a 6-D box, every set of
+// up to two stuck actuators, one thread, boxes down to 1/8 of each side.
+double CertifySeconds(const Certification*& out) {
+  static Certification c;
+  HexapodSpec spec = MakeCubicHexapod(100, 0.1, JointType::kSpherical, JointType::kSpherical);
+  for (StrutSpec& s : spec.struts) s.stroke = std::array<double, 2>{-0.5, 0.5};
+  Mechanism m = BuildHexapod(spec, spec.home);
+  m.task_required = {0, 1};
+  CertifyOptions o;
+  for (size_t k = 0; k < 6; ++k)
+    o.box[k] = k < 3 ? Interval(-0.0021, 0.0021) : Interval(-0.24, 0.24);  // ±0.12°, ±0.24 length units
+  o.scan.max_faults = 2;
+  o.scan.torque = o.scan.lost = false;
+  o.scan.only = {"*-actuator"};
+  o.scan.threads = 1;
+  o.resolution = 0.125;
+  c = Certify(m, spec, spec.home, o);
+  out = &c;
+  return c.seconds;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -224,6 +247,10 @@ int main(int argc, char** argv) {
   const double reliability_s = ReliabilitySeconds(hexapod, 3, 100, 1, states);
   std::printf("reliability_uw_k3_s: %.3f (%llu states, 100 time steps, 1 thread)\n", reliability_s,
               static_cast<unsigned long long>(states));
+  const Certification* certified = nullptr;
+  const double certify_s = CertifySeconds(certified);
+  std::printf("certify_cube_k2_s: %.3f (%zu boxes, certified %.4f, failing %.4f, undecided %.4f, 1 thread)\n",
+              certify_s, certified->boxes.size(), certified->certified, certified->failing, certified->undecided);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("peak_rss_mb: %.1f\n", static_cast<double>(usage.ru_maxrss) / 1024.0);

@@ -152,13 +152,15 @@ class Search {
     std::vector<size_t> pending;  // sets the bound did not prove
     bool strokes = false;
     std::string cause = global_cause_;
+    std::optional<StrutLineBounds> whole;  // the box's enclosures (when the bound applies)
     if (cause.empty()) {
       PoseBox bounded = box;
       for (Interval& side : bounded) {  // loosen < 1 (tests only): a smaller box than the one decided
         const double mid = side.mid(), half = 0.5 * (side.hi - side.lo) * o_.loosen;
         side = o_.loosen == 1 ? side : Interval(mid - half, mid + half);
       }
-      const StrutLineBounds bounds = BoundStrutLines(spec_, pose_, bounded, m_.characteristic_length);
+      whole = BoundStrutLines(spec_, pose_, bounded, m_.characteristic_length);
+      const StrutLineBounds& bounds = *whole;
       const auto lines = StrutLinesAt(spec_, centre, m_.characteristic_length);
       strokes = StrokesProven(m_, bounds);
       std::map<std::uint64_t, bool> stable;  // by the struts that still transmit: shared by many sets
@@ -191,11 +193,22 @@ class Search {
     for (size_t s : pending)
       if (!ConditionsProven(sets_[s].struts, task_rows_, point, lines, margin_)) suspects.push_back(s);
     const bool centre_strokes = strokes || WithinStrokes(spec_, centre);
-    if ((!centre_strokes || !suspects.empty()) && FindWitness(centre, box, centre_strokes, suspects, leaf)) return true;
+    const auto [axis, widest] = Widest(box, o_.box);
+    size_t failed = 0;
+    if ((!centre_strokes || !suspects.empty()) && FindWitness(centre, box, centre_strokes, suspects, leaf, &failed)) {
+      // Failing: the whole box when no pose in it can be tolerated (a strut
+      // out of its stroke all over it, or a set that fails whatever the pose),
+      // or at the resolution; else its halves are looked at, so that the
+      // failing volume is that of small boxes round the failing poses.
+      const bool everywhere = failed == kStroke ? whole && StrokesOutAll(*whole) : FailsEverywhere(sets_[failed].struts);
+      if (everywhere || widest <= o_.resolution || !cause.empty()) return true;
+      leaf = Leaf{};
+      leaf.box.bounds = box;
+      return Split(box, axis, halves);
+    }
     // Splitting cannot prove what the bound does not handle: undecided now.
     bool bounded = cause.empty();
     for (size_t s : pending) bounded = bounded && sets_[s].struts.unbounded.empty();
-    const auto [axis, widest] = Widest(box, o_.box);
     if (widest <= o_.resolution || !bounded) {
       leaf.box.status = BoxStatus::kUndecided;
       if (cause.empty()) {
@@ -208,6 +221,13 @@ class Search {
       leaf.box.cause = cause;
       return true;
     }
+    return Split(box, axis, halves);
+  }
+
+ private:
+  static constexpr size_t kStroke = static_cast<size_t>(-1);  ///< FindWitness: out of a stroke
+
+  static bool Split(const PoseBox& box, int axis, std::array<PoseBox, 2>& halves) {
     halves = {box, box};
     const double cut = box[static_cast<size_t>(axis)].mid();
     halves[0][static_cast<size_t>(axis)].hi = cut;
@@ -215,12 +235,35 @@ class Search {
     return false;
   }
 
- private:
+  // Some strut beyond its stroke (and the rule's slack, twice) at every pose of the box.
+  bool StrokesOutAll(const StrutLineBounds& bounds) const {
+    for (size_t i = 0; i < m_.hexapod->struts.size(); ++i) {
+      const StrutGeometry& g = m_.hexapod->struts[i];
+      if (!g.stroke) continue;
+      const Interval d = bounds.lengths[i] - Interval(g.home_length);
+      const double slack = 2 * kStrokeSlack * g.home_length;
+      if (d.lo > (*g.stroke)[1] + slack || d.hi < (*g.stroke)[0] - slack) return true;
+    }
+    return false;
+  }
+
+  // A set no pose tolerates: fewer than six struts transmit a force (the lines
+  // cannot span the twists), or more stuck lines and task rows than six.
+  bool FailsEverywhere(const StrutFaults& f) const {
+    if (!f.unbounded.empty()) return false;
+    int transmitting = 0, stuck = 0;
+    for (StrutState s : f.state) {
+      transmitting += s != StrutState::kFree && s != StrutState::kLost;
+      stuck += s == StrutState::kStuck;
+    }
+    return transmitting < 6 || stuck + static_cast<int>(task_rows_.size()) > 6;
+  }
+
   // The centre of the box, for the sets the bound did not prove (the nominal
   // set first when the strokes are not proven): a set the fast path does not
   // tolerate, re-checked by Analyze on the dense path, makes the box failing.
   bool FindWitness(const Pose& centre, const PoseBox& box, bool strokes, const std::vector<size_t>& pending,
-                   Leaf& leaf) const {
+                   Leaf& leaf, size_t* failed) const {
     Mechanism at;
     try {
       at = RebuildHexapod(m_, spec_, centre);
@@ -237,6 +280,7 @@ class Search {
       leaf.box.status = BoxStatus::kFailing;
       leaf.box.cause = "out of stroke";
       leaf.witness = w;
+      *failed = kStroke;
       return true;
     }
     FastAnalyzer analyzer(at, o_.scan.analysis);
@@ -257,6 +301,7 @@ class Search {
       leaf.box.status = BoxStatus::kFailing;
       leaf.box.cause = faults.empty() ? std::string("the nominal set") : Join(check.faults);
       leaf.witness = w;
+      *failed = s;
       return true;
     }
     return false;
