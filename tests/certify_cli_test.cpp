@@ -153,3 +153,22 @@ TEST_CASE("certify bad command lines: exit 2 with what, why and how to fix", "[c
     CHECK(r.err.find("error:") != std::string::npos);
   }
 }
+
+TEST_CASE("report --certify-box shows the certified slice and the text report", "[certify_cli]") {
+  const std::string html = TempPath("certify_report.html");
+  const auto r = Run(std::string("report ") + kUw + kActuators +
+                     " --max-faults 2 --map-grid 3 --certify-box x=-0.04:0.04,y=-0.04:0.04 -o '" + html + "'");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::string page = Slurp(html);
+  CHECK(page.find("<h2>Certified workspace</h2>") != std::string::npos);
+  CHECK(page.find("box certified") != std::string::npos);
+  CHECK(page.find("box failing") != std::string::npos);
+  CHECK(page.find("Certified workspace of UW") != std::string::npos);  // the text report
+  const auto none = Run(std::string("report ") + kUw + " -o '" + html + "'");
+  REQUIRE(none.code == 0);
+  CHECK(Slurp(html).find("<h2>Certified workspace</h2>") == std::string::npos);  // only when asked
+  const auto bad = Run("report mechanisms/planar_five_bar.yaml --certify-box x=-1:1 -o '" + html + "'");
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("needs a hexapod file") != std::string::npos);
+}

@@ -258,7 +258,8 @@ TEST_CASE("certify witnesses fail on the dense path and lie in their boxes", "[c
   for (const CertifyOptions& o :
        {Over([] { PoseBox b; b[3] = Interval(-0.004, 0.012); b[4] = Interval(-0.004, 0.012); return b; }(), 4,
                 {"*-actuator"}, 1.0 / 64),
-        Over(SixAxes(0.03, 0.1 * kRadiansPerDegree), 1, {"*-actuator"}, 0.25)}) {
+        Over([] { PoseBox b; b[3] = Interval(-0.05, 0.05); b[4] = Interval(-0.05, 0.05); return b; }(), 1,
+             {"*-actuator"}, 0.125)}) {
     CertifyOptions stuck = o;
     stuck.scan.torque = stuck.scan.lost = false;
     const Certification c = Certify(uw.mechanism, *uw.hexapod_spec, uw.pose, stuck);

@@ -22,43 +22,6 @@ struct CertifyArgs {
   ScanSetArgs set;
 };
 
-// "x=-0.01:0.01,rz=-1:1" in file units (angles in the file's unit) into offsets (rad, length unit).
-PoseBox ParseBox(const std::string& text, double to_radians) {
-  PoseBox box;
-  std::array<bool, 6> seen{};
-  const std::string example = "e.g. --box x=-0.01:0.01,y=-0.01:0.01,rz=-0.5:0.5";
-  const std::vector<std::string> items = SplitList(text);
-  if (items.empty()) throw InputError("--box: name at least one axis, " + example, "command line");
-  for (const std::string& item : items) {
-    const size_t eq = item.find('='), colon = item.find(':', eq == std::string::npos ? 0 : eq);
-    if (eq == std::string::npos || colon == std::string::npos)
-      throw InputError("--box " + item + ": write AXIS=LO:HI, " + example, "command line");
-    const std::string name = item.substr(0, eq);
-    const int axis = TaskCoordinateIndex(name);
-    if (axis < 0)
-      throw InputError("--box " + item + ": unknown axis '" + name + "'; valid axes: rx, ry, rz, x, y, z",
-                       "command line");
-    if (seen[static_cast<size_t>(axis)])
-      throw InputError("--box: axis '" + name + "' given twice; name each axis once", "command line");
-    seen[static_cast<size_t>(axis)] = true;
-    double lo = 0, hi = 0;
-    try {
-      size_t used_lo = 0, used_hi = 0;
-      const std::string lo_text = item.substr(eq + 1, colon - eq - 1), hi_text = item.substr(colon + 1);
-      lo = std::stod(lo_text, &used_lo);
-      hi = std::stod(hi_text, &used_hi);
-      if (used_lo != lo_text.size() || used_hi != hi_text.size()) throw std::invalid_argument("trailing text");
-    } catch (const std::exception&) {
-      throw InputError("--box " + item + ": LO and HI must be numbers, " + example, "command line");
-    }
-    if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi))
-      throw InputError("--box " + item + ": give LO < HI, both finite (offsets from the file's pose)", "command line");
-    const double f = axis < 3 ? to_radians : 1.0;
-    box[static_cast<size_t>(axis)] = Interval(lo * f, hi * f);
-  }
-  return box;
-}
-
 }  // namespace
 
 void RegisterCertify(CLI::App& app, int& exit_code) {
@@ -87,7 +50,7 @@ void RegisterCertify(CLI::App& app, int& exit_code) {
       throw InputError("certify needs a hexapod file: the platform is rebuilt at each pose of the box",
                        "command line");
     CertifyOptions options;
-    options.box = ParseBox(a->box, RadiansPer(loaded.angle_unit));
+    options.box = ParseCertifyBox(a->box, RadiansPer(loaded.angle_unit));
     options.scan = ToScanOptions(a->set);
     options.resolution = a->resolution;
     options.time_limit = a->time_limit;
@@ -96,11 +59,7 @@ void RegisterCertify(CLI::App& app, int& exit_code) {
     std::array<std::string, 2> axes;
     if (!a->plot.empty()) {
       if (a->axes.empty()) {
-        int found = 0;
-        for (int k : {3, 4, 5, 0, 1, 2})
-          if (found < 2 && options.box[static_cast<size_t>(k)].hi > options.box[static_cast<size_t>(k)].lo)
-            axes[static_cast<size_t>(found++)] = kTaskCoordinateNames[static_cast<size_t>(k)];
-        if (found < 2) throw InputError("--plot needs a box with two axes (it draws a 2-D slice)", "command line");
+        axes = CertifySliceAxes(options.box);
       } else {
         const std::array<int, 2> ids = ParseSliceAxes("--axes", a->axes);
         if (ids[0] == ids[1]) throw InputError("--axes: the two axes must differ", "command line");

@@ -8,6 +8,8 @@
 #include "common.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/html_report.hpp"
+#include "ocmb/io/certify_report.hpp"
+#include "ocmb/units.hpp"
 #include "ocmb/io/map_report.hpp"
 #include "ocmb/io/reliability_report.hpp"
 #include "ocmb/io/report.hpp"
@@ -23,7 +25,7 @@ namespace {
 constexpr int kReportCurveSteps = 50;  // the R(t) picture's times
 
 struct ReportArgs {
-  std::string file, output, coords, map_axes = "x,y";
+  std::string file, output, coords, map_axes = "x,y", certify_box;
   std::vector<std::string> fails, scenarios;
   int map_grid = 15;
   ScanSetArgs set;
@@ -47,6 +49,8 @@ void RegisterReport(CLI::App& app, int& exit_code) {
   cmd->add_option("--coords", a->coords, "the ellipses' two task coordinates, e.g. rx,ry (default: as ocmb plot)");
   cmd->add_option("--map-axes", a->map_axes, "the map's slice, as ocmb map --axes (hexapods; default x,y)");
   cmd->add_option("--map-grid", a->map_grid, "the map's poses per axis (default 15)")->check(CLI::Range(2, 401));
+  cmd->add_option("--certify-box", a->certify_box, "also certify this box of poses, as ocmb certify --box (hexapods), "
+                                                   "and show its slice");
   cmd->add_option("-o,--output", a->output, "write the HTML to this file (default: standard output)");
   AddScanSetOptions(cmd, a->set);
   cmd->callback([a, &exit_code] {
@@ -109,6 +113,23 @@ void RegisterReport(CLI::App& app, int& exit_code) {
         const WorkspaceMap map = MapWorkspace(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, m,
                                               [&](int done, int total) { poses(done, total); });
         r.map_svg = ToString([&](std::ostream& s) { io::WriteMapSvg(io::MapReportTree(map, loaded.mechanism.name, units), s); });
+      } catch (const InputError& e) {
+        throw InputError(e.message(), "command line");
+      }
+    }
+    if (!a->certify_box.empty()) {  // README "Certified workspace", with the scan's options
+      if (!loaded.hexapod_spec)
+        throw InputError("--certify-box needs a hexapod file: the platform is rebuilt at each pose", "command line");
+      CertifyOptions c;
+      c.box = ParseCertifyBox(a->certify_box, RadiansPer(loaded.angle_unit));
+      c.scan = scan_options;
+      std::string error;
+      if (!c.IsValid(&error)) throw InputError(error, "command line");
+      try {
+        const nlohmann::ordered_json tree = io::CertifyReportTree(
+            Certify(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, c), loaded.mechanism.name, units);
+        r.certify_text = ToString([&](std::ostream& s) { io::WriteCertifyText(tree, s); });
+        r.certify_svg = ToString([&](std::ostream& s) { io::WriteCertifySvg(tree, CertifySliceAxes(c.box), s); });
       } catch (const InputError& e) {
         throw InputError(e.message(), "command line");
       }

@@ -9,6 +9,7 @@
 
 #include "common.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/workspace/certify.hpp"
 
 namespace ocmb::cli {
 
@@ -25,6 +26,13 @@ ScanOptions ToScanOptions(const ScanSetArgs& args);
 /// The two slice axes of a map, from "x,y" (names of kTaskCoordinateNames).
 /// Throws InputError "OPTION TEXT: unknown axis …" at the command line.
 std::array<int, 2> ParseSliceAxes(const std::string& option, const std::string& text);
+
+/// `--box x=-0.01:0.01,rz=-1:1` (certify, report --certify-box): offsets in file
+/// units (angles in the file's unit) into the core's (rad, length unit).
+/// Throws InputError at the command line for a bad item.
+PoseBox ParseCertifyBox(const std::string& text, double to_radians);
+/// The slice of a certify picture: the box's first two named axes, x y z before rx ry rz.
+std::array<std::string, 2> CertifySliceAxes(const PoseBox& box);
 
 /// "\r[#####     ] 12/40 UNIT" on a terminal; nothing otherwise.
 class Progress {

@@ -175,6 +175,11 @@ void WriteHtmlReport(const HtmlReport& r, std::ostream& out) {
   out << "<h2>Workspace map</h2>\n";
   if (!r.map_svg.empty()) Figure(out, r.map_svg, "map", "The same scan at every pose of a slice (ocmb map).");
   else out << "<p>" << E(r.map_note) << "</p>\n";
+  if (!r.certify_svg.empty()) {
+    out << "<h2>Certified workspace</h2>\n";
+    Figure(out, r.certify_svg, "certify", "Boxes proven tolerant, failing or undecided (ocmb certify --plot).");
+    out << "<details><summary>ocmb certify</summary><pre>" << E(r.certify_text) << "</pre></details>\n";
+  }
   out << "<h2>Full reports</h2>\n<details><summary>ocmb analyze</summary><pre>" << E(r.text_report)
       << "</pre></details>\n<details><summary>ocmb scan</summary><pre>" << E(r.scan_text) << "</pre></details>\n";
   if (!r.reliability.is_null())

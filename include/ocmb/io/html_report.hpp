@@ -22,6 +22,8 @@ struct HtmlReport {
   /// "Reliability"), else null; its R(t) picture and text report.
   nlohmann::ordered_json reliability;
   std::string reliability_svg, reliability_text;
+  /// `--certify-box` (README "Certified workspace"): its slice and text report; empty: not asked.
+  std::string certify_svg, certify_text;
 };
 
 /// Writes the page. Each SVG goes inline (its XML declaration dropped, its ids

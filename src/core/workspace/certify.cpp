@@ -196,12 +196,12 @@ class Search {
     const auto [axis, widest] = Widest(box, o_.box);
     size_t failed = 0;
     if ((!centre_strokes || !suspects.empty()) && FindWitness(centre, box, centre_strokes, suspects, leaf, &failed)) {
-      // Failing: the whole box when no pose in it can be tolerated (a strut
-      // out of its stroke all over it, or a set that fails whatever the pose),
-      // or at the resolution; else its halves are looked at, so that the
-      // failing volume is that of small boxes round the failing poses.
-      const bool everywhere = failed == kStroke ? whole && StrokesOutAll(*whole) : FailsEverywhere(sets_[failed].struts);
-      if (everywhere || widest <= o_.resolution || !cause.empty()) return true;
+      // Failing. A box whose centre is out of a stroke is split on (each look
+      // is cheap: the stroke rule) unless a strut is out all over it, so that
+      // the failing volume follows the strokes' ends; a box failing a fault
+      // set is failing whole (each witness costs a dense analysis).
+      const bool whole_box = failed != kStroke || (whole && StrokesOutAll(*whole));
+      if (whole_box || widest <= o_.resolution || !cause.empty()) return true;
       leaf = Leaf{};
       leaf.box.bounds = box;
       return Split(box, axis, halves);
@@ -247,17 +247,6 @@ class Search {
     return false;
   }
 
-  // A set no pose tolerates: fewer than six struts transmit a force (the lines
-  // cannot span the twists), or more stuck lines and task rows than six.
-  bool FailsEverywhere(const StrutFaults& f) const {
-    if (!f.unbounded.empty()) return false;
-    int transmitting = 0, stuck = 0;
-    for (StrutState s : f.state) {
-      transmitting += s != StrutState::kFree && s != StrutState::kLost;
-      stuck += s == StrutState::kStuck;
-    }
-    return transmitting < 6 || stuck + static_cast<int>(task_rows_.size()) > 6;
-  }
 
   // The centre of the box, for the sets the bound did not prove (the nominal
   // set first when the strokes are not proven): a set the fast path does not
