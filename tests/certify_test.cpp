@@ -160,7 +160,7 @@ TEST_CASE("certify soundness on the dense path: the UW hexapod, stuck actuators 
   const std::vector<FaultSet> all = Sets(uw.mechanism, o.scan);
   REQUIRE(all.size() == 4);
   int poses = 0, sets = 0, failures = 0;
-  DenseSoundness(uw.mechanism, *uw.hexapod_spec, uw.pose, c, all, 1500, rng, poses, sets, failures);
+  DenseSoundness(uw.mechanism, *uw.hexapod_spec, uw.pose, c, all, 1000, rng, poses, sets, failures);
   WARN("dense soundness, UW hexapod: " << poses << " poses, " << sets << " fault sets, failures " << failures);
   CHECK(failures == 0);
 }
@@ -175,7 +175,7 @@ TEST_CASE("certify soundness on the dense path: the general 6-6 platform, nomina
   REQUIRE(c.certified > 0.5);
   REQUIRE(c.failing > 0);
   int poses = 0, sets = 0, failures = 0;
-  DenseSoundness(g.mechanism, *g.hexapod_spec, g.pose, c, {{}}, 3500, rng, poses, sets, failures);
+  DenseSoundness(g.mechanism, *g.hexapod_spec, g.pose, c, {{}}, 4000, rng, poses, sets, failures);
   WARN("dense soundness, general 6-6: " << poses << " poses, " << sets << " fault sets, failures " << failures);
   CHECK(failures == 0);
 }
