@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstring>
 
 #include "mjcf_reader.hpp"
@@ -51,6 +52,38 @@ void RefuseFetching(const std::string& raw, const std::string& file, ModelFormat
   }
 }
 
+// The offset of the first byte that is not part of well-formed UTF-8 (RFC 3629:
+// no overlong forms, no surrogates, nothing above U+10FFFF), or npos. Names
+// and the model's title go into the written YAML, which must be UTF-8.
+size_t FirstInvalidUtf8(const std::string& text) {
+  const auto byte = [&](size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = byte(i);
+    size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;  // the second byte's range
+    if (c < 0x80) length = 1;
+    else if (c >= 0xC2 && c <= 0xDF) length = 2;
+    else if (c >= 0xE0 && c <= 0xEF) {
+      length = 3;
+      if (c == 0xE0) low = 0xA0;
+      if (c == 0xED) high = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      length = 4;
+      if (c == 0xF0) low = 0x90;
+      if (c == 0xF4) high = 0x8F;
+    } else {
+      return i;
+    }
+    if (i + length > text.size()) return i;
+    for (size_t k = 1; k < length; ++k) {
+      const unsigned char b = byte(i + k);
+      if (k == 1 ? (b < low || b > high) : (b < 0x80 || b > 0xBF)) return i;
+    }
+    i += length;
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 bool IsModelPath(const std::string& path) { return EndsWith(path, ".sdf") || EndsWith(path, ".xml"); }
@@ -61,6 +94,12 @@ Imported ImportModelText(const std::string& text, const std::string& display_nam
   if (text.size() > kMaxBytes)
     Fail(display_name, 0, "the file is " + std::to_string(text.size() >> 20) + " MiB; input files are limited to 64 MiB");
   if (text.find('\0') != std::string::npos) Fail(display_name, 0, "the file holds a NUL byte; a model file is XML text");
+  if (const size_t at = FirstInvalidUtf8(text); at != std::string::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[at]));
+    Fail(display_name, LineAt(text, at),
+         std::string("byte ") + hex + " is not UTF-8; a model file is UTF-8 XML text (save it as UTF-8)");
+  }
   RefuseFetching(text, display_name, format);
   const ModelGraph graph = format == ModelFormat::kSdf ? ReadSdf(text, display_name, options) : ReadMjcf(text, display_name, options);
   return WriteMechanism(graph, display_name, options);
