@@ -157,6 +157,10 @@ Eigen::Index NumericRank(const MatrixXd& C) {
 
 // ---- the comparison ------------------------------------------------------------
 
+// Differences within this relative amount are tied: the worst entry shown is the
+// first of them, whatever the rounding of the factorizations behind the two.
+constexpr double kTie = 1e-9;
+
 class Differ {
  public:
   Differ(const ordered_json& a, const ordered_json& b, const DiffOptions& options)
@@ -309,7 +313,7 @@ class Differ {
       if (Close(x[i], y[i], scale)) continue;
       ++count;
       const double excess = std::abs(x[i] - y[i]) / (o_.atol + o_.rtol * scale + 1e-300);
-      if (worst < 0 || excess > worst_excess) {
+      if (worst < 0 || excess > worst_excess * (1 + kTie)) {
         worst = i;
         worst_excess = excess;
       }
@@ -331,7 +335,7 @@ class Differ {
         const double d = std::abs(A(i, j) - B(i, j));
         if (d <= tol) continue;
         ++count;
-        if (d > worst) {
+        if (d > worst * (1 + kTie)) {  // a tie (e.g. a projector's ±ΔP on its diagonal) goes to the first
           worst = d;
           wi = i;
           wj = j;

@@ -1,10 +1,52 @@
 #include "ocmb/kinematics/linalg.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "ocmb/error.hpp"
 
 
 namespace ocmb {
+
+namespace {
+
+// The dense path's SVDs come from LAPACK's dgesvd (Golub–Kahan bidiagonalization
+// and implicit QR), not Eigen 3.4.0's BDCSVD: its divide and conquer returns a U
+// that is not orthogonal, or reads outside its index array and may crash, on the
+// rank-deficient J_Cp of platforms of about 30 struts or more (its deflation
+// drops entries it counted; tests/dense_large_test.cpp). dgesvd is also faster
+// below about 100 rows, and 1.3–3 × slower above (README "Conventions and choices").
+extern "C" void dgesvd_(const char* jobu, const char* jobvt, const int* m, const int* n, double* a, const int* lda,
+                        double* s, double* u, const int* ldu, double* vt, const int* ldvt, double* work,
+                        const int* lwork, int* info);
+
+// A = U diag(s) Vᵀ; `vectors` false: s only (U, V untouched).
+void Gesvd(const MatrixXd& A, bool vectors, Svd& out) {
+  const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols());
+  MatrixXd a = A;  // dgesvd overwrites its input
+  out.s.resize(std::min(m, n));
+  MatrixXd VT;
+  if (vectors) {
+    out.U.resize(m, m);
+    VT.resize(n, n);
+  }
+  const char* job = vectors ? "A" : "N";
+  const int ldu = vectors ? m : 1, ldvt = vectors ? n : 1;
+  double unused = 0, size = 0;
+  double* u = vectors ? out.U.data() : &unused;
+  double* vt = vectors ? VT.data() : &unused;
+  int lwork = -1, info = 0;
+  dgesvd_(job, job, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, &size, &lwork, &info);
+  lwork = static_cast<int>(size);
+  std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
+  dgesvd_(job, job, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, work.data(), &lwork, &info);
+  OCMB_DEMAND(info == 0);  // info > 0: the QR iteration did not converge (LAPACK's 30·n sweeps)
+  if (vectors) out.V = VT.transpose();
+}
+
+}  // namespace
 
 Svd FullSvd(const MatrixXd& A) {
   Svd out;
@@ -15,10 +57,7 @@ Svd FullSvd(const MatrixXd& A) {
     out.s = VectorXd::Zero(0);
     return out;
   }
-  Eigen::BDCSVD<MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  out.U = svd.matrixU();
-  out.V = svd.matrixV();
-  out.s = svd.singularValues();
+  Gesvd(A, true, out);
   return out;
 }
 
@@ -44,7 +83,9 @@ RankDecision DecideRank(const std::string& what, const std::string& matrix, cons
 
 double SpectralNorm(const MatrixXd& A) {
   if (A.size() == 0) return 0.0;
-  return Eigen::BDCSVD<MatrixXd>(A).singularValues()(0);
+  Svd values;
+  Gesvd(A, false, values);
+  return values.s(0);
 }
 
 MatrixXd LeftAnnihilator(const Svd& svd, int rank) {
