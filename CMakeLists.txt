@@ -37,6 +37,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# COIN-OR CLP (Debian coinor-libclp-dev): the capacity gauges' linear programme
+# beyond the facet enumeration's reach. No CMake config ships with it.
+find_path(OCMB_CLP_INCLUDE_DIR ClpSimplex.hpp PATH_SUFFIXES coin REQUIRED)
+find_library(OCMB_CLP_LIBRARY Clp REQUIRED)
+find_library(OCMB_COINUTILS_LIBRARY CoinUtils REQUIRED)
+# LAPACK (Debian liblapack-dev): the dense path's SVD, dgesvd (linalg.cpp says why).
+find_library(OCMB_LAPACK_LIBRARY lapack REQUIRED)
 
 set(OCMB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -65,6 +72,7 @@ add_library(ocmb_core
   # capacity/: static forces, capacity after faults, its slices
   src/core/capacity/statics.cpp
   src/core/capacity/capacity.cpp
+  src/core/capacity/gauge_lp.cpp
   src/core/capacity/capacity_slice.cpp
   # workspace/: maps over poses, certified boxes of poses
   src/core/workspace/workspace_map.cpp
@@ -87,7 +95,9 @@ target_include_directories(ocmb_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # internal headers across the core's folders
-target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads
+                      PRIVATE ${OCMB_CLP_LIBRARY} ${OCMB_COINUTILS_LIBRARY} ${OCMB_LAPACK_LIBRARY})
+target_include_directories(ocmb_core SYSTEM PRIVATE ${OCMB_CLP_INCLUDE_DIR})
 target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
 target_compile_features(ocmb_core PUBLIC cxx_std_17)
 # ocmb/version.hpp (ocmb::kVersion), generated from the project's version into the build tree.

@@ -25,7 +25,7 @@ target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
     fast_test scan_test manipulability_test edge_test alloc_test small_qr_test statics_test capacity_test controller_test
-    strut_basis_test reliability_test certify_bound_test)
+    strut_basis_test reliability_test certify_bound_test capacity_route_test dense_large_test)
 foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)
@@ -49,7 +49,7 @@ add_executable(capacity_cases capacity_cases.cpp)
 target_link_libraries(capacity_cases PRIVATE ocmb_core nlohmann_json::nlohmann_json)
 target_include_directories(capacity_cases PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME capacity_matches_linear_programmes
-  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/capacity_lp_test.py $<TARGET_FILE:capacity_cases> 320)
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/capacity_lp_test.py $<TARGET_FILE:capacity_cases> 320 8)
 # The rate-set picture of plot --capacity read back from the SVG against linprog
 # from the analyze report's T and J̄ (the mirror platform, four fault sets).
 add_test(NAME capacity_rate_picture_matches_linear_programmes

@@ -5,7 +5,7 @@
 // Each case: the dense J_T and J_C (dimensionless), the active and passive
 // joints, the stuck actuators, dimensionless limits, the load box and the rate
 // box, and ocmb's utilizations from Analyze (dense and fast) and from
-// FastAnalyzer::Evaluate; with two or more task rows, the radii of the rate-set
+// FastAnalyzer::Evaluate and the route by linear programme (GaugeRoute); with two or more task rows, the radii of the rate-set
 // slice by the first two (RateSliceRadii) along a few directions. Usage: capacity_cases [COUNT] > cases.json
 #include <nlohmann/json.hpp>
 
@@ -105,10 +105,15 @@ json Case(const std::string& name, const Mechanism& m, const FaultSet& faults) {
   c["f_half_width"] = Vector(p.f_half_width);
   c["task_rows"] = m.task_required;
   c["rates"] = Vector(p.rate_half_width);
+  // The linear programme's route (GaugeRoute), whatever the actuator count.
+  const Kinematics& kd = fast.dimensionless;
+  const CapacityFigures lp = EvaluateCapacity(kd.T, kd.Jbar, kd.unactuated_task_motion, slots.data(), p, ref.rows,
+                                              fast.task.available && ref.given, GaugeRoute::kLinearProgramme);
+  c["actuators"] = slots.size();
   c["load_utilization"] = {Utilization(dense.capacity->load_utilization), Utilization(fast.capacity->load_utilization),
-                           Utilization(e.load_utilization)};
+                           Utilization(e.load_utilization), Utilization(lp.load_utilization)};
   c["rate_utilization"] = {Utilization(dense.capacity->rate_utilization), Utilization(fast.capacity->rate_utilization),
-                           Utilization(e.rate_utilization)};
+                           Utilization(e.rate_utilization), Utilization(lp.rate_utilization)};
   // The worst vertices, dimensionless: f of the load vertex, ẋ of the rate vertex.
   const double L = m.characteristic_length;
   Vector6d D_V;
@@ -140,6 +145,7 @@ json Case(const std::string& name, const Mechanism& m, const FaultSet& faults) {
 
 int main(int argc, char** argv) {
   const int count = argc > 1 ? std::atoi(argv[1]) : 400;
+  const int large_count = argc > 2 ? std::atoi(argv[2]) : count / 40;
   std::mt19937 rng(20261215);
   json cases = json::array();
   for (int trial = 0; static_cast<int>(cases.size()) < count && trial < 20 * count; ++trial) {
@@ -155,6 +161,20 @@ int main(int argc, char** argv) {
     const FaultSet faults = test::RandomFaults(m, rng);
     const json c = Case("trial " + std::to_string(trial), m, faults);
     if (!c.is_null()) cases.push_back(c);
+  }
+  // Platforms of 30–60 struts: beyond the facets' reach (> 48 actuators) or
+  // past their limit, so the route by linear programme answers every figure.
+  for (int trial = 0, large = 0; large < large_count && trial < count; ++trial) {
+    const int struts = std::uniform_int_distribution<int>(30, 60)(rng);
+    const HexapodSpec spec = test::RandomPlatform(struts, rng);
+    Mechanism m = BuildHexapod(spec, spec.home, "platform");
+    Requirements(m, rng);
+    const FaultSet faults = test::RandomFaults(m, rng);
+    const json c = Case("large trial " + std::to_string(trial), m, faults);
+    if (!c.is_null()) {
+      cases.push_back(c);
+      ++large;
+    }
   }
   std::cout << cases.dump() << "\n";
   return 0;

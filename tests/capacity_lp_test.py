@@ -7,14 +7,15 @@ The programmes come straight from the paper's dense form, without T or J̄:
                    t·lo_i ≤ τ_i ≤ t·hi_i for every actuator that is not stuck;
   rates, per vertex ẋ of the rate box (stable sets):
       min t  s.t.  J_C θ̇ = 0,  S J_T θ̇ = ẋ,  t·vlo_i ≤ θ̇_i ≤ t·vhi_i (not stuck).
-The worst vertex's t must equal ocmb's utilization (both methods and the scan's
-Evaluate) to 1e-6 relative; an infeasible programme is ocmb's null (unbounded);
+The worst vertex's t must equal ocmb's utilization (both methods, the scan's
+Evaluate and the route by linear programme, on platforms up to 60 struts too)
+to 1e-6 relative; an infeasible programme is ocmb's null (unbounded);
 ocmb's reported worst vertex must attain the maximum. The rate-set slice of
 plot --capacity (RateSliceRadii, first two task rows, other task rows 0):
       max s  s.t.  J_C θ̇ = 0,  S J_T θ̇ = s·d,  vlo_i ≤ θ̇_i ≤ vhi_i (not stuck),
 its radius along d, 0 where the set is unstable or the task unavailable.
 
-Usage: capacity_lp_test.py CASES_EXECUTABLE [COUNT]
+Usage: capacity_lp_test.py CASES_EXECUTABLE [COUNT [LARGE]]  (LARGE: platforms of 30–60 struts, default 8)
 """
 import itertools
 import json
@@ -25,6 +26,7 @@ import numpy as np
 from scipy.optimize import linprog
 
 RTOL = 1e-6
+METHODS = ("dense", "fast", "evaluate", "linear programme")
 OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
 
@@ -163,27 +165,29 @@ def same(a, b):
 def main():
     exe = sys.argv[1]
     count = sys.argv[2] if len(sys.argv) > 2 else "320"
-    cases = json.loads(subprocess.run([exe, count], check=True, capture_output=True, text=True).stdout)
+    large = sys.argv[3] if len(sys.argv) > 3 else "8"
+    cases = json.loads(subprocess.run([exe, count, large], check=True, capture_output=True, text=True).stdout)
     failures, tally = [], {"cases": 0, "redundant": 0, "stuck": 0, "unstable": 0, "unbounded_load": 0,
                            "rates": 0, "unreachable_rates": 0, "lps": 0,
-                           "rate_slices": 0, "slice_lps": 0, "slice_translation": 0}
+                           "rate_slices": 0, "slice_lps": 0, "slice_translation": 0, "over_48_actuators": 0}
     for case in cases:
         tally["cases"] += 1
         tally["redundant"] += case["redundant"] > 0
         tally["stuck"] += any(case["stuck"])
         tally["unstable"] += not case["stable"]
+        tally["over_48_actuators"] += case["actuators"] > 48
         # f is what the mechanism applies: −(w + δ), so the box of f has the same half-widths.
         worst = max(load_lp(case, f) for f in vertices(case["f"], case["f_half_width"]))
         tally["lps"] += 2 ** sum(h > 0 for h in case["f_half_width"])
         tally["unbounded_load"] += np.isinf(worst)
-        for method, ours in zip(("dense", "fast", "evaluate"), case["load_utilization"]):
+        for method, ours in zip(METHODS, case["load_utilization"]):
             if not same(ours, worst):
                 failures.append(f"{case['name']}: load utilization ({method}) {ours} vs LP {worst}")
         if not np.isinf(worst) and not same(load_lp(case, np.array(case["worst_f"])), worst):
             failures.append(f"{case['name']}: the reported worst load vertex does not attain the LP's maximum")
         check_rate_slice(case, tally, failures)
         if not case["stable"]:  # only actuated motion counts: unstable sets reach no rates
-            for method, ours in zip(("dense", "fast", "evaluate"), case["rate_utilization"]):
+            for method, ours in zip(METHODS, case["rate_utilization"]):
                 if ours is not None:
                     failures.append(f"{case['name']}: rate utilization ({method}) of an unstable set is {ours}")
             continue
@@ -192,7 +196,7 @@ def main():
         worst = max(rate_lp(case, x) for x in vertices(zero, case["rates"]))
         tally["lps"] += 2 ** len(case["rates"])
         tally["unreachable_rates"] += np.isinf(worst)
-        for method, ours in zip(("dense", "fast", "evaluate"), case["rate_utilization"]):
+        for method, ours in zip(METHODS, case["rate_utilization"]):
             if not same(ours, worst):
                 failures.append(f"{case['name']}: rate utilization ({method}) {ours} vs LP {worst}")
         if not np.isinf(worst) and not same(rate_lp(case, np.array(case["worst_rate"])), worst):
@@ -202,6 +206,7 @@ def main():
         print("FAIL", f)
     enough = tally["cases"] >= 300 and tally["redundant"] >= 50 and tally["stuck"] >= 30 and tally["unstable"] >= 10
     enough = enough and tally["slice_lps"] >= 200 and tally["slice_translation"] >= 50
+    enough = enough and (large == "0" or tally["over_48_actuators"] >= 2)
     if not enough:
         print("FAIL: too few cases of some kind:", tally)
     failing = len({f.split(":")[0] for f in failures})

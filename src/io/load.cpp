@@ -207,12 +207,10 @@ PayloadLoad ReadLoad(const Node& n, const Units& units) {
 // a velocity limit on every one for rates; `where` locates the complaint.
 void RequireLimits(const Mechanism& m, const Node& where, bool force, const std::string& what) {
   std::vector<std::string> missing;
-  int actuators = 0;
   for (const Chain& c : m.chains)
     for (const Joint& j : c.joints)
       for (size_t a = 0; a < j.axes.size(); ++a) {
         if (!j.axes[a].active) continue;
-        ++actuators;
         if (!(force ? j.axes[a].force_limit : j.axes[a].velocity_limit))
           missing.push_back(c.name + "-" + j.AxisName(static_cast<int>(a)));
       }
@@ -221,10 +219,6 @@ void RequireLimits(const Mechanism& m, const Node& where, bool force, const std:
                       JoinNames(missing) + (missing.size() == 1 ? " has" : " have") + " none (add limits: {" +
                       (force ? "force" : "velocity") + ": …} at the top level as a default, or per " +
                       (m.hexapod ? "strut" : "active joint") + ")");
-  constexpr int kMaxActuators = 24;  // the exact capacity method enumerates facets
-  if (actuators > kMaxActuators)
-    throw where.Error(what + " is checked for at most " + std::to_string(kMaxActuators) + " active joints; this mechanism has " +
-                      std::to_string(actuators));
 }
 
 void ReadScenarios(const Node& root, LoadedMechanism& out) {

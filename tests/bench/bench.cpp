@@ -128,7 +128,8 @@ void BM_ControllerCycle(benchmark::State& state) {
 
 BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 BENCHMARK(BM_ControllerCycle);
-BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Args({12, 0});
+BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Args({12, 0})->Args({24, 0})
+    ->Args({50, 0})->Args({50, 1});
 BENCHMARK(BM_SolveFast)->Arg(6);
 BENCHMARK(BM_AnalysisCold)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 BENCHMARK(BM_AnalysisDense)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
@@ -215,10 +216,13 @@ int main(int argc, char** argv) {
     std::printf("analysis_fast_us_%d_struts: %.3f\nanalysis_cold_us_%d_struts: %.3f\nanalysis_dense_us_%d_struts: %.3f\n",
                 n, us("BM_AnalysisFast" + arg), n, us("BM_AnalysisCold" + arg), n, us("BM_AnalysisDense" + arg));
   }
-  for (int n : {6, 8, 12})
+  for (int n : {6, 8, 12, 24})
     std::printf("capacity_us_%d_struts: %.3f\n", n, us("BM_Capacity/" + std::to_string(n) + "/0"));
   for (int n : {6, 8})
     std::printf("capacity_with_rates_us_%d_struts: %.3f\n", n, us("BM_Capacity/" + std::to_string(n) + "/1"));
+  // Beyond the facets' reach: the route by linear programme (README "Capacity after faults").
+  std::printf("capacity_us_50_actuators: %.3f\n", us("BM_Capacity/50/0"));
+  std::printf("capacity_with_rates_us_50_actuators: %.3f\n", us("BM_Capacity/50/1"));
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const Mechanism hexapod = Platform(6);
   {  // which route analysis_fast_us measured: 1 when the certified QR route decided

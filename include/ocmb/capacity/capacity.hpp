@@ -74,15 +74,29 @@ struct CapacityFigures {
   std::uint64_t rate_at_max = 0, rate_at_min = 0;  ///< slots at their rate limit at the worst vertex
 };
 
+/// How a gauge is computed: from the zonotope's facets (exact, no heap, cost
+/// C(n, d − 1) candidate facets for n free actuators in R^d) or by a linear
+/// programme (COIN-OR CLP; cost polynomial in n, one solve per box vertex).
+enum class GaugeRoute { kAuto, kFacets, kLinearProgramme };
+/// The facet count above which kAuto takes the linear programme: a candidate
+/// facet costs about 0.6 µs, a programme (one solve per box vertex) about
+/// 300 µs, so they cross near 500 (README "Capacity after faults"; measured on
+/// random platforms of 6–48 struts, bench capacity_us_*).
+inline constexpr double kFacetLimit = 500;
+/// The one rule for kAuto: facets while C(generators, dimension − 1) ≤
+/// kFacetLimit and generators ≤ 48, the programme beyond.
+GaugeRoute ChooseGaugeRoute(Eigen::Index generators, Eigen::Index dimension);
+
 /// The figures of one fault state from its dimensionless T (n_a × n̄, orthonormal
 /// columns), J̄ (6 × n̄), unactuated motion (6 × u, orthonormal) and `slots`
 /// (n_a of them, T's rows). `task_rows` and `task_available` come from the
-/// verdict's rank decision. No heap allocation (at most 48 actuators).
+/// verdict's rank decision. The facet route allocates nothing on the heap; the
+/// programme's does.
 CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
                                  const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
                                  const Eigen::Ref<const Eigen::MatrixXd>& unactuated, const ActuatorSlot* slots,
                                  const CapacityProblem& problem, const std::vector<int>& task_rows,
-                                 bool task_available);
+                                 bool task_available, GaugeRoute route = GaugeRoute::kAuto);
 
 /// The slice of the available wrench set by the plane of the task rows `rows`
 /// (e.g. rx, ry: the moments m_x, m_y; the other four components zero),

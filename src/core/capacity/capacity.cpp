@@ -10,10 +10,13 @@
 #include "ocmb/capacity/capacity.hpp"
 
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <vector>
 
 #include "ocmb/error.hpp"
 #include "ocmb/units.hpp"
+#include "gauge_lp.hpp"
 #include "kinematics/small_qr.hpp"
 
 namespace ocmb {
@@ -178,17 +181,23 @@ void GatherFree(const Eigen::Ref<const Eigen::MatrixXd>& T, const ActuatorSlot* 
   for (Index j = 0; j < out.count; ++j) out.T_free.row(j) = T.row(out.slot[j]);
 }
 
+// What the structure holds reaches no actuator: the load, and each axis of its box.
+void ReachingLoad(const Eigen::Ref<const Eigen::MatrixXd>& Jbar, const CapacityProblem& p, Vector6d& f,
+                  Vector6d& half_width) {
+  f = HeldByStructure(Jbar, p.f) ? Vector6d::Zero() : p.f;
+  half_width = p.f_half_width;
+  for (int k = 0; k < 6; ++k)
+    if (half_width[k] > 0 && HeldByStructure(Jbar, Vector6d::Unit(k))) half_width[k] = 0;
+}
+
 // Load: t* of every vertex of f + f_half_width box in {Tᵀ τ : τ ∈ Box}, eq. (19).
 void LoadGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
                const CapacityProblem& p, CapacityFigures& out) {
   const Index n_bar = Jbar.cols();
   if (n_bar == 0) return;  // no DOF: the structure holds every load
   const small::Matrix G = free.T_free.transpose();  // n̄ × n_free
-  // What the structure holds reaches no actuator: the load, and each axis of its box.
-  const Vector6d f = HeldByStructure(Jbar, p.f) ? Vector6d::Zero() : p.f;
-  Vector6d half_width = p.f_half_width;
-  for (int k = 0; k < 6; ++k)
-    if (half_width[k] > 0 && HeldByStructure(Jbar, Vector6d::Unit(k))) half_width[k] = 0;
+  Vector6d f, half_width;
+  ReachingLoad(Jbar, p, f, half_width);
   Best best;
   small::Vector s(free.count);
   Vector6d z;
@@ -242,6 +251,100 @@ void RateGauge(const FreeActuators& free, const Eigen::Ref<const Eigen::MatrixXd
   const double scale = best.c.head(task).cwiseAbs().maxCoeff();
   for (Index k = 0; k < task; ++k) out.worst_rate_sign[k] = SignOf(best.sign * best.c[k], scale);
   AtLimits(G, best, free.slot, &out.rate_at_max, &out.rate_at_min);
+}
+
+
+// --- The route by linear programme (gauge_lp.hpp) ---------------------------
+
+constexpr double kAtLimitLp = 1e-7;  // |s_i| / max |s| above which a bound's multiplier is not rounding
+
+// The free actuators on the heap: any count.
+struct FreeRows {
+  Eigen::MatrixXd T_free;  // n_free × n̄
+  Eigen::VectorXd force_lo, force_hi, velocity_lo, velocity_hi;
+  std::vector<Index> slot;
+};
+FreeRows GatherFreeRows(const Eigen::Ref<const Eigen::MatrixXd>& T, const ActuatorSlot* slots) {
+  FreeRows out;
+  for (Index i = 0; i < T.rows(); ++i)
+    if (!slots[i].stuck) out.slot.push_back(i);
+  const Index n = static_cast<Index>(out.slot.size());
+  out.T_free.resize(n, T.cols());
+  out.force_lo.resize(n), out.force_hi.resize(n), out.velocity_lo.resize(n), out.velocity_hi.resize(n);
+  for (Index j = 0; j < n; ++j) {
+    const ActuatorSlot& a = slots[out.slot[j]];
+    out.T_free.row(j) = T.row(out.slot[j]);
+    out.force_lo[j] = a.force.min, out.force_hi[j] = a.force.max;
+    out.velocity_lo[j] = a.velocity.min, out.velocity_hi[j] = a.velocity.max;
+  }
+  return out;
+}
+
+// The worst vertex of the box centre ± half_width (only the axes with a
+// half-width vary) by one programme per vertex; ties go to the first.
+template <class Centre>
+lp::Gauge WorstVertex(lp::GaugeProgramme& programme, const Centre& centre, const Eigen::VectorXd& half_width,
+                      const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& right_hand_side) {
+  std::vector<Index> varied;
+  for (Index k = 0; k < half_width.size(); ++k)
+    if (half_width[k] > 0) varied.push_back(k);
+  lp::Gauge best;
+  bool found = false;
+  for (std::uint32_t signs = 0; signs < (1u << varied.size()); ++signs) {
+    Eigen::VectorXd vertex = centre;
+    for (size_t b = 0; b < varied.size(); ++b) vertex[varied[b]] += (signs >> b & 1 ? -1 : 1) * half_width[varied[b]];
+    lp::Gauge g = programme.Solve(right_hand_side(vertex));
+    if (!found || g.t > best.t * (1 + kTie)) {
+      best = std::move(g);
+      found = true;
+    }
+  }
+  return best;
+}
+
+void AtLimitsLp(const lp::Gauge& g, const std::vector<Index>& slot, std::uint64_t* at_max, std::uint64_t* at_min) {
+  *at_max = *at_min = 0;
+  if (!(g.t > 0) || !std::isfinite(g.t) || g.s.size() == 0) return;
+  const double largest = g.s.cwiseAbs().maxCoeff();
+  for (Index i = 0; i < g.s.size(); ++i) {
+    if (!(std::abs(g.s[i]) > kAtLimitLp * largest) || slot[i] >= 64) continue;
+    (g.s[i] > 0 ? *at_max : *at_min) |= std::uint64_t{1} << slot[i];
+  }
+}
+
+void LoadGaugeLp(const FreeRows& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar, const CapacityProblem& p,
+                 CapacityFigures& out) {
+  if (Jbar.cols() == 0) return;  // no DOF: the structure holds every load
+  Vector6d f, half_width;
+  ReachingLoad(Jbar, p, f, half_width);
+  lp::GaugeProgramme programme(free.T_free.transpose(), Eigen::MatrixXd(), free.force_lo, free.force_hi);
+  const Eigen::VectorXd centre = f, widths = half_width;
+  const lp::Gauge g = WorstVertex(programme, centre, widths,
+                                  [&](const Eigen::VectorXd& w) -> Eigen::VectorXd { return Jbar.transpose() * w; });
+  out.load_utilization = g.t;
+  if (!(g.t > 0) || !std::isfinite(g.t)) return;
+  const Vector6d z = Jbar * g.c;  // as the facet route: w-sign = −sign(z_k)
+  const double scale = z.cwiseAbs().maxCoeff();
+  for (int k = 0; k < 6; ++k) out.worst_load_sign[k] = SignOf(-z[k], scale);
+  AtLimitsLp(g, free.slot, &out.at_max, &out.at_min);
+}
+
+void RateGaugeLp(const FreeRows& free, const Eigen::Ref<const Eigen::MatrixXd>& Jbar, const CapacityProblem& p,
+                 const std::vector<int>& rows, CapacityFigures& out) {
+  const Index task = static_cast<Index>(rows.size());
+  Eigen::MatrixXd SJbar(task, Jbar.cols());
+  for (Index k = 0; k < task; ++k) SJbar.row(k) = Jbar.row(rows[k]);
+  lp::GaugeProgramme programme(SJbar, free.T_free, free.velocity_lo, free.velocity_hi);
+  const Eigen::VectorXd centre =
+      p.rate_centre.size() == 0 ? Eigen::VectorXd::Zero(task) : Eigen::VectorXd(p.rate_centre.head(task));
+  const Eigen::VectorXd widths = p.rate_half_width.head(task);
+  const lp::Gauge g =
+      WorstVertex(programme, centre, widths, [](const Eigen::VectorXd& x) -> Eigen::VectorXd { return x; });
+  out.rate_utilization = g.t;
+  if (!(g.t > 0) || !std::isfinite(g.t)) return;
+  const double scale = g.c.cwiseAbs().maxCoeff();
+  for (Index k = 0; k < task; ++k) out.worst_rate_sign[k] = SignOf(g.c[k], scale);
+  AtLimitsLp(g, free.slot, &out.rate_at_max, &out.rate_at_min);
 }
 
 }  // namespace
@@ -311,15 +414,39 @@ void ActuatorSlots(const Mechanism& m, const FaultedState& state, std::vector<Ac
   }
 }
 
+GaugeRoute ChooseGaugeRoute(Eigen::Index generators, Eigen::Index dimension) {
+  if (generators > small::kMax) return GaugeRoute::kLinearProgramme;
+  // C(generators, dimension − 1), the facet candidates, stopping past the limit.
+  const Eigen::Index r = std::min(dimension - 1, generators - dimension + 1);
+  double count = 1;
+  for (Eigen::Index i = 1; i <= r && count <= kFacetLimit; ++i)
+    count = count * static_cast<double>(generators - r + i) / static_cast<double>(i);
+  return count <= kFacetLimit ? GaugeRoute::kFacets : GaugeRoute::kLinearProgramme;
+}
+
 CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
                                  const Eigen::Ref<const Eigen::MatrixXd>& Jbar,
                                  const Eigen::Ref<const Eigen::MatrixXd>& unactuated, const ActuatorSlot* slots,
-                                 const CapacityProblem& p, const std::vector<int>& task_rows, bool task_available) {
-  OCMB_DEMAND(T.rows() <= small::kMax && T.cols() == Jbar.cols());
+                                 const CapacityProblem& p, const std::vector<int>& task_rows, bool task_available,
+                                 GaugeRoute route) {
+  OCMB_DEMAND(T.cols() == Jbar.cols());
   CapacityFigures out;
   out.worst_rate_sign.setOnes(static_cast<Index>(task_rows.size()));
+  Index n_free = 0;
+  for (Index i = 0; i < T.rows(); ++i) n_free += slots[i].stuck ? 0 : 1;
+  const Index n_bar = T.cols(), task = static_cast<Index>(task_rows.size());
+  auto by_facets = [&](Index dimension) {
+    return route == GaugeRoute::kFacets ||
+           (route == GaugeRoute::kAuto && ChooseGaugeRoute(n_free, dimension) == GaugeRoute::kFacets);
+  };
+  const bool load_by_facets = by_facets(n_bar), rates_by_facets = by_facets(task + n_free - n_bar);
   FreeActuators free;
-  GatherFree(T, slots, free);
+  FreeRows rows;
+  if ((p.load && load_by_facets) || (p.rates && rates_by_facets)) {
+    OCMB_DEMAND(T.rows() <= small::kMax);
+    GatherFree(T, slots, free);
+  }
+  if ((p.load && !load_by_facets) || (p.rates && !rates_by_facets)) rows = GatherFreeRows(T, slots);
   if (p.load) {
     // Eq. (13): a load with a component along the unactuated motion cannot be resisted.
     const double scale = p.f.norm() + p.f_half_width.sum();
@@ -328,14 +455,16 @@ CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
       if (along > 1e-9 * scale) out.load_along_unactuated_motion = true;
     }
     if (out.load_along_unactuated_motion) out.load_utilization = kInfinity;
-    else LoadGauge(free, Jbar, p, out);
+    else if (load_by_facets) LoadGauge(free, Jbar, p, out);
+    else LoadGaugeLp(rows, Jbar, p, out);
   }
   if (p.rates) {
     OCMB_DEMAND(p.rate_half_width.size() == static_cast<Index>(task_rows.size()) &&
                 (p.rate_centre.size() == 0 || p.rate_centre.size() == p.rate_half_width.size()));
     // Only actuated motion counts: an unstable set does not control its task motion.
     if (!task_available || unactuated.cols() > 0) out.rate_utilization = kInfinity;
-    else RateGauge(free, Jbar, p, task_rows, out);
+    else if (rates_by_facets) RateGauge(free, Jbar, p, task_rows, out);
+    else RateGaugeLp(rows, Jbar, p, task_rows, out);
   }
   return out;
 }
