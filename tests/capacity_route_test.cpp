@@ -106,14 +106,16 @@ TEST_CASE("the facets and the linear programme give the same capacity on 6–24 
                                       << " unbounded");
 }
 
-TEST_CASE("the route rule: facets while their count is small, the programme beyond", "[capacity]") {
-  CHECK(ChooseGaugeRoute(6, 6) == GaugeRoute::kFacets);            // C(6, 5) = 6
-  CHECK(ChooseGaugeRoute(10, 6) == GaugeRoute::kFacets);           // C(10, 5) = 252
-  CHECK(ChooseGaugeRoute(11, 6) == GaugeRoute::kFacets);           // 462
-  CHECK(ChooseGaugeRoute(12, 6) == GaugeRoute::kLinearProgramme);  // 792
-  CHECK(ChooseGaugeRoute(12, 2) == GaugeRoute::kFacets);           // C(12, 1) = 12
-  CHECK(ChooseGaugeRoute(30, 28) == GaugeRoute::kLinearProgramme); // C(30, 27) = 4 060
-  CHECK(ChooseGaugeRoute(30, 2) == GaugeRoute::kFacets);           // C(30, 1) = 30
-  CHECK(ChooseGaugeRoute(49, 6) == GaugeRoute::kLinearProgramme);  // beyond the stack's 48
-  CHECK(ChooseGaugeRoute(1, 1) == GaugeRoute::kFacets);
+TEST_CASE("the route rule: facets while they cost less than a programme per box vertex", "[capacity]") {
+  // Facets: C(n, d − 1) × 0.6 µs; programme: vertices × (50 + 8 n) µs.
+  CHECK(ChooseGaugeRoute(6, 6, 64) == GaugeRoute::kFacets);            // 3.6 µs vs 6.3 ms
+  CHECK(ChooseGaugeRoute(8, 6, 1) == GaugeRoute::kFacets);             // 34 µs vs 114 µs
+  CHECK(ChooseGaugeRoute(10, 6, 1) == GaugeRoute::kLinearProgramme);   // 151 µs vs 130 µs
+  CHECK(ChooseGaugeRoute(10, 6, 4) == GaugeRoute::kFacets);            // 151 µs vs 520 µs
+  CHECK(ChooseGaugeRoute(12, 6, 1) == GaugeRoute::kLinearProgramme);   // 475 µs vs 146 µs
+  CHECK(ChooseGaugeRoute(12, 6, 64) == GaugeRoute::kFacets);           // 475 µs vs 9.3 ms
+  CHECK(ChooseGaugeRoute(24, 6, 64) == GaugeRoute::kLinearProgramme);  // 25.5 ms vs 15.5 ms
+  CHECK(ChooseGaugeRoute(30, 2, 1) == GaugeRoute::kFacets);            // C(30, 1): 18 µs vs 290 µs
+  CHECK(ChooseGaugeRoute(49, 6, 64) == GaugeRoute::kLinearProgramme);  // beyond the stack's 48
+  CHECK(ChooseGaugeRoute(1, 1, 1) == GaugeRoute::kFacets);
 }

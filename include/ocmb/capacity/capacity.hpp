@@ -78,14 +78,14 @@ struct CapacityFigures {
 /// C(n, d − 1) candidate facets for n free actuators in R^d) or by a linear
 /// programme (COIN-OR CLP; cost polynomial in n, one solve per box vertex).
 enum class GaugeRoute { kAuto, kFacets, kLinearProgramme };
-/// The facet count above which kAuto takes the linear programme: a candidate
-/// facet costs about 0.6 µs, a programme (one solve per box vertex) about
-/// 300 µs, so they cross near 500 (README "Capacity after faults"; measured on
-/// random platforms of 6–48 struts, bench capacity_us_*).
-inline constexpr double kFacetLimit = 500;
-/// The one rule for kAuto: facets while C(generators, dimension − 1) ≤
-/// kFacetLimit and generators ≤ 48, the programme beyond.
-GaugeRoute ChooseGaugeRoute(Eigen::Index generators, Eigen::Index dimension);
+/// The one rule for kAuto: the facets while their estimated cost, C(generators,
+/// dimension − 1) candidates at kFacetMicros each, is at most the programme's,
+/// `vertices` solves (the box's 2^m corners) at kVertexMicros + generators ·
+/// kVertexMicrosPerGenerator each, and generators ≤ 48; the programme beyond.
+/// The constants are measured (README "Capacity after faults"; random
+/// platforms of 6–48 struts, bench capacity_us_*).
+inline constexpr double kFacetMicros = 0.6, kVertexMicros = 50, kVertexMicrosPerGenerator = 8;
+GaugeRoute ChooseGaugeRoute(Eigen::Index generators, Eigen::Index dimension, int vertices);
 
 /// The figures of one fault state from its dimensionless T (n_a × n̄, orthonormal
 /// columns), J̄ (6 × n̄), unactuated motion (6 × u, orthonormal) and `slots`

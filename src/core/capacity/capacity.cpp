@@ -414,14 +414,15 @@ void ActuatorSlots(const Mechanism& m, const FaultedState& state, std::vector<Ac
   }
 }
 
-GaugeRoute ChooseGaugeRoute(Eigen::Index generators, Eigen::Index dimension) {
+GaugeRoute ChooseGaugeRoute(Eigen::Index generators, Eigen::Index dimension, int vertices) {
   if (generators > small::kMax) return GaugeRoute::kLinearProgramme;
-  // C(generators, dimension − 1), the facet candidates, stopping past the limit.
+  const double programme = vertices * (kVertexMicros + kVertexMicrosPerGenerator * static_cast<double>(generators));
+  // C(generators, dimension − 1) × kFacetMicros, stopping once past the programme's cost.
   const Eigen::Index r = std::min(dimension - 1, generators - dimension + 1);
-  double count = 1;
-  for (Eigen::Index i = 1; i <= r && count <= kFacetLimit; ++i)
-    count = count * static_cast<double>(generators - r + i) / static_cast<double>(i);
-  return count <= kFacetLimit ? GaugeRoute::kFacets : GaugeRoute::kLinearProgramme;
+  double facets = kFacetMicros;
+  for (Eigen::Index i = 1; i <= r && facets <= programme; ++i)
+    facets = facets * static_cast<double>(generators - r + i) / static_cast<double>(i);
+  return facets <= programme ? GaugeRoute::kFacets : GaugeRoute::kLinearProgramme;
 }
 
 CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
@@ -435,11 +436,14 @@ CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
   Index n_free = 0;
   for (Index i = 0; i < T.rows(); ++i) n_free += slots[i].stuck ? 0 : 1;
   const Index n_bar = T.cols(), task = static_cast<Index>(task_rows.size());
-  auto by_facets = [&](Index dimension) {
+  auto by_facets = [&](Index dimension, const auto& half_widths) {
+    int vertices = 1;
+    for (Index k = 0; k < half_widths.size(); ++k) vertices *= half_widths[k] > 0 ? 2 : 1;
     return route == GaugeRoute::kFacets ||
-           (route == GaugeRoute::kAuto && ChooseGaugeRoute(n_free, dimension) == GaugeRoute::kFacets);
+           (route == GaugeRoute::kAuto && ChooseGaugeRoute(n_free, dimension, vertices) == GaugeRoute::kFacets);
   };
-  const bool load_by_facets = by_facets(n_bar), rates_by_facets = by_facets(task + n_free - n_bar);
+  const bool load_by_facets = by_facets(n_bar, p.f_half_width);
+  const bool rates_by_facets = by_facets(task + n_free - n_bar, p.rate_half_width);
   FreeActuators free;
   FreeRows rows;
   if ((p.load && load_by_facets) || (p.rates && rates_by_facets)) {
