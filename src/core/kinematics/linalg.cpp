@@ -12,12 +12,13 @@ namespace ocmb {
 
 namespace {
 
-// The dense path's SVDs come from LAPACK's dgesvd (Golub–Kahan bidiagonalization
-// and implicit QR), not Eigen 3.4.0's BDCSVD: its divide and conquer returns a U
-// that is not orthogonal, or reads outside its index array and may crash, on the
-// rank-deficient J_Cp of platforms of about 30 struts or more (its deflation
-// drops entries it counted; tests/dense_large_test.cpp). dgesvd is also faster
-// below about 100 rows, and 1.3–3 × slower above (README "Conventions and choices").
+// From 16 rows and columns on, the SVDs come from LAPACK's dgesvd (Golub–Kahan
+// bidiagonalization and implicit QR), not Eigen 3.4.0's BDCSVD: its divide and
+// conquer (which it uses from 16 on) returns a U that is not orthogonal, or
+// reads outside its index array and may crash, on the rank-deficient J_Cp of
+// platforms of about 30 struts or more (tests/dense_large_test.cpp). Below 16
+// BDCSVD is one-sided Jacobi, kept (README "Conventions and choices").
+constexpr Eigen::Index kDivideAndConquerFrom = 16;  // BDCSVD's own switch size
 extern "C" void dgesvd_(const char* jobu, const char* jobvt, const int* m, const int* n, double* a, const int* lda,
                         double* s, double* u, const int* ldu, double* vt, const int* ldvt, double* work,
                         const int* lwork, int* info);
@@ -57,6 +58,13 @@ Svd FullSvd(const MatrixXd& A) {
     out.s = VectorXd::Zero(0);
     return out;
   }
+  if (std::min(m, n) < kDivideAndConquerFrom) {  // BDCSVD is one-sided Jacobi here, reliable and quick
+    Eigen::BDCSVD<MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    out.U = svd.matrixU();
+    out.V = svd.matrixV();
+    out.s = svd.singularValues();
+    return out;
+  }
   Gesvd(A, true, out);
   return out;
 }
@@ -83,6 +91,7 @@ RankDecision DecideRank(const std::string& what, const std::string& matrix, cons
 
 double SpectralNorm(const MatrixXd& A) {
   if (A.size() == 0) return 0.0;
+  if (std::min(A.rows(), A.cols()) < kDivideAndConquerFrom) return Eigen::BDCSVD<MatrixXd>(A).singularValues()(0);
   Svd values;
   Gesvd(A, false, values);
   return values.s(0);
