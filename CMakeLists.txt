@@ -182,6 +182,7 @@ add_executable(ocmb
   src/cli/scan.cpp
   src/cli/reliability.cpp
   src/cli/scan_args.cpp
+  src/cli/progress.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp
   src/cli/report.cpp

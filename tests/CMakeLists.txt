@@ -146,6 +146,13 @@ endforeach()
 # ocmb plot / track / --export-controller: the core math (track_test) and the
 # commands (plot_test); every SVG they write is parsed and rendered by
 # tests/svg_check.py (rsvg-convert), and so are the pictures committed in docs/.
+# The progress line (src/cli/progress.cpp) and a scan on a terminal (script(1)).
+add_executable(progress_test progress_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/progress.cpp $<TARGET_OBJECTS:ocmb_test_main>)
+target_link_libraries(progress_test PRIVATE Catch2::Catch2)
+target_include_directories(progress_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/cli ${PROJECT_SOURCE_DIR}/src/core)
+target_compile_options(progress_test PRIVATE ${OCMB_WARNINGS})
+add_dependencies(progress_test ocmb)
+catch_discover_tests(progress_test EXTRA_ARGS --warn NoTests)
 add_executable(track_test track_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/track_args.cpp $<TARGET_OBJECTS:ocmb_test_main>)
 target_link_libraries(track_test PRIVATE ocmb_io Catch2::Catch2)
 target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/cli ${PROJECT_SOURCE_DIR}/src/core)

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <thread>
 
@@ -45,16 +46,6 @@ std::array<int, 2> ParseSliceAxes(const std::string& option, const std::string& 
       throw InputError(option + " " + text + ": unknown axis '" + names[k] + "'; valid axes: " + valid, "command line");
   }
   return axes;
-}
-
-Progress::Progress(std::string unit) : enabled_(isatty(2) != 0), unit_(std::move(unit)) {}
-
-void Progress::operator()(std::uint64_t done, std::uint64_t total) {
-  if (!enabled_ || total == 0) return;
-  const int width = 30, filled = static_cast<int>(width * done / total);
-  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << total
-            << " " << unit_ << std::flush;
-  if (done >= total) std::cerr << "\n";
 }
 
 // "x=-0.01:0.01,rz=-1:1" in file units (angles in the file's unit) into offsets (rad, length unit).

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "progress.hpp"
 #include "ocmb/faults/scan.hpp"
 #include "ocmb/workspace/certify.hpp"
 
@@ -35,14 +36,5 @@ PoseBox ParseCertifyBox(const std::string& text, double to_radians);
 std::array<std::string, 2> CertifySliceAxes(const PoseBox& box);
 
 /// "\r[#####     ] 12/40 UNIT" on a terminal; nothing otherwise.
-class Progress {
- public:
-  explicit Progress(std::string unit);
-  void operator()(std::uint64_t done, std::uint64_t total);
-
- private:
-  bool enabled_;
-  std::string unit_;
-};
 
 }  // namespace ocmb::cli
