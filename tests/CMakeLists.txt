@@ -25,7 +25,7 @@ target_link_libraries(ocmb_test_main PUBLIC Catch2::Catch2)
 
 set(OCMB_CORE_TESTS linalg_test mechanism_test fault_test kinematics_test analysis_test hexapod_test grasp_test
     fast_test scan_test manipulability_test edge_test alloc_test small_qr_test statics_test capacity_test controller_test
-    strut_basis_test reliability_test certify_bound_test capacity_route_test dense_large_test)
+    strut_basis_test reliability_test certify_bound_test capacity_route_test dense_large_test scale_test)
 foreach(t ${OCMB_CORE_TESTS})
   add_executable(${t} ${t}.cpp $<TARGET_OBJECTS:ocmb_test_main>)
   target_link_libraries(${t} PRIVATE ocmb_core Catch2::Catch2)

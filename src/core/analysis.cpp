@@ -248,7 +248,7 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
 
   a.method = ToString(options.method);
   const Kinematics nominal = Solve(m, ApplyFaults(m, {}), options);
-  a.dimensionless = Solve(m, ApplyFaults(m, faults), options);
+  a.dimensionless = faults.empty() ? nominal : Solve(m, ApplyFaults(m, faults), options);
   const Kinematics& k = a.dimensionless;
   a.joints = static_cast<int>(k.joint_names.size());
   a.active = static_cast<int>(k.active_ids.size());

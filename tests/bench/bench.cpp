@@ -1,7 +1,9 @@
 // ocmb benchmarks (README "Performance"): prints one `name: value` line per figure.
 // Run through scripts/bench; never a timed test.
 #include <benchmark/benchmark.h>
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdio>
@@ -49,6 +51,17 @@ void BM_AnalysisFast(benchmark::State& state) {
   const TaskReference ref = MakeTaskReference(m, analyzer.Solve(ApplyFaults(m, {})), 1e-9);
   const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
   analyzer.Evaluate(faulted, ref);  // warm the cache
+  for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
+}
+
+// Large platforms (README "Performance"): one fault set's figures, strut 4's
+// actuator stuck, per-chain work cached, as in a scan.
+void BM_AnalysisLarge(benchmark::State& state) {
+  const Mechanism m = Platform(static_cast<int>(state.range(0)));
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, "s4-actuator"));
+  analyzer.Evaluate(faulted, ref);
   for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
 }
 
@@ -128,6 +141,7 @@ void BM_ControllerCycle(benchmark::State& state) {
 
 BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 BENCHMARK(BM_ControllerCycle);
+BENCHMARK(BM_AnalysisLarge)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000);
 BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Args({12, 0})->Args({24, 0})
     ->Args({50, 0})->Args({50, 1});
 BENCHMARK(BM_SolveFast)->Arg(6);
@@ -154,6 +168,41 @@ double ScanSeconds(const Mechanism& m, int k, int threads, std::uint64_t& sets) 
   sets = 0;
   for (const SizeSummary& z : s.by_size) sets += z.sets;
   return seconds;
+}
+
+// Every set of up to k lost struts, one thread.
+double LostScanSeconds(const Mechanism& m, int k, std::uint64_t& sets) {
+  ScanOptions o;
+  o.max_faults = k;
+  o.stuck = o.torque = false;
+  o.threads = 1;
+  const auto start = std::chrono::steady_clock::now();
+  const ScanSummary s = Scan(m, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sets = 0;
+  for (const SizeSummary& z : s.by_size) sets += z.sets;
+  return seconds;
+}
+
+// The peak RSS of a process that builds the 2000-strut platform and analyses
+// one fault set (this program run with --analysis-rss, below), in MB.
+double AnalysisRssMb(const char* self) {
+  char flag[] = "--analysis-rss";
+  char* argv[] = {const_cast<char*>(self), flag, nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv, environ) != 0) return -1;
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+int AnalyseLargePlatform() {
+  const Mechanism m = Platform(2000);
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  const FastAnalyzer::Figures f = analyzer.Evaluate(ApplyFaults(m, ParseFaultList(m, "s4-actuator")), ref);
+  return f.dof == 5 && analyzer.svd_evaluations() == 0 ? 0 : 1;  // the stuck strut holds one DOF
 }
 
 // README "Reliability": the UW (cubic) hexapod, every kind at joint granularity,
@@ -201,6 +250,7 @@ double CertifySeconds(const Certification*& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--analysis-rss") return AnalyseLargePlatform();
   benchmark::Initialize(&argc, argv);
   Collector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
@@ -223,6 +273,19 @@ int main(int argc, char** argv) {
   // Beyond the facets' reach: the route by linear programme (README "Capacity after faults").
   std::printf("capacity_us_50_actuators: %.3f\n", us("BM_Capacity/50/0"));
   std::printf("capacity_with_rates_us_50_actuators: %.3f\n", us("BM_Capacity/50/1"));
+  // Large platforms: the strut route, O(n) a set (README "Performance").
+  for (int n : {50, 100, 200, 500, 1000, 2000})
+    std::printf("analysis_fast_us_%d_struts: %.3f\n", n, us("BM_AnalysisLarge/" + std::to_string(n)));
+  std::printf("analysis_rss_mb_2000_struts: %.1f\n", AnalysisRssMb(argv[0]));
+  {
+    const Mechanism large = Platform(200);
+    std::uint64_t lost_sets = 0;
+    const double k1 = LostScanSeconds(large, 1, lost_sets);
+    std::printf("scan_lost_k1_us_per_set_200_struts: %.3f\n", 1e6 * k1 / static_cast<double>(lost_sets));
+    const double k2 = LostScanSeconds(large, 2, lost_sets);
+    std::printf("scan_lost_k2_s_200_struts: %.3f (%llu sets, 1 thread)\n", k2,
+                static_cast<unsigned long long>(lost_sets));
+  }
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const Mechanism hexapod = Platform(6);
   {  // which route analysis_fast_us measured: 1 when the certified QR route decided

@@ -90,7 +90,10 @@ std::vector<Fault> FaultUniverse(const Mechanism& m, const ScanOptions& o) {
 }
 
 TaskReference ScanReference(const Mechanism& m, const Options& o) {
-  return MakeTaskReference(m, Solve(m, ApplyFaults(m, {}), o), o.rank_tol);
+  return ScanReference(m, Solve(m, ApplyFaults(m, {}), o), o);
+}
+TaskReference ScanReference(const Mechanism& m, const Kinematics& nominal, const Options& o) {
+  return MakeTaskReference(m, nominal, o.rank_tol);
 }
 
 FastAnalyzer::Figures ScanFigures(FastAnalyzer& analyzer, const Mechanism& m, const FaultedState& state,
@@ -292,12 +295,12 @@ Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   summary.shard_index = o.shard_index;
   summary.shard_count = o.shard_count;
   for (const Fault& f : s.universe) summary.universe.push_back(FaultName(m, f));
-  const Kinematics nominal = Solve(m, ApplyFaults(m, {}), o.analysis);
-  s.reference = ScanReference(m, o.analysis);
+  const Analysis nominal_analysis = Analyze(m, {}, o.analysis);  // one nominal solve for all below
+  const Kinematics& nominal = nominal_analysis.dimensionless;
+  s.reference = ScanReference(m, nominal, o.analysis);
   s.nominal_dof = nominal.dof;
   s.nominal_volume = nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0;
   summary.cauchy_binet_struts = CauchyBinetStruts(m, s.universe);
-  const Analysis nominal_analysis = Analyze(m, {}, o.analysis);
   summary.nominal_tolerated = nominal_analysis.verdict.tolerated();
   summary.load = s.reference.capacity.load;
   summary.rates = s.reference.capacity.rates;

@@ -8,6 +8,8 @@ namespace ocmb {
 
 /// The reference every fault set of a scan is measured against.
 TaskReference ScanReference(const Mechanism& mechanism, const Options& options);
+/// The same from the nominal kinematics (Solve of no fault), when the caller has them.
+TaskReference ScanReference(const Mechanism& mechanism, const Kinematics& nominal, const Options& options);
 
 /// The figures and verdict of the faulted `state`.
 FastAnalyzer::Figures ScanFigures(FastAnalyzer& analyzer, const Mechanism& mechanism, const FaultedState& state,

@@ -64,11 +64,15 @@ int ClearRank(const M& X, double keep, double drop, double* product = nullptr) {
 
 FastAnalyzer::Figures FastAnalyzer::Impl::Evaluate(const FaultedState& state, const TaskReference& reference,
                                              Route route, Maps* maps) {
+  Figures f;
   if (!Assemble(state)) {
+    if (route == Route::kAuto && EvaluateStruts(reference, f, maps)) {
+      ++clear_evaluations_;
+      return f;
+    }
     ++svd_evaluations_;
     return EvaluateLarge(state, reference, maps);
   }
-  Figures f;
   if (rows_ == 0) {  // nothing holds the payload: unstable, only the stuck actuators constrain
     ++clear_evaluations_;
     const Index stuck = static_cast<Index>(stuck_actives_.size());
@@ -180,20 +184,22 @@ bool ClearT(const std::vector<int>& stuck_actives, double scale_A, double keep, 
   return true;
 }
 
+}  // namespace
+
 // DOF = rank J̄ (eq. 10) and rank S J̄ with the task manipulability, against the
 // product rule's scale ‖J_a‖ ‖W⁺‖ bounded both ways. False when not clear.
-bool ClearTask(const ClearSteps& c, const TaskReference& reference, double active_norm, double keep, double drop,
-               FastAnalyzer::Figures& f, double* manipulability) {
-  const Index n_bar = c.Jbar.cols(), task_rows = static_cast<Index>(reference.rows.size());
-  const double scale_J = active_norm / c.sigma_W, scale_J_lower = active_norm / c.sigma_W_upper;
+bool ClearTask(const small::SixRows& Jbar, double sigma_W, double sigma_W_upper, const TaskReference& reference,
+               double active_norm, double keep, double drop, FastAnalyzer::Figures& f, double* manipulability) {
+  const Index n_bar = Jbar.cols(), task_rows = static_cast<Index>(reference.rows.size());
+  const double scale_J = active_norm / sigma_W, scale_J_lower = active_norm / sigma_W_upper;
   *manipulability = reference.nominal_rank == 0 ? 1.0 : 0.0;
   if (n_bar == 0) return true;
-  f.dof = ClearRank<small::SixCols>(c.Jbar, keep * scale_J, drop * scale_J_lower, &f.velocity_volume);
+  f.dof = ClearRank<small::SixCols>(Jbar, keep * scale_J, drop * scale_J_lower, &f.velocity_volume);
   if (f.dof < 0) return false;
   if (f.dof < std::min<Index>(6, n_bar))  // rank-deficient: |det R11| is not Π σ
-    f.velocity_volume = small::Svd(small::Matrix(c.Jbar)).singularValues().head(f.dof).prod();
+    f.velocity_volume = small::Svd(small::Matrix(Jbar)).singularValues().head(f.dof).prod();
   small::SixRows SJbar(task_rows, n_bar);
-  for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = c.Jbar.row(reference.rows[static_cast<size_t>(i)]);
+  for (Index i = 0; i < task_rows; ++i) SJbar.row(i) = Jbar.row(reference.rows[static_cast<size_t>(i)]);
   double product = 0;
   f.task_rank = ClearRank<small::SixCols>(SJbar, keep * scale_J, drop * scale_J_lower, &product);
   if (f.task_rank < 0) return false;
@@ -207,8 +213,6 @@ bool ClearTask(const ClearSteps& c, const TaskReference& reference, double activ
   return true;
 }
 
-}  // namespace
-
 bool FastAnalyzer::Impl::EvaluateClear(const TaskReference& reference, Figures& f, Maps* maps) const {
   const double tol = options_.rank_tol;
   const double keep = kClearOfBand * tol, drop = tol / kClearOfBand;  // the ill-conditioned band's edges, with a factor 2
@@ -220,7 +224,8 @@ bool FastAnalyzer::Impl::EvaluateClear(const TaskReference& reference, Figures& 
   const bool want_T = maps || reference.capacity.load || reference.capacity.rates;
   if (!ClearT(stuck_actives_, scale_A, keep, drop, want_T, c, &f.redundant_constraints)) return false;
   double manipulability = 0;
-  if (!ClearTask(c, reference, active_norm_, keep, drop, f, &manipulability)) return false;
+  if (!ClearTask(c.Jbar, c.sigma_W, c.sigma_W_upper, reference, active_norm_, keep, drop, f, &manipulability))
+    return false;
   f.ill_conditioned = passive_ill_;
   Finish(f, manipulability, reference, c.T, c.Jbar, c.unactuated, maps);
   return true;

@@ -24,6 +24,13 @@ struct StackedChains {
 /// At most six orthonormal rows of R⁶, without a heap allocation: a chain's W_i.
 using PassiveBasis = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
 
+/// The clear route's task step (fast_evaluate.cpp): DOF = rank J̄ and rank S J̄ with
+/// the task manipulability, each decided only when clear of the band; σ_min(W)
+/// bounded below by `sigma_W` and above by `sigma_W_upper`. False when not clear.
+bool ClearTask(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 48>& Jbar, double sigma_W,
+               double sigma_W_upper, const TaskReference& reference, double active_norm, double keep, double drop,
+               FastAnalyzer::Figures& f, double* manipulability);
+
 class FastAnalyzer::Impl {
  public:
   Impl(const Mechanism& mechanism, const Options& options);
@@ -75,6 +82,9 @@ class FastAnalyzer::Impl {
   bool Assemble(const FaultedState& state);
   // The routes of Evaluate (fast_evaluate.cpp), on the assembled WB_.
   bool EvaluateClear(const TaskReference& reference, Figures& figures, Maps* maps) const;
+  /// Beyond the stack, when every present chain is a strut (one wrench row, one
+  /// active axis): the same certified decisions in O(n) (fast_struts.cpp).
+  bool EvaluateStruts(const TaskReference& reference, Figures& figures, Maps* maps) const;
   Figures EvaluateBySvd(const TaskReference& reference, Maps* maps) const;
   /// The verdict (and capacity when asked) from the decided ranks and the
   /// dimensionless T, J̄ and unactuated motion of either route.

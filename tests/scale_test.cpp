@@ -1,0 +1,148 @@
+// Large platforms (README "Performance"): the strut route (fast_struts.cpp,
+// O(n) a fault set) gives the SVD route's decisions and figures on seeded
+// random platforms of 49–120 struts with random fault sets, capacity
+// included; and an analyzer reused across fault sets and poses (its per-chain
+// cache) gives what a fresh analyzer gives.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "ocmb/kinematics/fast.hpp"
+#include "ocmb/kinematics/hexapod.hpp"
+#include "test_util.hpp"
+
+using namespace ocmb;
+
+namespace {
+
+bool Near(double a, double b, double rtol) {
+  if (std::isinf(a) || std::isinf(b)) return a == b;
+  return std::abs(a - b) <= rtol * std::max(std::abs(a), std::abs(b)) + 1e-14;
+}
+
+// 0–4 faults among lost struts, stuck or free actuators and (rarely) a stuck top joint.
+FaultSet RandomStrutFaults(int struts, std::mt19937& rng, const Mechanism& m) {
+  FaultSet faults;
+  const int count = std::uniform_int_distribution<int>(0, 4)(rng);
+  for (int tries = 0; static_cast<int>(faults.size()) < count && tries < 20; ++tries) {
+    Fault f;
+    f.chain = std::uniform_int_distribution<int>(0, struts - 1)(rng);
+    const int kind = std::uniform_int_distribution<int>(0, 9)(rng);
+    f.kind = kind < 3 ? FaultKind::kLost : kind < 6 ? FaultKind::kStuck : kind < 9 ? FaultKind::kTorque
+                                                                                     : FaultKind::kStuck;
+    f.joint = kind < 3 ? -1 : kind < 9 ? 1 : 2;  // the prismatic joint; a stuck top joint
+    FaultSet candidate = faults;
+    candidate.push_back(f);
+    if (Contradiction(m, candidate).empty()) faults = candidate;
+  }
+  return faults;
+}
+
+// Limits on every strut, a load with a disturbance box and rates on three task rows.
+void Requirements(Mechanism& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> low(0.3, 3), unit(-1, 1);
+  for (Chain& c : m.chains)
+    for (Joint& j : c.joints)
+      for (Axis& a : j.axes)
+        if (a.active) {
+          a.force_limit = Range{-low(rng), low(rng)};
+          a.velocity_limit = Range{-low(rng), low(rng)};
+        }
+  PayloadLoad load;
+  load.mass = 0.2;
+  for (int i = 0; i < 6; ++i) load.wrench_B[i] = 0.5 * unit(rng);
+  load.disturbance[std::uniform_int_distribution<int>(0, 5)(rng)] = 0.2 * low(rng);
+  m.load = load;
+  m.task_required = {0, 1, 5};
+  m.task_rates = Eigen::Vector3d(0.5 * low(rng), 0.5 * low(rng), 0.5 * low(rng));
+}
+
+void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, double rtol) {
+  CHECK(a.stable == b.stable);
+  CHECK(a.dof == b.dof);
+  CHECK(a.redundant_constraints == b.redundant_constraints);
+  CHECK(a.task_rank == b.task_rank);
+  CHECK(a.status == b.status);
+  CHECK(a.ill_conditioned == b.ill_conditioned);
+  CHECK(Near(a.manipulability_ratio, b.manipulability_ratio, rtol));
+  CHECK(Near(a.velocity_volume, b.velocity_volume, rtol));
+  CHECK(Near(a.load_utilization, b.load_utilization, 1e-6));
+  CHECK(Near(a.rate_utilization, b.rate_utilization, 1e-6));
+}
+
+}  // namespace
+
+TEST_CASE("the strut route gives the SVD route's figures on platforms of 49–120 struts", "[scale]") {
+  std::mt19937 rng(20261220);
+  int compared = 0, by_struts = 0, with_capacity = 0, failing = 0, unstable = 0, stuck_sets = 0;
+  for (int platform = 0; platform < 8; ++platform) {
+    const int struts = std::vector<int>{49, 60, 80, 120}[static_cast<size_t>(platform % 4)];
+    const HexapodSpec spec =
+        test::RandomPlatform(struts, rng, platform % 2 ? JointType::kUniversal : JointType::kSpherical);
+    Mechanism m = BuildHexapod(spec, spec.home, "platform");
+    const bool capacity = platform % 4 == 1;  // the linear programme's route beyond 48 actuators
+    if (capacity) Requirements(m, rng);
+    if (platform % 4 == 2) m.task_required = {0, 1};
+    FastAnalyzer analyzer(m, {});
+    const TaskReference ref = analyzer.Reference();
+    const int sets = capacity ? 12 : 40;
+    for (int s = 0; s < sets; ++s) {
+      const FaultSet faults = RandomStrutFaults(struts, rng, m);
+      const FaultedState state = ApplyFaults(m, faults);
+      const std::uint64_t before = analyzer.clear_evaluations();
+      const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
+      by_struts += analyzer.clear_evaluations() > before ? 1 : 0;
+      const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+      INFO("platform " << platform << " (" << struts << " struts), set " << s << ", " << faults.size() << " faults");
+      CheckSame(a, b, 1e-9);
+      ++compared;
+      with_capacity += capacity ? 1 : 0;
+      failing += a.tolerated() ? 0 : 1;
+      unstable += a.stable ? 0 : 1;
+      for (const Fault& f : faults) stuck_sets += f.kind == FaultKind::kStuck && f.joint == 1 ? 1 : 0;
+    }
+  }
+  INFO(compared << " sets, " << by_struts << " by the strut route, " << with_capacity << " with capacity");
+  CHECK(compared == 4 * 40 + 2 * 40 + 2 * 12);
+  CHECK(by_struts > compared / 2);   // the strut route decides most sets ...
+  CHECK(by_struts < compared);       // ... and falls back where a chain is not a strut (a stuck top)
+  CHECK(with_capacity == 24);
+  CHECK(failing > 0);                // capacity and task verdicts that fail
+  CHECK(stuck_sets > 50);
+  CHECK(unstable == 0);
+}
+
+TEST_CASE("an analyzer reused across fault sets and poses gives a fresh analyzer's figures", "[scale]") {
+  std::mt19937 rng(7);
+  const int struts = 100;
+  const HexapodSpec spec = test::RandomPlatform(struts, rng);
+  Mechanism m = BuildHexapod(spec, spec.home, "platform");
+  FastAnalyzer reused(m, {});
+  const TaskReference ref = reused.Reference();
+  std::vector<FaultSet> sets;
+  for (int s = 0; s < 40; ++s) sets.push_back(RandomStrutFaults(struts, rng, m));
+  int compared = 0;
+  std::uniform_real_distribution<double> shift(-0.02, 0.02);
+  for (int pose = 0; pose < 3; ++pose) {
+    if (pose > 0) {  // move the platform in place: the cached variants are redone
+      Pose p = spec.home;
+      p.p_BP_B += Vector3d(shift(rng), shift(rng), shift(rng));
+      p.rpy = Vector3d(shift(rng), shift(rng), shift(rng));
+      SetHexapodPose(spec, p, m);
+      reused.Refresh();
+    }
+    for (int round = 0; round < 2; ++round) {  // each set twice: the second from the cache
+      for (const FaultSet& faults : sets) {
+        const FaultedState state = ApplyFaults(m, faults);
+        const FastAnalyzer::Figures a = reused.Evaluate(state, ref);
+        FastAnalyzer fresh(m, {});
+        const FastAnalyzer::Figures b = fresh.Evaluate(state, ref);
+        INFO("pose " << pose << ", round " << round << ", " << faults.size() << " faults");
+        CheckSame(a, b, 1e-9);
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared == 240);
+}
