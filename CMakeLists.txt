@@ -184,6 +184,7 @@ add_executable(ocmb
   src/cli/reliability.cpp
   src/cli/scan_args.cpp
   src/cli/progress.cpp
+  src/cli/interrupt.cpp
   src/cli/merge.cpp
   src/cli/plot.cpp
   src/cli/report.cpp

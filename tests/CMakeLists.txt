@@ -87,6 +87,11 @@ endif()
 add_test(NAME readme_samples_are_current
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
 
+# Ctrl-C during a scan: exit 130, the sets so far marked partial, merge refuses them (README "Fault scans").
+add_test(NAME scan_interrupt_writes_partial_results
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scan_interrupt.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
+          ${OCMB_TEST_TMP}/scan_interrupt)
+
 # ocmb reliability's open-psa export read by Debian's SCRAM: the same probability
 # and importance (README "Reliability").
 add_test(NAME reliability_matches_scram

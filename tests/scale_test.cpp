@@ -1,6 +1,6 @@
 // Large platforms (README "Performance"): the strut route (fast_struts.cpp,
 // O(n) a fault set) gives the SVD route's decisions and figures on seeded
-// random platforms of 49–120 struts with random fault sets, capacity
+// random platforms of 24–120 struts with random fault sets, capacity
 // included; and an analyzer reused across fault sets and poses (its per-chain
 // cache) gives what a fresh analyzer gives.
 #include <catch2/catch.hpp>
@@ -73,11 +73,11 @@ void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, d
 
 }  // namespace
 
-TEST_CASE("the strut route gives the SVD route's figures on platforms of 49–120 struts", "[scale]") {
+TEST_CASE("the strut route gives the SVD route's figures on platforms of 24–120 struts", "[scale]") {
   std::mt19937 rng(20261220);
   int compared = 0, by_struts = 0, with_capacity = 0, failing = 0, unstable = 0, stuck_sets = 0;
   for (int platform = 0; platform < 8; ++platform) {
-    const int struts = std::vector<int>{49, 60, 80, 120}[static_cast<size_t>(platform % 4)];
+    const int struts = std::vector<int>{24, 49, 80, 120}[static_cast<size_t>(platform % 4)];
     const HexapodSpec spec =
         test::RandomPlatform(struts, rng, platform % 2 ? JointType::kUniversal : JointType::kSpherical);
     Mechanism m = BuildHexapod(spec, spec.home, "platform");

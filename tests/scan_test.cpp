@@ -242,3 +242,45 @@ TEST_CASE("a design that fails with no fault has one minimal failing set, the em
   }
   CHECK(MergeShards(parts).minimal_failing_sets == whole.minimal_failing_sets);
 }
+
+TEST_CASE("an interrupted scan returns the sizes it finished, marked partial", "[scan]") {
+  const Mechanism m = PointingCube();
+  ScanOptions o;
+  o.granularity = Granularity::kAxis;
+  o.only = {"strut1-*", "strut4-*", "strut5-*"};
+  o.max_faults = 2;
+  const ScanSummary two = Scan(m, o);
+  REQUIRE_FALSE(two.partial);
+  // Ctrl-C while the sets of size 2 are merged (one round): size 2 completes, size 3 never starts.
+  std::atomic<bool> interrupt{false};
+  o.interrupt = &interrupt;
+  o.max_faults = 3;
+  std::uint64_t rows = 0;
+  const ScanSummary a = Scan(m, o, [&](const SetResult& r) {
+    ++rows;
+    if (r.faults.size() == 2) interrupt = true;
+  });
+  CHECK(a.partial);
+  REQUIRE(a.by_size.size() == 2);
+  CHECK(rows == a.by_size[0].sets + a.by_size[1].sets);
+  for (size_t k = 0; k < 2; ++k) {
+    CHECK(a.by_size[k].complete);
+    CHECK(a.by_size[k].sets == two.by_size[k].sets);
+    CHECK(a.by_size[k].failing == two.by_size[k].failing);
+  }
+  CHECK(a.minimal_failing_sets == two.minimal_failing_sets);
+  CHECK(a.fault_tolerance_order == two.fault_tolerance_order);
+  // Interrupted before the first set: size 1 incomplete, nothing analysed, order 0 (not yet known to be 1).
+  const ScanSummary none = Scan(m, o);
+  CHECK(none.partial);
+  REQUIRE(none.by_size.size() == 1);
+  CHECK_FALSE(none.by_size[0].complete);
+  CHECK(none.by_size[0].sets == 0);
+  CHECK(none.fault_tolerance_order == 0);
+  CHECK(FaultToleranceOrder(none.by_size, true) == 0);
+  // The order counts complete sizes only.
+  std::vector<SizeSummary> sizes = two.by_size;
+  sizes[1].failing = sizes[1].indeterminate = 0;
+  sizes[1].complete = false;
+  CHECK(FaultToleranceOrder(sizes, true) == (sizes[0].failing + sizes[0].indeterminate == 0 ? 1 : 0));
+}

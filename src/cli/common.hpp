@@ -14,7 +14,7 @@
 
 namespace ocmb::cli {
 
-enum ExitCode { kOk = 0, kCheckFailed = 1, kBadInput = 2, kInternal = 3 };
+enum ExitCode { kOk = 0, kCheckFailed = 1, kBadInput = 2, kInternal = 3, kInterrupted = 130 };
 
 /// The fault set of `--scenario` names then `--fail` items (each may be comma
 /// separated), duplicates dropped. Errors name the offending option value.

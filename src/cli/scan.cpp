@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "interrupt.hpp"
 #include "scan_args.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/io/report.hpp"
@@ -51,7 +52,9 @@ void RegisterScan(CLI::App& app, int& exit_code) {
   cmd->callback([a, &exit_code] {
     const io::LoadedMechanism loaded = io::LoadMechanismFile(a->file);
     PrintWarnings(loaded);
-    const ScanOptions options = ScanCommandOptions(*a);
+    InterruptGuard interrupt;
+    ScanOptions options = ScanCommandOptions(*a);
+    options.interrupt = interrupt.flag();
     if ((!a->poses.empty() || a->workspace > 0) && !loaded.hexapod_spec)
       throw InputError("--poses and --workspace need a hexapod file (the platform is rebuilt at each pose)", "command line");
     if (!a->poses.empty() && a->workspace > 0)
@@ -78,8 +81,13 @@ void RegisterScan(CLI::App& app, int& exit_code) {
     if (a->workspace > 0) poses = SampleWorkspace(*loaded.hexapod_spec, a->workspace);
     const PoseScans scans = ScanPoses(loaded.mechanism, loaded.hexapod_spec ? &*loaded.hexapod_spec : nullptr, poses,
                                       options, rows, std::ref(progress));
+    if (scans.partial) {
+      std::cerr << "ocmb scan: interrupted: writing the sets analysed so far, marked partial\n";
+      poses.resize(scans.per_pose.size());
+    }
     const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
-    const nlohmann::ordered_json report = io::ScanReportTree(scans.at_pose, options, units, poses, scans.per_pose);
+    nlohmann::ordered_json report = io::ScanReportTree(scans.at_pose, options, units, poses, scans.per_pose);
+    if (scans.partial) report["partial"] = true;  // also when only poses were left out
     if (!a->rows) {
       if (a->format == "json") out.stream() << report.dump(2) << "\n";
       else if (a->format == "yaml") io::WriteYaml(report, out.stream());
@@ -92,7 +100,7 @@ void RegisterScan(CLI::App& app, int& exit_code) {
       io::WriteScanSvg(report, svg.stream());
       svg.Close();
     }
-    exit_code = kOk;
+    exit_code = scans.partial ? kInterrupted : kOk;
   });
 }
 

@@ -70,6 +70,7 @@ ordered_json R2Stats(const FigureStats& f, const ordered_json& expected) {
 
 ordered_json ScanSummaryTree(const ScanSummary& s) {
   ordered_json t;
+  if (s.partial) t["partial"] = true;  // interrupted (README "Fault scans"); absent when complete
   t["nominal_tolerated"] = s.nominal_tolerated;
   t["fault_tolerance_order"] = Order(s.fault_tolerance_order);
   if (s.load || s.rates) {
@@ -92,6 +93,7 @@ ordered_json ScanSummaryTree(const ScanSummary& s) {
                           z.worst_tolerated.found() ? Ratio(z.worst_tolerated.value) : ordered_json(nullptr)},
                          {"worst_tolerated_set", Names(z.worst_tolerated.set, s.universe)},
                          {"worst_tolerated_index", z.worst_tolerated.index}};
+    if (!z.complete) size["complete"] = false;
     if (s.load) AddExtreme(size, "load", z.worst_load, s.universe);
     if (s.rates) AddExtreme(size, "rate", z.worst_rate, s.universe);
     size["velocity_ratio"] = Stats(z.velocity_ratio);
@@ -229,6 +231,8 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
       << o["granularity"].get<std::string>() << (o["only"].empty() ? "" : ", only " + o["only"].dump())
       << "), " << SetsOfUpTo(o["max_faults"].get<int>()) << "\n";
   if (r.contains("shard")) out << "  shard " << r["shard"]["index"] << " of " << r["shard"]["count"] << "\n";
+  if (r.contains("partial"))
+    out << "  INTERRUPTED: partial results, the sets analysed before Ctrl-C (a size marked * is incomplete)\n";
   out << "\n  k        sets   tolerated  indeterminate     failing     skipped  worst manipulability (set)\n";
   for (const auto& z : r["by_size"]) {
     char line[160];
@@ -239,7 +243,7 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
                   z["sets"].get<unsigned long long>(), z["tolerated"].get<unsigned long long>(),
                   z["indeterminate"].get<unsigned long long>(), z["failing"].get<unsigned long long>(),
                   z["skipped"].get<unsigned long long>(), worst.c_str());
-    out << line << "(" << SetText(z["worst_set"]) << ")\n";
+    out << line << "(" << SetText(z["worst_set"]) << ")" << (z.contains("complete") ? " *" : "") << "\n";
   }
   if (r["by_size"].size() > 0 && r["by_size"][0].contains("r2")) RelativeManipulability(r, out);
   if (r.contains("capacity")) {
@@ -247,12 +251,19 @@ void WriteScanText(const ordered_json& r, std::ostream& out) {
     if (c["load"].get<bool>()) WorstUtilization(r, "load", "force", c["nominal_load_utilization"], out);
     if (c["rates"].get<bool>()) WorstUtilization(r, "rate", "velocity", c["nominal_rate_utilization"], out);
   }
+  const bool partial = r.contains("partial");
   out << "\nFault-tolerance order: ";
-  if (r["fault_tolerance_order"].is_null()) out << "none (the nominal mechanism is not tolerated)\n";
+  int complete_sizes = 0;
+  for (const auto& z : r["by_size"]) complete_sizes += z.contains("complete") ? 0 : 1;
+  if (partial && !r["fault_tolerance_order"].is_null() && r["fault_tolerance_order"] == complete_sizes)
+    out << "at least " << complete_sizes << " (interrupted before every set of size " << complete_sizes + 1
+        << " was analysed)\n";
+  else if (r["fault_tolerance_order"].is_null()) out << "none (the nominal mechanism is not tolerated)\n";
   else if (r["fault_tolerance_order"] == 0) out << "0 (some single fault is not tolerated)\n";
   else out << r["fault_tolerance_order"] << " (every set of up to that many faults is tolerated)\n";
   const auto& minimal = r["minimal_failing_sets"];
-  out << "Minimal failing sets (not tolerated or indeterminate): " << minimal.size() << "\n";
+  out << "Minimal failing sets (not tolerated or indeterminate): " << minimal.size()
+      << (partial ? " so far (the sets not analysed may add more)" : "") << "\n";
   for (size_t i = 0; i < minimal.size() && i < 40; ++i) {
     if (minimal[i].empty()) out << "  {} (no fault: the nominal mechanism already fails, so every set fails)\n";
     else out << "  {" << SetText(minimal[i]) << "}\n";

@@ -137,6 +137,11 @@ ordered_json MergeScanReports(const std::vector<ordered_json>& shards, const std
     const ordered_json& s = shards[i];
     if (!s.is_object() || s.value("format", "") != "ocmb-scan" || !s.contains("shard"))
       throw InputError("'" + names[i] + "' is not a shard of an ocmb scan (run ocmb scan … --shard I/N --format json)");
+    bool partial = s.contains("partial");
+    if (s.contains("workspace"))
+      for (const auto& p : s["workspace"]["poses"]) partial = partial || p.contains("partial");
+    if (partial)
+      throw InputError("'" + names[i] + "' is a partial shard (its scan was interrupted): run that shard again");
     if (s["shard"]["count"] != shards[0]["shard"]["count"] || s["options"] != shards[0]["options"] ||
         s["universe"] != shards[0]["universe"] || s["mechanism"] != shards[0]["mechanism"] ||
         s.contains("workspace") != shards[0].contains("workspace") ||

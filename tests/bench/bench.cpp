@@ -5,7 +5,10 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <iterator>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -60,10 +63,11 @@ void BM_AnalysisLarge(benchmark::State& state) {
   const Mechanism m = Platform(static_cast<int>(state.range(0)));
   FastAnalyzer analyzer(m, {});
   const TaskReference ref = analyzer.Reference();
-  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, "s4-actuator"));
+  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-actuator"));
   analyzer.Evaluate(faulted, ref);
   for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
 }
+constexpr int kLargeStruts[] = {6, 12, 24, 50, 100, 200, 500, 1000, 2000};
 
 // A whole analysis of one fault set from the mechanism, nothing cached.
 void BM_AnalysisCold(benchmark::State& state) {
@@ -141,7 +145,7 @@ void BM_ControllerCycle(benchmark::State& state) {
 
 BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 BENCHMARK(BM_ControllerCycle);
-BENCHMARK(BM_AnalysisLarge)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000);
+BENCHMARK(BM_AnalysisLarge)->Arg(6)->Arg(12)->Arg(24)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000);
 BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Args({12, 0})->Args({24, 0})
     ->Args({50, 0})->Args({50, 1});
 BENCHMARK(BM_SolveFast)->Arg(6);
@@ -274,8 +278,20 @@ int main(int argc, char** argv) {
   std::printf("capacity_us_50_actuators: %.3f\n", us("BM_Capacity/50/0"));
   std::printf("capacity_with_rates_us_50_actuators: %.3f\n", us("BM_Capacity/50/1"));
   // Large platforms: the strut route, O(n) a set (README "Performance").
-  for (int n : {50, 100, 200, 500, 1000, 2000})
-    std::printf("analysis_fast_us_%d_struts: %.3f\n", n, us("BM_AnalysisLarge/" + std::to_string(n)));
+  // The cost per set against the struts: the least-squares exponent of t ∝ nᵖ, and
+  // the spread of t/n (1 = exactly linear).
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, per_strut_min = 1e300, per_strut_max = 0;
+  for (int n : kLargeStruts) {
+    const double t = us("BM_AnalysisLarge/" + std::to_string(n)), x = std::log(n), y = std::log(t);
+    std::printf("analysis_stuck_actuator_us_%d_struts: %.3f\n", n, t);
+    if (n >= 200) std::printf("analysis_fast_us_%d_struts: %.3f\n", n, t);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+    per_strut_min = std::min(per_strut_min, t / n);
+    per_strut_max = std::max(per_strut_max, t / n);
+  }
+  const double count = std::size(kLargeStruts);
+  std::printf("analysis_cost_exponent_6_to_2000_struts: %.2f\n", (count * sxy - sx * sy) / (count * sxx - sx * sx));
+  std::printf("analysis_us_per_strut_max_over_min: %.2f\n", per_strut_max / per_strut_min);
   std::printf("analysis_rss_mb_2000_struts: %.1f\n", AnalysisRssMb(argv[0]));
   {
     const Mechanism large = Platform(200);

@@ -17,7 +17,7 @@ add_library(ocmb_fuzz_lib OBJECT
   ${src}/io/load_reliability.cpp
   ${src}/io/load_source.cpp ${src}/io/read.cpp)
 target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${src}/core)  # names.hpp
-target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp ${OCMB_LAPACK_LIBRARY})
 target_compile_options(ocmb_fuzz_lib PUBLIC -fsanitize=fuzzer-no-link,address,undefined
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_BINARY_DIR}/include)  # ocmb/version.hpp

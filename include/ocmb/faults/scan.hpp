@@ -2,6 +2,7 @@
 /// Fault-tolerance scans: every combination of up to K single faults, at one
 /// pose or over a workspace, with the fault-tolerance order, the minimal
 /// failing sets and the worst-case manipulability (Roberts & Maciejewski).
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -27,6 +28,9 @@ struct ScanOptions {
   std::vector<std::string> only;  ///< glob patterns on fault names; empty: all
   int threads = 1;                ///< worker threads, 0: every core (ThreadCount)
   int shard_index = 0, shard_count = 1;  ///< this shard owns set i iff i mod count = index
+  /// When it becomes true (Ctrl-C), the scan finishes the sets in progress and
+  /// returns what it has, marked partial (README "Fault scans").
+  const std::atomic<bool>* interrupt = nullptr;
   Options analysis;
   /// False, with the reason and the fix in `error`, when an option is out of range.
   bool IsValid(std::string* error) const;
@@ -89,6 +93,7 @@ struct FigureStats {
 
 struct SizeSummary {
   int k = 0;
+  bool complete = true;  ///< false: interrupted before every set of size k was analysed
   /// sets = tolerated + indeterminate + failing (not tolerated) + skipped.
   std::uint64_t sets = 0, tolerated = 0, indeterminate = 0, failing = 0, skipped = 0, ill_conditioned = 0;
   Extreme worst;                           ///< the smallest manipulability ratio over the analysed sets
@@ -108,6 +113,9 @@ struct ScanSummary {
   std::vector<std::vector<int>> minimal_failing_sets;  ///< not tolerated (or indeterminate), owned by this shard
   int shard_index = 0, shard_count = 1;
   bool nominal_tolerated = true;           ///< the empty set (stroke at the pose, threshold, capacity)
+  /// Interrupted (ScanOptions::interrupt): by_size stops at the size in progress,
+  /// whose counts and minimal failing sets cover the sets analysed so far.
+  bool partial = false;
   bool load = false, rates = false;        ///< the capacity criteria the file asks for
   double nominal_load_utilization = 0, nominal_rate_utilization = 0;
   /// n for a lost- or free-strut universe of an n-strut platform (CauchyBinetStruts),
@@ -127,7 +135,8 @@ ScanSummary Scan(const Mechanism& mechanism, const ScanOptions& options, const R
                  const ProgressSink& progress = nullptr);
 
 /// The order from the per-size counts (used by merge): the largest k such that
-/// no set of size ≤ k fails or is indeterminate; −1 when the nominal set is not tolerated.
+/// every size ≤ k is complete and no set of it fails or is indeterminate; −1 when
+/// the nominal set is not tolerated.
 int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated);
 
 /// `x` rounded to the 12 significant digits that reports carry. The scan ranks

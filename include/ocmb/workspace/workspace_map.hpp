@@ -51,6 +51,7 @@ inline constexpr int kMaxWorkspacePoses = 100000;
 struct PoseScans {
   ScanSummary at_pose;
   std::vector<ScanSummary> per_pose;
+  bool partial = false;  ///< interrupted (ScanOptions::interrupt): a summary partial or poses left out
 };
 /// `rows` get the sets at the mechanism's own pose; `progress` every scan's.
 /// Throws InputError when poses are given without a hexapod spec.

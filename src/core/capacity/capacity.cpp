@@ -447,7 +447,7 @@ CapacityFigures EvaluateCapacity(const Eigen::Ref<const Eigen::MatrixXd>& T,
   FreeActuators free;
   FreeRows rows;
   if ((p.load && load_by_facets) || (p.rates && rates_by_facets)) {
-    OCMB_DEMAND(T.rows() <= small::kMax);
+    OCMB_DEMAND(n_free <= small::kMax);  // the stuck ones are not gathered
     GatherFree(T, slots, free);
   }
   if ((p.load && !load_by_facets) || (p.rates && !rates_by_facets)) rows = GatherFreeRows(T, slots);

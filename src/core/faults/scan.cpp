@@ -251,7 +251,7 @@ int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_to
   if (!nominal_tolerated) return -1;
   int order = 0;
   for (const SizeSummary& s : by_size) {
-    if (s.failing + s.indeterminate > 0) break;
+    if (!s.complete || s.failing + s.indeterminate > 0) break;
     order = s.k;
   }
   return order;
@@ -321,13 +321,22 @@ struct Round {
 };
 constexpr std::uint64_t kChunk = 256, kRound = 16384;
 
+bool Interrupted(const ScanOptions& o) { return o.interrupt && o.interrupt->load(); }
+
+// How many of the enumeration indices [base, base + count) this shard owns.
+std::uint64_t SetsOwned(std::uint64_t count, std::uint64_t base, const ScanOptions& o) {
+  const auto n = static_cast<std::uint64_t>(o.shard_count), i = static_cast<std::uint64_t>(o.shard_index);
+  auto below = [&](std::uint64_t end) { return end / n + (end % n > i ? 1 : 0); };  // owned in [0, end)
+  return below(base + count) - below(base);
+}
+
 std::vector<Chunk> EvaluateRound(std::vector<Worker>& workers, const Round& round, const ScanOptions& o,
                                  const SetOfSets& minimal) {
   const std::uint64_t chunks = (round.end - round.start + kChunk - 1) / kChunk;
   std::vector<Chunk> results(chunks);
   std::atomic<std::uint64_t> next_chunk{0};
-  auto run = [&](size_t t) {
-    for (std::uint64_t chunk; (chunk = next_chunk++) < chunks;) {
+  auto run = [&](size_t t) {  // once interrupted, no new chunk: the finished ones are a prefix
+    for (std::uint64_t chunk; !Interrupted(o) && (chunk = next_chunk++) < chunks;) {
       const std::uint64_t begin = round.start + chunk * kChunk, end = std::min(round.end, begin + kChunk);
       std::vector<int> c = Unrank(begin, round.n, round.k), subset;
       for (std::uint64_t i = begin; i < end; ++i, NextCombination(c, round.n)) {
@@ -431,10 +440,17 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
       MergeRound(EvaluateRound(workers, round, o, minimal), k, rows, summary, size, found);
       done += round.end - round.start;
       if (progress) progress(done, total);
+      if (Interrupted(o)) break;
     }
+    // Interrupted: the sets of this size analysed so far (a prefix of each round), owned by this shard.
+    size.complete = !Interrupted(o) || size.sets == SetsOwned(count, index_base, o);
     for (auto& f : found) minimal.insert(std::move(f));
     summary.by_size.push_back(size);
     index_base += count;
+    if (Interrupted(o) && (k < K || !size.complete)) {
+      summary.partial = true;
+      break;
+    }
   }
   summary.fault_tolerance_order = FaultToleranceOrder(summary.by_size, summary.nominal_tolerated);
   return summary;

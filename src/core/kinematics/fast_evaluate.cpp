@@ -65,11 +65,13 @@ int ClearRank(const M& X, double keep, double drop, double* product = nullptr) {
 FastAnalyzer::Figures FastAnalyzer::Impl::Evaluate(const FaultedState& state, const TaskReference& reference,
                                              Route route, Maps* maps) {
   Figures f;
-  if (!Assemble(state)) {
-    if (route == Route::kAuto && EvaluateStruts(reference, f, maps)) {
-      ++clear_evaluations_;
-      return f;
-    }
+  const bool stacked = Assemble(state);
+  if (route == Route::kAuto && static_cast<int>(variants_.size()) >= kStrutRouteFrom &&
+      EvaluateStruts(reference, f, maps)) {
+    ++clear_evaluations_;
+    return f;
+  }
+  if (!stacked) {
     ++svd_evaluations_;
     return EvaluateLarge(state, reference, maps);
   }

@@ -103,6 +103,9 @@ class FastAnalyzer::Impl {
   double active_norm_ = 0;
   bool passive_ill_ = false;
   static constexpr int kMaxStack = 48;  ///< rows and columns of the fixed-capacity matrices
+  /// From this many present chains the strut route is tried first: measured, it costs
+  /// less than the stack from about 20 struts on (README "Performance").
+  static constexpr int kStrutRouteFrom = 20;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStack, kMaxStack> WB_;
   int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)
   std::vector<MatrixXd> J_;  ///< per chain, dimensionless

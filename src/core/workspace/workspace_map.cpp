@@ -156,7 +156,15 @@ PoseScans ScanPoses(const Mechanism& m, const HexapodSpec* spec, const std::vect
     throw InputError("poses need a hexapod file (the platform is rebuilt at each pose)");
   PoseScans out;
   out.at_pose = Scan(m, options, rows, progress);
-  for (const Pose& p : poses) out.per_pose.push_back(Scan(RebuildHexapod(m, *spec, p), options, nullptr, progress));
+  out.partial = out.at_pose.partial;
+  for (const Pose& p : poses) {
+    if (out.partial || (options.interrupt && options.interrupt->load())) {
+      out.partial = true;  // the poses not reached are left out
+      break;
+    }
+    out.per_pose.push_back(Scan(RebuildHexapod(m, *spec, p), options, nullptr, progress));
+    out.partial = out.per_pose.back().partial;
+  }
   return out;
 }
 
