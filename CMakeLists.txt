@@ -100,6 +100,11 @@ target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads
                       PRIVATE ${OCMB_CLP_LIBRARY} ${OCMB_COINUTILS_LIBRARY} ${OCMB_LAPACK_LIBRARY})
 target_include_directories(ocmb_core SYSTEM PRIVATE ${OCMB_CLP_INCLUDE_DIR})
 target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
+# One analysis with its report's figures, and the tracking of a path, run once a
+# command, not per fault set: -O1, as io (the first build's time, README "Set-up").
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_source_files_properties(src/core/analysis.cpp src/core/control/track.cpp PROPERTIES COMPILE_OPTIONS -O1)
+endif()
 target_compile_features(ocmb_core PUBLIC cxx_std_17)
 # ocmb/version.hpp (ocmb::kVersion), generated from the project's version into the build tree.
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/ocmb/version.hpp @ONLY)

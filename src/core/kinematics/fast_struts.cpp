@@ -29,9 +29,6 @@ namespace ocmb {
 
 namespace {
 
-using MatrixX6 = Eigen::Matrix<double, Eigen::Dynamic, 6>;
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
-
 // The smallest nonzero singular value of [ᴸW̃; E] a cosine s of Q_S leaves (see above).
 double StackedSigma(double s) { return std::sqrt(s * s / (1 + std::sqrt(std::max(0.0, 1 - s * s)))); }
 
@@ -49,22 +46,27 @@ bool FastAnalyzer::Impl::EvaluateStruts(const TaskReference& reference, Figures&
   const double tol = options_.rank_tol;
   const double keep = kClearOfBand * tol, drop = tol / kClearOfBand;
 
-  MatrixX6 W(n, 6);
+  // W (n × 6, the strut lines) and b; factored by the plain Householder loops of
+  // small_qr.hpp, which take any row count (the Eigen decompositions are compiled once, elsewhere).
+  MatrixXd X(n, 6);
   VectorXd b(n);
   Eigen::Index i = 0;
   for (const Variant* v : variants_) {
     if (v->W.rows() == 0) continue;
-    W.row(i) = v->W;
+    X.row(i) = v->W;
     b(i++) = v->B(0, 0);
   }
+  const double norm_W = X.norm();
   // Stability: W of full column rank, σ_min(W) ≥ 1/‖R_W⁻¹‖_F clear of the band.
-  const Eigen::HouseholderQR<MatrixX6> qr_W(W);
-  const Matrix6 R_W = qr_W.matrixQR().topRows<6>().triangularView<Eigen::Upper>();
-  const Matrix6 R_W_inverse = R_W.triangularView<Eigen::Upper>().solve(Matrix6::Identity());
-  const double sigma_W = 1 / R_W_inverse.norm();
-  if (!(sigma_W > keep * W.norm())) return false;
-  const double sigma_W_upper = R_W.diagonal().cwiseAbs().minCoeff();
-  const MatrixX6 Q_W = qr_W.householderQ() * MatrixX6::Identity(n, 6);
+  small::Vector tau;
+  small::FactorColumns(X, 6, tau);
+  small::SixCols R_W_inverse;
+  const double sigma_W = small::InvertTriangle(X, 6, R_W_inverse);
+  if (!(sigma_W > keep * norm_W)) return false;
+  const double sigma_W_upper = X.diagonal().head(6).cwiseAbs().minCoeff();
+  MatrixXd Q_W = MatrixXd::Zero(n, 6);
+  Q_W.topRows(6).setIdentity();
+  small::MultiplyQ(X, 6, tau, Q_W);
 
   // The stuck struts: Z' spans N(Q_S), and the bounds on A's kept singular values.
   const Eigen::Index stuck = static_cast<Eigen::Index>(stuck_actives_.size());
@@ -77,27 +79,28 @@ bool FastAnalyzer::Impl::EvaluateStruts(const TaskReference& reference, Figures&
   }
   const double factor = b_min * std::min(1.0, stuck > 0 ? 1 / b_stuck_max : 1.0);
   if (!(factor > keep * scale_A)) return false;  // σ_k([ᴸW̃; E]) ≤ 1: even the best case is not clear
-  Eigen::MatrixXd Z = Matrix6::Identity();
+  MatrixXd Z = MatrixXd::Identity(6, 6);
   double s_dropped = 0;
   if (stuck > 0) {
-    Eigen::MatrixXd Q_S(stuck, 6);
+    MatrixXd Q_S(stuck, 6);
     for (Eigen::Index j = 0; j < stuck; ++j) Q_S.row(j) = Q_W.row(stuck_actives_[static_cast<size_t>(j)]);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd_S(Q_S, Eigen::ComputeFullV);
-    const VectorXd& s = svd_S.singularValues();
+    const Svd svd_S = FullSvd(Q_S);
     Eigen::Index rho = 0;
-    while (rho < s.size() && factor * StackedSigma(s(rho)) > keep * scale_A) ++rho;
-    s_dropped = rho < s.size() ? s(rho) : 0.0;
-    Z = svd_S.matrixV().rightCols(6 - rho);
+    while (rho < svd_S.s.size() && factor * StackedSigma(svd_S.s(rho)) > keep * scale_A) ++rho;
+    s_dropped = rho < svd_S.s.size() ? svd_S.s(rho) : 0.0;
+    Z = svd_S.V.rightCols(6 - rho);
   }
   // T = ᴿA from B⁻¹ Q_W Z' (of full column rank: σ_min ≥ 1/max|b|).
   const Eigen::Index k = Z.cols();
-  const Eigen::MatrixXd Y = b.cwiseInverse().asDiagonal() * (Q_W * Z);
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr_Y(Y);
-  const Eigen::MatrixXd R_Y = qr_Y.matrixQR().topRows(k).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd R_Y_inverse =
-      R_Y.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(k, k));
-  if (s_dropped > 0 && !(s_dropped / b_stuck_min * R_Y_inverse.norm() < drop * scale_A)) return false;
-  const Eigen::MatrixXd T = qr_Y.householderQ() * Eigen::MatrixXd::Identity(n, k);
+  MatrixXd Y = b.cwiseInverse().asDiagonal() * (Q_W * Z);
+  small::FactorColumns(Y, k, tau);
+  small::SixCols R_Y_inverse;
+  const double sigma_Y = small::InvertTriangle(Y, k, R_Y_inverse);
+  if (!(sigma_Y > 0)) return false;
+  if (s_dropped > 0 && !(s_dropped / b_stuck_min / sigma_Y < drop * scale_A)) return false;
+  MatrixXd T = MatrixXd::Zero(n, k);
+  T.topRows(k).setIdentity();
+  small::MultiplyQ(Y, k, tau, T);
   f.stable = true;
   f.redundant_constraints = static_cast<int>(n - k);
   const small::SixRows Jbar = R_W_inverse * Z * R_Y_inverse;

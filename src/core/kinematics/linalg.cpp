@@ -12,13 +12,15 @@ namespace ocmb {
 
 namespace {
 
-// From 16 rows and columns on, the SVDs come from LAPACK's dgesvd (Golub–Kahan
-// bidiagonalization and implicit QR), not Eigen 3.4.0's BDCSVD: its divide and
-// conquer (which it uses from 16 on) returns a U that is not orthogonal, or
-// reads outside its index array and may crash, on the rank-deficient J_Cp of
-// platforms of about 30 struts or more (tests/dense_large_test.cpp). Below 16
-// BDCSVD is one-sided Jacobi, kept (README "Conventions and choices").
+// Matrices of fewer than 16 columns go to Eigen's one-sided Jacobi SVD (what
+// Eigen's BDCSVD does itself below 16 columns); the others to LAPACK's
+// dgesvd (Golub–Kahan bidiagonalization and implicit QR), never Eigen 3.4.0's
+// divide and conquer: it returns a U that is not orthogonal, or reads outside
+// its index array and may crash, on the rank-deficient J_Cp of platforms of
+// about 30 struts or more (tests/dense_large_test.cpp; README "Conventions
+// and choices"). JacobiSVD alone also compiles in a fraction of BDCSVD's time.
 constexpr Eigen::Index kDivideAndConquerFrom = 16;  // BDCSVD's own switch size
+bool ByJacobi(const MatrixXd& A) { return A.cols() < kDivideAndConquerFrom; }
 extern "C" void dgesvd_(const char* jobu, const char* jobvt, const int* m, const int* n, double* a, const int* lda,
                         double* s, double* u, const int* ldu, double* vt, const int* ldvt, double* work,
                         const int* lwork, int* info);
@@ -58,8 +60,8 @@ Svd FullSvd(const MatrixXd& A) {
     out.s = VectorXd::Zero(0);
     return out;
   }
-  if (std::min(m, n) < kDivideAndConquerFrom) {  // BDCSVD is one-sided Jacobi here, reliable and quick
-    Eigen::BDCSVD<MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (ByJacobi(A)) {
+    Eigen::JacobiSVD<MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
     out.U = svd.matrixU();
     out.V = svd.matrixV();
     out.s = svd.singularValues();
@@ -91,7 +93,7 @@ RankDecision DecideRank(const std::string& what, const std::string& matrix, cons
 
 double SpectralNorm(const MatrixXd& A) {
   if (A.size() == 0) return 0.0;
-  if (std::min(A.rows(), A.cols()) < kDivideAndConquerFrom) return Eigen::BDCSVD<MatrixXd>(A).singularValues()(0);
+  if (ByJacobi(A)) return Eigen::JacobiSVD<MatrixXd>(A).singularValues()(0);
   Svd values;
   Gesvd(A, false, values);
   return values.s(0);
