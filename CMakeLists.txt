@@ -231,7 +231,7 @@ endif()
 target_include_directories(ocmb PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # names.hpp (did you mean)
 target_compile_options(ocmb PRIVATE ${OCMB_WARNINGS})
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  target_compile_options(ocmb PRIVATE -O1)
+  target_compile_options(ocmb PRIVATE -O0)  # the command line only parses and dispatches
 endif()
 set_target_properties(ocmb PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)  # as ocmb_io
 endif()  # OCMB_BUILD_CLI

@@ -11,7 +11,7 @@ set(OCMB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
 # instrumentation and sanitizers, then linked into each fuzzer.
 set(src ${PROJECT_SOURCE_DIR}/src)
 add_library(ocmb_fuzz_lib OBJECT
-  ${src}/core/error.cpp ${src}/core/kinematics/linalg.cpp ${src}/core/kinematics/mechanism.cpp
+  ${src}/core/error.cpp ${src}/core/kinematics/linalg.cpp ${src}/core/kinematics/small_svd.cpp ${src}/core/kinematics/mechanism.cpp
   ${src}/core/kinematics/hexapod.cpp ${src}/core/faults/fault.cpp ${src}/core/kinematics/kinematics.cpp
   ${src}/io/yaml_node.cpp ${src}/io/load.cpp ${src}/io/load_chains.cpp ${src}/io/load_hexapod.cpp
   ${src}/io/load_reliability.cpp

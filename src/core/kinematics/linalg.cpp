@@ -6,21 +6,23 @@
 #include <vector>
 
 #include "ocmb/error.hpp"
+#include "small_svd.hpp"
 
 
 namespace ocmb {
 
 namespace {
 
-// Matrices of fewer than 16 columns go to Eigen's one-sided Jacobi SVD (what
-// Eigen's BDCSVD does itself below 16 columns); the others to LAPACK's
+// Matrices of fewer than 16 columns (and at most 48 rows) go to Eigen's one-sided
+// Jacobi SVD (what Eigen's BDCSVD does itself below 16 columns); the others to LAPACK's
 // dgesvd (Golub–Kahan bidiagonalization and implicit QR), never Eigen 3.4.0's
 // divide and conquer: it returns a U that is not orthogonal, or reads outside
 // its index array and may crash, on the rank-deficient J_Cp of platforms of
 // about 30 struts or more (tests/dense_large_test.cpp; README "Conventions
 // and choices"). JacobiSVD alone also compiles in a fraction of BDCSVD's time.
 constexpr Eigen::Index kDivideAndConquerFrom = 16;  // BDCSVD's own switch size
-bool ByJacobi(const MatrixXd& A) { return A.cols() < kDivideAndConquerFrom; }
+// The Jacobi SVD is small_svd.cpp's one instantiation, on the stack matrices.
+bool ByJacobi(const MatrixXd& A) { return A.cols() < kDivideAndConquerFrom && A.rows() <= small::kMax; }
 extern "C" void dgesvd_(const char* jobu, const char* jobvt, const int* m, const int* n, double* a, const int* lda,
                         double* s, double* u, const int* ldu, double* vt, const int* ldvt, double* work,
                         const int* lwork, int* info);
@@ -61,7 +63,7 @@ Svd FullSvd(const MatrixXd& A) {
     return out;
   }
   if (ByJacobi(A)) {
-    Eigen::JacobiSVD<MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const small::Svd svd(small::Matrix(A), Eigen::ComputeFullU | Eigen::ComputeFullV);
     out.U = svd.matrixU();
     out.V = svd.matrixV();
     out.s = svd.singularValues();
@@ -93,7 +95,7 @@ RankDecision DecideRank(const std::string& what, const std::string& matrix, cons
 
 double SpectralNorm(const MatrixXd& A) {
   if (A.size() == 0) return 0.0;
-  if (ByJacobi(A)) return Eigen::JacobiSVD<MatrixXd>(A).singularValues()(0);
+  if (ByJacobi(A)) return small::Svd(small::Matrix(A)).singularValues()(0);
   Svd values;
   Gesvd(A, false, values);
   return values.s(0);
