@@ -20,24 +20,6 @@ bool Same(double a, double b) {
   return std::abs(a - b) <= 1e-6 * std::max(std::abs(a), std::abs(b)) + 1e-12;
 }
 
-// Random asymmetric limits on every strut, a load with a disturbance box, rates on 1–3 task rows.
-void Requirements(Mechanism& m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> low(0.3, 3), unit(-1, 1);
-  for (Chain& c : m.chains)
-    for (Joint& j : c.joints)
-      for (Axis& a : j.axes)
-        if (a.active) {
-          a.force_limit = Range{-low(rng), low(rng)};
-          a.velocity_limit = Range{-low(rng), low(rng)};
-        }
-  PayloadLoad load;
-  load.mass = 0.2;
-  for (int i = 0; i < 6; ++i) load.wrench_B[i] = 0.5 * unit(rng);
-  for (int d = 0; d < 2; ++d) load.disturbance[std::uniform_int_distribution<int>(0, 5)(rng)] = 0.2 * low(rng);
-  m.load = load;
-  m.task_required = {0, 1, 5};
-  m.task_rates = Eigen::Vector3d(0.5 * low(rng), 0.5 * low(rng), 0.5 * low(rng));
-}
 
 }  // namespace
 
@@ -48,7 +30,7 @@ TEST_CASE("the facets and the linear programme give the same capacity on 6–24 
     const int struts = std::uniform_int_distribution<int>(6, 24)(rng);
     const HexapodSpec spec = test::RandomPlatform(struts, rng);
     Mechanism m = BuildHexapod(spec, spec.home, "platform");
-    Requirements(m, rng);
+    test::RandomRequirements(m, rng);
     FaultSet faults;
     // 0–3 faults among lost struts and stuck or free actuators.
     const int count = std::uniform_int_distribution<int>(0, std::min(3, struts - 5))(rng);

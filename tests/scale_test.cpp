@@ -39,24 +39,6 @@ FaultSet RandomStrutFaults(int struts, std::mt19937& rng, const Mechanism& m) {
   return faults;
 }
 
-// Limits on every strut, a load with a disturbance box and rates on three task rows.
-void Requirements(Mechanism& m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> low(0.3, 3), unit(-1, 1);
-  for (Chain& c : m.chains)
-    for (Joint& j : c.joints)
-      for (Axis& a : j.axes)
-        if (a.active) {
-          a.force_limit = Range{-low(rng), low(rng)};
-          a.velocity_limit = Range{-low(rng), low(rng)};
-        }
-  PayloadLoad load;
-  load.mass = 0.2;
-  for (int i = 0; i < 6; ++i) load.wrench_B[i] = 0.5 * unit(rng);
-  load.disturbance[std::uniform_int_distribution<int>(0, 5)(rng)] = 0.2 * low(rng);
-  m.load = load;
-  m.task_required = {0, 1, 5};
-  m.task_rates = Eigen::Vector3d(0.5 * low(rng), 0.5 * low(rng), 0.5 * low(rng));
-}
 
 void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, double rtol) {
   CHECK(a.stable == b.stable);
@@ -82,7 +64,7 @@ TEST_CASE("the strut route gives the SVD route's figures on platforms of 24–12
         test::RandomPlatform(struts, rng, platform % 2 ? JointType::kUniversal : JointType::kSpherical);
     Mechanism m = BuildHexapod(spec, spec.home, "platform");
     const bool capacity = platform % 4 == 1;  // the linear programme's route beyond 48 actuators
-    if (capacity) Requirements(m, rng);
+    if (capacity) test::RandomRequirements(m, rng);
     if (platform % 4 == 2) m.task_required = {0, 1};
     FastAnalyzer analyzer(m, {});
     const TaskReference ref = analyzer.Reference();

@@ -142,4 +142,23 @@ inline FaultSet RandomFaults(const Mechanism& m, std::mt19937& rng) {
   return faults;
 }
 
+// Random asymmetric limits on every strut, a load with a disturbance box, rates on 1–3 task rows.
+inline void RandomRequirements(Mechanism& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> low(0.3, 3), unit(-1, 1);
+  for (Chain& c : m.chains)
+    for (Joint& j : c.joints)
+      for (Axis& a : j.axes)
+        if (a.active) {
+          a.force_limit = Range{-low(rng), low(rng)};
+          a.velocity_limit = Range{-low(rng), low(rng)};
+        }
+  PayloadLoad load;
+  load.mass = 0.2;
+  for (int i = 0; i < 6; ++i) load.wrench_B[i] = 0.5 * unit(rng);
+  for (int d = 0; d < 2; ++d) load.disturbance[std::uniform_int_distribution<int>(0, 5)(rng)] = 0.2 * low(rng);
+  m.load = load;
+  m.task_required = {0, 1, 5};
+  m.task_rates = Eigen::Vector3d(0.5 * low(rng), 0.5 * low(rng), 0.5 * low(rng));
+}
+
 }  // namespace ocmb::test

@@ -161,11 +161,7 @@ class Collector : public benchmark::BenchmarkReporter {
   std::map<std::string, double> us;
 };
 
-double ScanSeconds(const Mechanism& m, int k, int threads, std::uint64_t& sets) {
-  ScanOptions o;
-  o.max_faults = k;
-  o.granularity = Granularity::kAxis;
-  o.threads = threads;
+double ScanSeconds(const Mechanism& m, const ScanOptions& o, std::uint64_t& sets) {
   const auto start = std::chrono::steady_clock::now();
   const ScanSummary s = Scan(m, o);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -174,18 +170,21 @@ double ScanSeconds(const Mechanism& m, int k, int threads, std::uint64_t& sets) 
   return seconds;
 }
 
+// Every axis-level set of up to k faults.
+double ScanSeconds(const Mechanism& m, int k, int threads, std::uint64_t& sets) {
+  ScanOptions o;
+  o.max_faults = k;
+  o.granularity = Granularity::kAxis;
+  o.threads = threads;
+  return ScanSeconds(m, o, sets);
+}
+
 // Every set of up to k lost struts, one thread.
 double LostScanSeconds(const Mechanism& m, int k, std::uint64_t& sets) {
   ScanOptions o;
   o.max_faults = k;
   o.stuck = o.torque = false;
-  o.threads = 1;
-  const auto start = std::chrono::steady_clock::now();
-  const ScanSummary s = Scan(m, o);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  sets = 0;
-  for (const SizeSummary& z : s.by_size) sets += z.sets;
-  return seconds;
+  return ScanSeconds(m, o, sets);
 }
 
 // The peak RSS of a process that builds the 2000-strut platform and analyses
