@@ -21,24 +21,24 @@ bool Near(double a, double b, double rtol) {
   return std::abs(a - b) <= rtol * std::max(std::abs(a), std::abs(b)) + 1e-14;
 }
 
-// 0–4 faults among lost struts, stuck or free actuators and (rarely) a stuck top joint.
+// 0–4 faults among lost struts, stuck or free actuators, and stuck end joints
+// (a whole joint or one axis of it: chains of two to four wrench rows).
 FaultSet RandomStrutFaults(int struts, std::mt19937& rng, const Mechanism& m) {
   FaultSet faults;
   const int count = std::uniform_int_distribution<int>(0, 4)(rng);
   for (int tries = 0; static_cast<int>(faults.size()) < count && tries < 20; ++tries) {
     Fault f;
     f.chain = std::uniform_int_distribution<int>(0, struts - 1)(rng);
-    const int kind = std::uniform_int_distribution<int>(0, 9)(rng);
-    f.kind = kind < 3 ? FaultKind::kLost : kind < 6 ? FaultKind::kStuck : kind < 9 ? FaultKind::kTorque
-                                                                                     : FaultKind::kStuck;
-    f.joint = kind < 3 ? -1 : kind < 9 ? 1 : 2;  // the prismatic joint; a stuck top joint
+    const int kind = std::uniform_int_distribution<int>(0, 11)(rng);
+    f.kind = kind < 3 ? FaultKind::kLost : kind >= 6 && kind < 9 ? FaultKind::kTorque : FaultKind::kStuck;
+    f.joint = kind < 3 ? -1 : kind < 9 ? 1 : kind == 9 ? 2 : kind == 10 ? 0 : 2;  // the prismatic, top, base joint
+    if (kind == 11) f.axis = std::uniform_int_distribution<int>(0, 1)(rng);  // one axis of the top joint
     FaultSet candidate = faults;
     candidate.push_back(f);
     if (Contradiction(m, candidate).empty()) faults = candidate;
   }
   return faults;
 }
-
 
 void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, double rtol) {
   CHECK(a.stable == b.stable);
@@ -57,7 +57,7 @@ void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, d
 
 TEST_CASE("the strut route gives the SVD route's figures on platforms of 24–120 struts", "[scale]") {
   std::mt19937 rng(20261220);
-  int compared = 0, by_struts = 0, with_capacity = 0, failing = 0, unstable = 0, stuck_sets = 0;
+  int compared = 0, by_struts = 0, with_capacity = 0, failing = 0, unstable = 0, stuck_sets = 0, end_joints = 0;
   for (int platform = 0; platform < 8; ++platform) {
     const int struts = std::vector<int>{24, 49, 80, 120}[static_cast<size_t>(platform % 4)];
     const HexapodSpec spec =
@@ -82,16 +82,20 @@ TEST_CASE("the strut route gives the SVD route's figures on platforms of 24–12
       with_capacity += capacity ? 1 : 0;
       failing += a.tolerated() ? 0 : 1;
       unstable += a.stable ? 0 : 1;
-      for (const Fault& f : faults) stuck_sets += f.kind == FaultKind::kStuck && f.joint == 1 ? 1 : 0;
+      for (const Fault& f : faults) {
+        stuck_sets += f.kind == FaultKind::kStuck && f.joint == 1 ? 1 : 0;
+        end_joints += f.kind == FaultKind::kStuck && f.joint != 1 ? 1 : 0;
+      }
     }
   }
-  INFO(compared << " sets, " << by_struts << " by the strut route, " << with_capacity << " with capacity");
+  INFO(compared << " sets, " << by_struts << " by the strut route, " << with_capacity << " with capacity, "
+                << stuck_sets << " stuck actuators, " << end_joints << " stuck end joints, " << failing << " failing");
   CHECK(compared == 4 * 40 + 2 * 40 + 2 * 12);
-  CHECK(by_struts > compared / 2);   // the strut route decides most sets ...
-  CHECK(by_struts < compared);       // ... and falls back where a chain is not a strut (a stuck top)
+  CHECK(by_struts > compared * 9 / 10);  // the strut route decides almost every set, stuck end joints too
   CHECK(with_capacity == 24);
   CHECK(failing > 0);                // capacity and task verdicts that fail
-  CHECK(stuck_sets > 50);
+  CHECK(stuck_sets > 40);
+  CHECK(end_joints > 40);
   CHECK(unstable == 0);
 }
 

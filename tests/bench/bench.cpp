@@ -300,6 +300,13 @@ int main(int argc, char** argv) {
     const double k2 = LostScanSeconds(large, 2, lost_sets);
     std::printf("scan_lost_k2_s_200_struts: %.3f (%llu sets, 1 thread)\n", k2,
                 static_cast<unsigned long long>(lost_sets));
+    ScanOptions stuck;  // every joint stuck: actuators, base and top joints (chains of 1–4 wrench rows)
+    stuck.max_faults = 1;
+    stuck.lost = stuck.torque = false;
+    std::uint64_t stuck_sets = 0;
+    const double s1 = ScanSeconds(large, stuck, stuck_sets);
+    std::printf("scan_stuck_k1_us_per_set_200_struts: %.3f (%llu sets, 1 thread)\n",
+                1e6 * s1 / static_cast<double>(stuck_sets), static_cast<unsigned long long>(stuck_sets));
   }
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const Mechanism hexapod = Platform(6);

@@ -16,6 +16,8 @@ struct Svd {
   VectorXd s;
 };
 Svd FullSvd(const MatrixXd& A);
+/// The singular values of A alone (FullSvd's `s`, without U and V: for a rank decision).
+VectorXd SingularValues(const MatrixXd& A);
 
 /// The ill-conditioned band (README "Conventions and choices"): a rank decision
 /// is fragile when a singular value lies within this factor of its threshold,

@@ -222,7 +222,7 @@ namespace {
 
 // Stability (the fast path's eq. 6 and 13): N(W) is the payload motion with every actuator locked.
 void Stability(const StackedChains& s, const Svd& svd_W, double tol, Kinematics& k) {
-  k.rank_unactuated = DecideRank("unactuated_motion", "W", svd_W.s, SpectralNorm(s.W), tol);
+  k.rank_unactuated = DecideRank("unactuated_motion", "W", svd_W.s, svd_W.s.size() > 0 ? svd_W.s(0) : 0.0, tol);
   k.unactuated_task_motion = RightAnnihilator(svd_W, k.rank_unactuated.rank);
   if (s.W.rows() == 0) k.unactuated_task_motion = MatrixXd::Identity(6, 6);
   FixSigns(k.unactuated_task_motion);
@@ -256,14 +256,15 @@ void Jbar(const StackedChains& s, const Svd& svd_W, int rank_W, double tol, Kine
   CanonicalBasis(k.T, k.Jbar);
   // Product rule: J = W⁺ B is scaled by ‖W⁺‖ ‖B‖, not by its own (possibly noise) norm.
   k.scale_J = rank_W > 0 ? s.active_norm / svd_W.s[rank_W - 1] : 0.0;
-  k.rank_Jbar = DecideRank("dof", "Jbar", FullSvd(k.Jbar).s, k.scale_J, tol);
+  k.rank_Jbar = DecideRank("dof", "Jbar", SingularValues(k.Jbar), k.scale_J, tol);
   k.dof = k.rank_Jbar.rank;
 }
 
 // Eq. (11), (20): internal force is resolvable iff N(J_Cᵀ) = {0}. dim N(J_C) =
 // dim ∩ range(J_i') + Σ dim N(J_i'); N(J_Cᵀ) follows from J_C's row count.
 void Resolvability(const StackedChains& s, int stuck_rows, double tol, Kinematics& k) {
-  k.rank_J_C = DecideRank("resolvability", "W_all", FullSvd(s.W_all).s, SpectralNorm(s.W_all), tol);
+  const VectorXd s_all = SingularValues(s.W_all);
+  k.rank_J_C = DecideRank("resolvability", "W_all", s_all, s_all.size() > 0 ? s_all(0) : 0.0, tol);
   const int intersection = 6 - k.rank_J_C.rank;
   const int theta = static_cast<int>(k.joint_names.size());
   const int constraints = 6 * std::max(s.chains - 1, 0) + stuck_rows;

@@ -132,7 +132,7 @@ Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, con
 
   // eq. (5): ᴸJ̃_Cp, ᴿJ̃_Cp and J_Cp⁺ from one SVD.
   const Svd svd_Cp = FullSvd(J_Cp);
-  k.rank_J_Cp = DecideRank("passive_mobility", "J_Cp", svd_Cp.s, SpectralNorm(J_Cp), tol);
+  k.rank_J_Cp = DecideRank("passive_mobility", "J_Cp", svd_Cp.s, svd_Cp.s.size() > 0 ? svd_Cp.s(0) : 0.0, tol);
   const MatrixXd L_Cp = LeftAnnihilator(svd_Cp, k.rank_J_Cp.rank);
   const MatrixXd R_Cp = RightAnnihilator(svd_Cp, k.rank_J_Cp.rank);
 
@@ -149,7 +149,10 @@ Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, con
   k.stable = k.unactuated_task_motion.cols() == 0;
 
   // eq. (6): J = J_Ta − J_Tp J_Cp⁺ J_Ca.
-  k.J = J_Ta - J_Tp * PseudoInverse(svd_Cp, k.rank_J_Cp.rank) * J_Ca;
+  // J_Cp⁺ = V_r Σ_r⁻¹ U_rᵀ applied from both sides, never formed (passive × constraint rows).
+  const Eigen::Index r = k.rank_J_Cp.rank;
+  k.J = J_Ta - (J_Tp * svd_Cp.V.leftCols(r)) * svd_Cp.s.head(r).cwiseInverse().asDiagonal() *
+                   (svd_Cp.U.leftCols(r).transpose() * J_Ca);
 
   // eq. (7), (9), (25): constrained active joints T = ᴿ(ᴸJ̃_Cp J_Ca).
   const MatrixXd A = L_Cp * J_Ca;
@@ -174,8 +177,8 @@ Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, con
   k.dof = k.rank_Jbar.rank;
 
   // eq. (11), (20): internal force is resolvable iff N(J_Cᵀ) = {0}.
-  const Svd svd_C = FullSvd(k.J_C);
-  k.rank_J_C = DecideRank("resolvability", "J_C", svd_C.s, SpectralNorm(k.J_C), tol);
+  const VectorXd s_C = SingularValues(k.J_C);  // the rank alone: no U (rows²) or V (joints²)
+  k.rank_J_C = DecideRank("resolvability", "J_C", s_C, s_C.size() > 0 ? s_C(0) : 0.0, tol);
   k.constraint_rows = static_cast<int>(k.J_C.rows());
   k.dependent_constraints = k.constraint_rows - k.rank_J_C.rank;
   return k;

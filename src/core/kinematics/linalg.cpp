@@ -93,13 +93,15 @@ RankDecision DecideRank(const std::string& what, const std::string& matrix, cons
   return d;
 }
 
-double SpectralNorm(const MatrixXd& A) {
-  if (A.size() == 0) return 0.0;
-  if (ByJacobi(A)) return small::Svd(small::Matrix(A)).singularValues()(0);
+VectorXd SingularValues(const MatrixXd& A) {
+  if (A.size() == 0) return VectorXd::Zero(0);
+  if (ByJacobi(A)) return small::Svd(small::Matrix(A)).singularValues();
   Svd values;
   Gesvd(A, false, values);
-  return values.s(0);
+  return values.s;
 }
+
+double SpectralNorm(const MatrixXd& A) { return A.size() == 0 ? 0.0 : SingularValues(A)(0); }
 
 MatrixXd LeftAnnihilator(const Svd& svd, int rank) {
   const Eigen::Index m = svd.U.rows();
