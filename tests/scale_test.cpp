@@ -132,3 +132,20 @@ TEST_CASE("an analyzer reused across fault sets and poses gives a fresh analyzer
   }
   CHECK(compared == 240);
 }
+
+TEST_CASE("more stuck actuators than the strut route's stack holds: the SVD route decides", "[scale]") {
+  std::mt19937 rng(11);
+  const int struts = 60;
+  const HexapodSpec spec = test::RandomPlatform(struts, rng);
+  const Mechanism m = BuildHexapod(spec, spec.home, "platform");
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  FaultSet faults;
+  for (int c = 0; c < 50; ++c) faults.push_back(Fault{FaultKind::kStuck, c, 1, -1});  // 50 stuck actuators
+  const FaultedState state = ApplyFaults(m, faults);
+  const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
+  const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+  CheckSame(a, b, 1e-9);
+  CHECK(a.dof == 0);  // 50 strut lengths held: nothing moves
+  CHECK(analyzer.clear_evaluations() == 1);  // the nominal reference only
+}

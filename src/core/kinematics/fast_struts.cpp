@@ -86,6 +86,7 @@ bool FastAnalyzer::Impl::EvaluateStruts(const TaskReference& reference, Figures&
   std::vector<bool> stuck(static_cast<size_t>(n), false);
   for (int a : stuck_actives_) stuck[static_cast<size_t>(a)] = true;
   const Eigen::Index n_stuck = static_cast<Eigen::Index>(stuck_actives_.size());
+  if (n_stuck + 6 > small::kMax) return false;  // G_S and the (s+6)² eigenproblem live on the stack
 
   // W (p × 6), factored by the plain Householder loops of small_qr.hpp, which
   // take any row count (the Eigen decompositions are compiled once, elsewhere).
