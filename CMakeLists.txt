@@ -59,7 +59,7 @@ add_library(ocmb_core
   src/core/kinematics/kinematics.cpp
   src/core/kinematics/fast.cpp
   src/core/kinematics/fast_evaluate.cpp
-  src/core/kinematics/fast_struts.cpp
+  src/core/kinematics/fast_chains.cpp
   src/core/kinematics/small_svd.cpp
   src/core/kinematics/strut_basis.cpp
   # faults/: faults, the task reference, the verdict, scans

@@ -1,4 +1,4 @@
-// Large platforms (README "Performance"): the strut route (fast_struts.cpp,
+// Large platforms (README "Performance"): the chain route (fast_chains.cpp,
 // O(n) a fault set) gives the SVD route's decisions and figures on seeded
 // random platforms of 24–120 struts with random fault sets, capacity
 // included; and an analyzer reused across fault sets and poses (its per-chain
@@ -97,6 +97,90 @@ TEST_CASE("the strut route gives the SVD route's figures on platforms of 24–12
   CHECK(stuck_sets > 40);
   CHECK(end_joints > 40);
   CHECK(unstable == 0);
+}
+
+TEST_CASE("the chain route gives the SVD route's figures on grasps and teams of 10–60 chains", "[scale]") {
+  // Chains of several actuators (fingers, arms) and passive links, beyond the
+  // 48-row stack from 10 chains on: the chain route against the general path.
+  std::mt19937 rng(20261221);
+  int compared = 0, by_chains = 0, with_capacity = 0, failing = 0, stuck = 0, actuators = 0;
+  for (int mechanism = 0; mechanism < 6; ++mechanism) {
+    const int chains = std::vector<int>{10, 25, 60}[static_cast<size_t>(mechanism % 3)];
+    Mechanism m = test::RandomGrasp(chains, rng);
+    const bool capacity = mechanism == 1 || mechanism == 5;
+    if (capacity) test::RandomRequirements(m, rng);
+    if (mechanism == 2) m.task_required = {0, 1, 2};
+    FastAnalyzer analyzer(m, {});
+    const TaskReference ref = analyzer.Reference();
+    const int sets = capacity ? 10 : 30;
+    for (int s = 0; s < sets; ++s) {
+      const FaultSet faults = test::RandomFaults(m, rng);
+      const FaultedState state = ApplyFaults(m, faults);
+      const std::uint64_t before = analyzer.clear_evaluations();
+      const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
+      by_chains += analyzer.clear_evaluations() > before ? 1 : 0;
+      const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+      INFO("mechanism " << mechanism << " (" << chains << " chains), set " << s << ", " << faults.size() << " faults");
+      CheckSame(a, b, 1e-9);
+      ++compared;
+      with_capacity += capacity ? 1 : 0;
+      failing += a.tolerated() ? 0 : 1;
+      for (const Fault& f : faults) {
+        const Chain& chain = m.chains[static_cast<size_t>(f.chain)];
+        const bool on_actuator = f.joint >= 0 && chain.joints[static_cast<size_t>(f.joint)].IsActive();
+        stuck += f.kind == FaultKind::kStuck ? 1 : 0;
+        actuators += f.kind == FaultKind::kStuck && on_actuator ? 1 : 0;
+      }
+    }
+  }
+  INFO(compared << " sets, " << by_chains << " by the chain route, " << with_capacity << " with capacity, " << stuck
+                << " stuck joints (" << actuators << " actuators), " << failing << " failing");
+  CHECK(compared == 4 * 30 + 2 * 10);
+  CHECK(by_chains > compared * 8 / 10);
+  CHECK(with_capacity == 20);
+  CHECK(failing > 0);
+  CHECK(actuators > 20);
+}
+
+TEST_CASE("the chain route leaves a finger near its singularity to the SVD route", "[scale]") {
+  // Finger 1 made planar (three parallel revolute axes: its tip cannot leave the
+  // plane, B_1 singular), then one axis tilted by ε: σ_min(B_1) ∝ ε sweeps through
+  // the ill-conditioned band. Every decision must be the SVD route's, the band's
+  // ill-conditioned flag included: there the chain route must not decide.
+  std::mt19937 rng(5);
+  Mechanism m = test::RandomGrasp(30, rng);
+  Chain& finger = m.chains[0];
+  const Vector3d axis(0, 0, 1), contact = finger.joints.back().axes[0].p_BQ_B;
+  const Vector3d across = axis.cross(test::RandomUnit(rng)).normalized();
+  int compared = 0, by_chains = 0, ill = 0, ill_by_chains = 0;
+  for (int e = 0; e <= 40; ++e) {
+    const double eps = std::pow(10.0, -14 + 0.3 * e);  // 1e-14 … 1e-2
+    for (int j = 0; j < 3; ++j) {
+      const Vector3d u = j == 2 ? (axis + eps * across).normalized() : axis;
+      const Vector3d p = contact + 0.1 * (j + 1) * across + 0.05 * j * axis.cross(across);
+      finger.joints[static_cast<size_t>(j)] = MakeRevolute("j" + std::to_string(j + 1), u, p, true);
+    }
+    FastAnalyzer analyzer(m, {});
+    const TaskReference ref = analyzer.Reference();
+    for (const FaultSet& faults : {FaultSet{}, ParseFaultList(m, "c3-j1"), ParseFaultList(m, "c1-j1")}) {
+      const FaultedState state = ApplyFaults(m, faults);
+      const std::uint64_t before = analyzer.clear_evaluations();
+      const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
+      const bool chains = analyzer.clear_evaluations() > before;
+      const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+      INFO("ε = " << eps << ", " << faults.size() << " faults");
+      CheckSame(a, b, 1e-9);
+      ++compared;
+      by_chains += chains ? 1 : 0;
+      ill += b.ill_conditioned ? 1 : 0;
+      ill_by_chains += b.ill_conditioned && chains ? 1 : 0;
+    }
+  }
+  INFO(compared << " sets, " << by_chains << " by the chain route, " << ill << " ill-conditioned");
+  CHECK(compared == 41 * 3);
+  CHECK(ill > 6);               // the sweep crosses the band
+  CHECK(ill_by_chains == 0);    // which the chain route leaves alone
+  CHECK(by_chains > compared / 3);  // and decides clear of it
 }
 
 TEST_CASE("an analyzer reused across fault sets and poses gives a fresh analyzer's figures", "[scale]") {

@@ -121,6 +121,46 @@ inline Mechanism RandomMechanism(std::mt19937& rng) {
   return m;
 }
 
+/// A random grasp or team of `chains` chains on one payload: fingers of three
+/// actuated joints and a point contact (spherical: 3 wrench rows, 3 actuators),
+/// fingers of four and a universal contact (4 rows, 4 actuators) and arms of six
+/// actuated revolutes holding the payload rigidly (6 rows, 6 actuators), in turn;
+/// chain 2 a passive S-S link (1 constraint row) and chain 4 a finger of two
+/// actuated joints and a point contact (1 constraint row): 4 DOF.
+inline Mechanism RandomGrasp(int chains, std::mt19937& rng) {
+  std::uniform_real_distribution<double> box(-1, 1);
+  Mechanism m;
+  m.name = "random grasp";
+  m.p_BO_B = Vector3d(0, 0, 0.5);
+  for (int c = 0; c < chains; ++c) {
+    Chain chain;
+    chain.name = "c" + std::to_string(c + 1);
+    const Vector3d u = RandomUnit(rng), contact = m.p_BO_B + 0.1 * u;
+    const Vector3d base = contact + 0.3 * u + Vector3d(0.1 * box(rng), 0.1 * box(rng), -0.3);
+    // Joints off the line to the contact, or the tip could not move along it.
+    auto along = [&](double t) { return (base + t * (contact - base) + 0.05 * RandomUnit(rng)).eval(); };
+    const int kind = c == 1 ? 3 : c == 3 ? 4 : c % 3;
+    const int actuated = std::vector<int>{3, 4, 6, 0, 2}[static_cast<size_t>(kind)];
+    for (int j = 0; j < actuated; ++j) {
+      const std::string name = "j" + std::to_string(j + 1);
+      if (j == 1 && kind != 2) chain.joints.push_back(MakePrismatic(name, RandomUnit(rng), true));
+      else chain.joints.push_back(MakeRevolute(name, RandomUnit(rng), along(0.15 * j), true));
+    }
+    if (kind == 1) {
+      const Vector3d u1 = RandomUnit(rng);
+      chain.joints.push_back(MakeUniversal("contact", contact, u1, u1.cross(RandomUnit(rng)).normalized()));
+    } else if (kind == 3) {
+      chain.joints.push_back(MakeSpherical("foot", base));
+      chain.joints.push_back(MakeSpherical("contact", contact));
+    } else if (kind != 2) {
+      chain.joints.push_back(MakeSpherical("contact", contact));
+    }
+    m.chains.push_back(chain);
+  }
+  m.characteristic_length = DefaultCharacteristicLength(m);
+  return m;
+}
+
 /// A random fault set of 0–3 faults that does not contradict itself.
 inline FaultSet RandomFaults(const Mechanism& m, std::mt19937& rng) {
   std::uniform_int_distribution<int> count(0, 3), kind(0, 5);

@@ -20,6 +20,7 @@
 #include "ocmb/faults/reliability.hpp"
 #include "ocmb/faults/scan.hpp"
 #include "ocmb/workspace/certify.hpp"
+#include "test_util.hpp"
 
 using namespace ocmb;
 
@@ -68,6 +69,20 @@ void BM_AnalysisLarge(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
 }
 constexpr int kLargeStruts[] = {6, 12, 24, 50, 100, 200, 500, 1000, 2000};
+
+// Grasps and teams (tests/test_util.hpp RandomGrasp: fingers of 3 and 4
+// actuators, arms of 6): one fault set's figures, finger 1's first actuator
+// stuck, per-chain work cached. Beyond 10 chains the stack cannot hold them.
+void BM_AnalysisGrasp(benchmark::State& state) {
+  std::mt19937 rng(3);
+  const Mechanism m = test::RandomGrasp(static_cast<int>(state.range(0)), rng);
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, "c1-j1"));
+  analyzer.Evaluate(faulted, ref);
+  for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
+}
+constexpr int kGraspChains[] = {10, 30, 100, 300, 1000};
 
 // A whole analysis of one fault set from the mechanism, nothing cached.
 void BM_AnalysisCold(benchmark::State& state) {
@@ -145,6 +160,7 @@ void BM_ControllerCycle(benchmark::State& state) {
 
 BENCHMARK(BM_AnalysisFast)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
 BENCHMARK(BM_ControllerCycle);
+BENCHMARK(BM_AnalysisGrasp)->Arg(10)->Arg(30)->Arg(100)->Arg(300)->Arg(1000);
 BENCHMARK(BM_AnalysisLarge)->Arg(6)->Arg(12)->Arg(24)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Arg(1000)->Arg(2000);
 BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->Args({12, 0})->Args({24, 0})
     ->Args({50, 0})->Args({50, 1});
@@ -292,6 +308,19 @@ int main(int argc, char** argv) {
   std::printf("analysis_cost_exponent_6_to_2000_struts: %.2f\n", (count * sxy - sx * sy) / (count * sxx - sx * sx));
   std::printf("analysis_us_per_strut_max_over_min: %.2f\n", per_strut_max / per_strut_min);
   std::printf("analysis_rss_mb_2000_struts: %.1f\n", AnalysisRssMb(argv[0]));
+  for (int n : kGraspChains) {
+    std::mt19937 rng(3);
+    const Mechanism grasp = test::RandomGrasp(n, rng);
+    FastAnalyzer analyzer(grasp, {});
+    const TaskReference ref = analyzer.Reference();
+    const std::uint64_t before = analyzer.svd_evaluations();
+    analyzer.Evaluate(ApplyFaults(grasp, ParseFaultList(grasp, "c1-j1")), ref);
+    int actuators = 0;
+    for (const Chain& c : grasp.chains)
+      for (const Joint& j : c.joints) actuators += j.IsActive() ? 1 : 0;
+    std::printf("analysis_grasp_us_%d_chains: %.3f (%d actuators, %s)\n", n, us("BM_AnalysisGrasp/" + std::to_string(n)),
+                actuators, analyzer.svd_evaluations() > before ? "SVD route" : "certified");
+  }
   {
     const Mechanism large = Platform(200);
     std::uint64_t lost_sets = 0;

@@ -66,8 +66,8 @@ FastAnalyzer::Figures FastAnalyzer::Impl::Evaluate(const FaultedState& state, co
                                              Route route, Maps* maps) {
   Figures f;
   const bool stacked = Assemble(state);
-  if (route == Route::kAuto && static_cast<int>(variants_.size()) >= kStrutRouteFrom &&
-      EvaluateStruts(reference, f, maps)) {
+  if (route == Route::kAuto && (!stacked || static_cast<int>(variants_.size()) >= kChainRouteFrom) &&
+      EvaluateByChains(reference, f, maps)) {
     ++clear_evaluations_;
     return f;
   }

@@ -82,9 +82,11 @@ class FastAnalyzer::Impl {
   bool Assemble(const FaultedState& state);
   // The routes of Evaluate (fast_evaluate.cpp), on the assembled WB_.
   bool EvaluateClear(const TaskReference& reference, Figures& figures, Maps* maps) const;
-  /// Beyond the stack, when every present chain is a strut (one wrench row, one
-  /// active axis): the same certified decisions in O(n) (fast_struts.cpp).
-  bool EvaluateStruts(const TaskReference& reference, Figures& figures, Maps* maps) const;
+  /// Beyond the stack, when every present chain's actuators move the payload
+  /// (struts, fingers, arms): the same certified decisions in O(n) (fast_chains.cpp).
+  bool EvaluateByChains(const TaskReference& reference, Figures& figures, Maps* maps) const;
+  /// The chain route's exact count of the eigenvalues of AᵀA below μ; −1 when unsure.
+  Eigen::Index CountBelow(const Eigen::Matrix<double, 6, 6>& R_W_inverse, double mu) const;
   Figures EvaluateBySvd(const TaskReference& reference, Maps* maps) const;
   /// The verdict (and capacity when asked) from the decided ranks and the
   /// dimensionless T, J̄ and unactuated motion of either route.
@@ -103,9 +105,9 @@ class FastAnalyzer::Impl {
   double active_norm_ = 0;
   bool passive_ill_ = false;
   static constexpr int kMaxStack = 48;  ///< rows and columns of the fixed-capacity matrices
-  /// From this many present chains the strut route is tried first: measured, it costs
+  /// From this many present chains the chain route is tried first: measured, it costs
   /// less than the stack from about 20 struts on (README "Performance").
-  static constexpr int kStrutRouteFrom = 20;
+  static constexpr int kChainRouteFrom = 20;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStack, kMaxStack> WB_;
   int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)
   std::vector<MatrixXd> J_;  ///< per chain, dimensionless
