@@ -295,19 +295,34 @@ Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   summary.shard_index = o.shard_index;
   summary.shard_count = o.shard_count;
   for (const Fault& f : s.universe) summary.universe.push_back(FaultName(m, f));
-  const Analysis nominal_analysis = Analyze(m, {}, o.analysis);  // one nominal solve for all below
-  const Kinematics& nominal = nominal_analysis.dimensionless;
-  s.reference = ScanReference(m, nominal, o.analysis);
-  s.nominal_dof = nominal.dof;
-  s.nominal_volume = nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0;
   summary.cauchy_binet_struts = CauchyBinetStruts(m, s.universe);
-  summary.nominal_tolerated = nominal_analysis.verdict.tolerated();
+  if (o.analysis.method == Method::kFast) {
+    // The nominal figures by the route every set takes (FastAnalyzer::Evaluate):
+    // O(n) for large mechanisms, where a full nominal Analyze is cubic.
+    FastAnalyzer analyzer(m, o.analysis);
+    s.reference = analyzer.Reference();
+    const FastAnalyzer::Figures f = analyzer.Evaluate(ApplyFaults(m, {}), s.reference);
+    s.nominal_dof = f.dof;
+    s.nominal_volume = f.stable ? f.velocity_volume : 0;
+    summary.nominal_tolerated = f.tolerated();
+    if (s.reference.capacity.load || s.reference.capacity.rates) {
+      summary.nominal_load_utilization = f.load_utilization;
+      summary.nominal_rate_utilization = f.rate_utilization;
+    }
+  } else {
+    const Analysis nominal_analysis = Analyze(m, {}, o.analysis);  // one nominal solve for all below
+    const Kinematics& nominal = nominal_analysis.dimensionless;
+    s.reference = ScanReference(m, nominal, o.analysis);
+    s.nominal_dof = nominal.dof;
+    s.nominal_volume = nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0;
+    summary.nominal_tolerated = nominal_analysis.verdict.tolerated();
+    if (nominal_analysis.capacity) {
+      summary.nominal_load_utilization = nominal_analysis.capacity->nominal_load_utilization;
+      summary.nominal_rate_utilization = nominal_analysis.capacity->nominal_rate_utilization;
+    }
+  }
   summary.load = s.reference.capacity.load;
   summary.rates = s.reference.capacity.rates;
-  if (nominal_analysis.capacity) {
-    summary.nominal_load_utilization = nominal_analysis.capacity->nominal_load_utilization;
-    summary.nominal_rate_utilization = nominal_analysis.capacity->nominal_rate_utilization;
-  }
   return s;
 }
 
