@@ -1,7 +1,8 @@
 // Large platforms (README "Performance"): the chain route (fast_chains.cpp,
 // O(n) a fault set) gives the SVD route's decisions and figures on seeded
-// random platforms of 24–120 struts with random fault sets, capacity
-// included; and an analyzer reused across fault sets and poses (its per-chain
+// random platforms of 24–120 struts and grasps of 10–60 chains with random
+// fault sets, capacity included, and leaves the sets near a finger's
+// singularity to the SVD route; and an analyzer reused across fault sets and poses (its per-chain
 // cache) gives what a fresh analyzer gives.
 #include <catch2/catch.hpp>
 
@@ -55,7 +56,7 @@ void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, d
 
 }  // namespace
 
-TEST_CASE("the strut route gives the SVD route's figures on platforms of 24–120 struts", "[scale]") {
+TEST_CASE("the chain route gives the SVD route's figures on platforms of 24–120 struts", "[scale]") {
   std::mt19937 rng(20261220);
   int compared = 0, by_struts = 0, with_capacity = 0, failing = 0, unstable = 0, stuck_sets = 0, end_joints = 0;
   for (int platform = 0; platform < 8; ++platform) {
@@ -88,10 +89,10 @@ TEST_CASE("the strut route gives the SVD route's figures on platforms of 24–12
       }
     }
   }
-  INFO(compared << " sets, " << by_struts << " by the strut route, " << with_capacity << " with capacity, "
+  INFO(compared << " sets, " << by_struts << " by the chain route, " << with_capacity << " with capacity, "
                 << stuck_sets << " stuck actuators, " << end_joints << " stuck end joints, " << failing << " failing");
   CHECK(compared == 4 * 40 + 2 * 40 + 2 * 12);
-  CHECK(by_struts > compared * 9 / 10);  // the strut route decides almost every set, stuck end joints too
+  CHECK(by_struts > compared * 9 / 10);  // the chain route decides almost every set, stuck end joints too
   CHECK(with_capacity == 24);
   CHECK(failing > 0);                // capacity and task verdicts that fail
   CHECK(stuck_sets > 40);
@@ -217,7 +218,7 @@ TEST_CASE("an analyzer reused across fault sets and poses gives a fresh analyzer
   CHECK(compared == 240);
 }
 
-TEST_CASE("more stuck actuators than the strut route's stack holds: the SVD route decides", "[scale]") {
+TEST_CASE("more stuck actuators than the chain route's stack holds: the SVD route decides", "[scale]") {
   std::mt19937 rng(11);
   const int struts = 60;
   const HexapodSpec spec = test::RandomPlatform(struts, rng);

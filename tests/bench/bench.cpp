@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
   // Beyond the facets' reach: the route by linear programme (README "Capacity after faults").
   std::printf("capacity_us_50_actuators: %.3f\n", us("BM_Capacity/50/0"));
   std::printf("capacity_with_rates_us_50_actuators: %.3f\n", us("BM_Capacity/50/1"));
-  // Large platforms: the strut route, O(n) a set (README "Performance").
+  // Large platforms: the chain route, O(n) a set (README "Performance").
   // The cost per set against the struts: the least-squares exponent of t ∝ nᵖ, and
   // the spread of t/n (1 = exactly linear).
   double sx = 0, sy = 0, sxx = 0, sxy = 0, per_strut_min = 1e300, per_strut_max = 0;
@@ -308,7 +308,12 @@ int main(int argc, char** argv) {
   std::printf("analysis_cost_exponent_6_to_2000_struts: %.2f\n", (count * sxy - sx * sy) / (count * sxx - sx * sx));
   std::printf("analysis_us_per_strut_max_over_min: %.2f\n", per_strut_max / per_strut_min);
   std::printf("analysis_rss_mb_2000_struts: %.1f\n", AnalysisRssMb(argv[0]));
+  double gx = 0, gy = 0, gxx = 0, gxy = 0, per_chain_min = 1e300, per_chain_max = 0;
   for (int n : kGraspChains) {
+    const double t = us("BM_AnalysisGrasp/" + std::to_string(n)), x = std::log(n), y = std::log(t);
+    gx += x, gy += y, gxx += x * x, gxy += x * y;
+    per_chain_min = std::min(per_chain_min, t / n);
+    per_chain_max = std::max(per_chain_max, t / n);
     std::mt19937 rng(3);
     const Mechanism grasp = test::RandomGrasp(n, rng);
     FastAnalyzer analyzer(grasp, {});
@@ -321,6 +326,9 @@ int main(int argc, char** argv) {
     std::printf("analysis_grasp_us_%d_chains: %.3f (%d actuators, %s)\n", n, us("BM_AnalysisGrasp/" + std::to_string(n)),
                 actuators, analyzer.svd_evaluations() > before ? "SVD route" : "certified");
   }
+  const double grasps = std::size(kGraspChains);
+  std::printf("analysis_grasp_cost_exponent_10_to_1000_chains: %.2f\n", (grasps * gxy - gx * gy) / (grasps * gxx - gx * gx));
+  std::printf("analysis_grasp_us_per_chain_max_over_min: %.2f\n", per_chain_max / per_chain_min);
   {
     const Mechanism large = Platform(200);
     std::uint64_t lost_sets = 0;
