@@ -22,7 +22,8 @@
 //   span of F = [H̃, G], on it 1 + the eigenvalues of J FᵀF, J = diag(I, −I),
 //   from the (s+6)² FᵀF; where that is too weak, an exact count of AᵀA's eigenvalues
 //   below (keep · scale)² by inertia (CountBelow); the k dropped ones are at most
-//   ‖A T‖ ≤ ‖C Z‖ ‖R_Y⁻¹‖ + ‖E T‖.
+//   ‖A T‖ ≤ ‖C Z‖ ‖R_Y⁻¹‖ + ‖E T‖, and J̄ = Z R_Y⁻¹ differs from W⁺ B T by at most
+//   ‖W⁺‖ ‖C Z‖ ‖R_Y⁻¹‖, kept within the drop margin of J̄'s decisions.
 // W's rank (stability) and J̄'s (DOF, task) are decided as on the stack.
 #include <algorithm>
 #include <cmath>
@@ -271,6 +272,9 @@ bool FastAnalyzer::Impl::EvaluateByChains(const TaskReference& reference, Figure
     double stuck_rows_of_T = 0;
     for (int a : stuck_actives_) stuck_rows_of_T += T.row(a).squaredNorm();
     if (!(s_dropped / sigma_Y + std::sqrt(stuck_rows_of_T) < drop * scale_A)) return false;
+    // J̄ = Z R_Y⁻¹ is W⁺ B T only up to ‖W⁺‖ ‖C Z‖ ‖R_Y⁻¹‖: within the drop margin of
+    // J̄'s own decisions (ClearTask's scale ‖J_a‖ / σ_min(W), bounded below), or they could differ.
+    if (!(s_dropped / (sigma_Y * sigma_W) < drop * active_norm_ / sigma_W_upper)) return false;
   }
   // The kept ones: above keep · scale_A from the (k+1)-th smallest eigenvalue of KᵀK,
   // or, where σ_min(P) makes that bound too weak (an ill-conditioned chain), from
