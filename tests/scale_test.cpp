@@ -218,6 +218,44 @@ TEST_CASE("an analyzer reused across fault sets and poses gives a fresh analyzer
   CHECK(compared == 240);
 }
 
+TEST_CASE("an analyzer reused across fault sets and poses of a grasp gives a fresh analyzer's figures", "[scale]") {
+  // Chains of several actuators through the chain route: the cached variants
+  // redone after the mechanism moved in place (every axis point shifted and
+  // every axis turned a little, then Refresh).
+  std::mt19937 rng(17);
+  Mechanism m = test::RandomGrasp(40, rng);
+  FastAnalyzer reused(m, {});
+  const TaskReference ref = reused.Reference();
+  std::vector<FaultSet> sets;
+  for (int s = 0; s < 30; ++s) sets.push_back(test::RandomFaults(m, rng));
+  int compared = 0;
+  std::uniform_real_distribution<double> shift(-0.005, 0.005);
+  for (int pose = 0; pose < 3; ++pose) {
+    if (pose > 0) {
+      for (Chain& c : m.chains)
+        for (Joint& j : c.joints)
+          for (Axis& a : j.axes) {
+            a.p_BQ_B += Vector3d(shift(rng), shift(rng), shift(rng));
+            a.u_B = (a.u_B + Vector3d(shift(rng), shift(rng), shift(rng))).normalized();
+          }
+      reused.Refresh();
+    }
+    for (int round = 0; round < 2; ++round) {
+      for (const FaultSet& faults : sets) {
+        const FaultedState state = ApplyFaults(m, faults);
+        const FastAnalyzer::Figures a = reused.Evaluate(state, ref);
+        FastAnalyzer fresh(m, {});
+        const FastAnalyzer::Figures b = fresh.Evaluate(state, ref);
+        INFO("pose " << pose << ", round " << round << ", " << faults.size() << " faults");
+        CheckSame(a, b, 1e-9);
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared == 180);
+  CHECK(reused.svd_evaluations() < 18);  // the chain route, almost always
+}
+
 TEST_CASE("more stuck actuators than the chain route's stack holds: the SVD route decides", "[scale]") {
   std::mt19937 rng(11);
   const int struts = 60;
