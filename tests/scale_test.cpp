@@ -54,6 +54,33 @@ void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, d
   CHECK(Near(a.rate_utilization, b.rate_utilization, 1e-6));
 }
 
+// Each set twice per pose (the second from the cache), the poses after the first
+// reached by `move` (the mechanism edited in place) and Refresh: the reused
+// analyzer against a fresh one each time. Returns the evaluations compared.
+template <class Move>
+int CompareReusedWithFresh(Mechanism& m, FastAnalyzer& reused, const TaskReference& ref,
+                           const std::vector<FaultSet>& sets, Move move) {
+  int compared = 0;
+  for (int pose = 0; pose < 3; ++pose) {
+    if (pose > 0) {
+      move();
+      reused.Refresh();
+    }
+    for (int round = 0; round < 2; ++round) {
+      for (const FaultSet& faults : sets) {
+        const FaultedState state = ApplyFaults(m, faults);
+        const FastAnalyzer::Figures a = reused.Evaluate(state, ref);
+        FastAnalyzer fresh(m, {});
+        const FastAnalyzer::Figures b = fresh.Evaluate(state, ref);
+        INFO("pose " << pose << ", round " << round << ", " << faults.size() << " faults");
+        CheckSame(a, b, 1e-9);
+        ++compared;
+      }
+    }
+  }
+  return compared;
+}
+
 }  // namespace
 
 TEST_CASE("the chain route gives the SVD route's figures on platforms of 24–120 struts", "[scale]") {
@@ -193,28 +220,13 @@ TEST_CASE("an analyzer reused across fault sets and poses gives a fresh analyzer
   const TaskReference ref = reused.Reference();
   std::vector<FaultSet> sets;
   for (int s = 0; s < 40; ++s) sets.push_back(RandomStrutFaults(struts, rng, m));
-  int compared = 0;
   std::uniform_real_distribution<double> shift(-0.02, 0.02);
-  for (int pose = 0; pose < 3; ++pose) {
-    if (pose > 0) {  // move the platform in place: the cached variants are redone
-      Pose p = spec.home;
-      p.p_BP_B += Vector3d(shift(rng), shift(rng), shift(rng));
-      p.rpy = Vector3d(shift(rng), shift(rng), shift(rng));
-      SetHexapodPose(spec, p, m);
-      reused.Refresh();
-    }
-    for (int round = 0; round < 2; ++round) {  // each set twice: the second from the cache
-      for (const FaultSet& faults : sets) {
-        const FaultedState state = ApplyFaults(m, faults);
-        const FastAnalyzer::Figures a = reused.Evaluate(state, ref);
-        FastAnalyzer fresh(m, {});
-        const FastAnalyzer::Figures b = fresh.Evaluate(state, ref);
-        INFO("pose " << pose << ", round " << round << ", " << faults.size() << " faults");
-        CheckSame(a, b, 1e-9);
-        ++compared;
-      }
-    }
-  }
+  const int compared = CompareReusedWithFresh(m, reused, ref, sets, [&] {  // move the platform in place
+    Pose p = spec.home;
+    p.p_BP_B += Vector3d(shift(rng), shift(rng), shift(rng));
+    p.rpy = Vector3d(shift(rng), shift(rng), shift(rng));
+    SetHexapodPose(spec, p, m);
+  });
   CHECK(compared == 240);
 }
 
@@ -228,30 +240,15 @@ TEST_CASE("an analyzer reused across fault sets and poses of a grasp gives a fre
   const TaskReference ref = reused.Reference();
   std::vector<FaultSet> sets;
   for (int s = 0; s < 30; ++s) sets.push_back(test::RandomFaults(m, rng));
-  int compared = 0;
   std::uniform_real_distribution<double> shift(-0.005, 0.005);
-  for (int pose = 0; pose < 3; ++pose) {
-    if (pose > 0) {
-      for (Chain& c : m.chains)
-        for (Joint& j : c.joints)
-          for (Axis& a : j.axes) {
-            a.p_BQ_B += Vector3d(shift(rng), shift(rng), shift(rng));
-            a.u_B = (a.u_B + Vector3d(shift(rng), shift(rng), shift(rng))).normalized();
-          }
-      reused.Refresh();
-    }
-    for (int round = 0; round < 2; ++round) {
-      for (const FaultSet& faults : sets) {
-        const FaultedState state = ApplyFaults(m, faults);
-        const FastAnalyzer::Figures a = reused.Evaluate(state, ref);
-        FastAnalyzer fresh(m, {});
-        const FastAnalyzer::Figures b = fresh.Evaluate(state, ref);
-        INFO("pose " << pose << ", round " << round << ", " << faults.size() << " faults");
-        CheckSame(a, b, 1e-9);
-        ++compared;
-      }
-    }
-  }
+  const int compared = CompareReusedWithFresh(m, reused, ref, sets, [&] {
+    for (Chain& c : m.chains)
+      for (Joint& j : c.joints)
+        for (Axis& a : j.axes) {
+          a.p_BQ_B += Vector3d(shift(rng), shift(rng), shift(rng));
+          a.u_B = (a.u_B + Vector3d(shift(rng), shift(rng), shift(rng))).normalized();
+        }
+  });
   CHECK(compared == 180);
   CHECK(reused.svd_evaluations() < 18);  // the chain route, almost always
 }
