@@ -253,6 +253,39 @@ TEST_CASE("an analyzer reused across fault sets and poses of a grasp gives a fre
   CHECK(reused.svd_evaluations() < 18);  // the chain route, almost always
 }
 
+TEST_CASE("a large mechanism unstable from the start: the chain route defers to the SVD route", "[scale]") {
+  // 60 S-P-S struts whose lines all pass through the payload origin: their forces
+  // span no moment about it, so W has rank 3 and the nominal design already fails
+  // (the payload turns unactuated). Beyond the stack, the chain route must refuse.
+  std::mt19937 rng(23);
+  Mechanism m;
+  m.name = "concurrent struts";
+  m.p_BO_B = Vector3d(0, 0, 0.5);
+  for (int c = 0; c < 60; ++c) {
+    const Vector3d u = test::RandomUnit(rng);
+    Chain chain;
+    chain.name = "s" + std::to_string(c + 1);
+    chain.joints = {MakeSpherical("base", m.p_BO_B + 0.6 * u), MakePrismatic("act", -u, true),
+                    MakeSpherical("top", m.p_BO_B + 0.1 * u)};
+    m.chains.push_back(chain);
+  }
+  m.characteristic_length = DefaultCharacteristicLength(m);
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  for (const FaultSet& faults : {FaultSet{}, ParseFaultList(m, "s3-act"), ParseFaultList(m, "s5:lost")}) {
+    const FaultedState state = ApplyFaults(m, faults);
+    const std::uint64_t before = analyzer.svd_evaluations();
+    const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
+    CHECK(analyzer.svd_evaluations() == before + 1);  // not the chain route
+    const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+    INFO(faults.size() << " faults");
+    CheckSame(a, b, 1e-9);
+    CHECK_FALSE(a.stable);
+    CHECK_FALSE(a.tolerated());
+    CHECK(a.manipulability_ratio == 0);
+  }
+}
+
 TEST_CASE("more stuck actuators than the chain route's stack holds: the SVD route decides", "[scale]") {
   std::mt19937 rng(11);
   const int struts = 60;
