@@ -88,8 +88,8 @@ json Case(const std::string& name, const Mechanism& m, const FaultSet& faults) {
   c["stable"] = k.stable;
   c["task_available"] = dense.task.available;
   c["redundant"] = k.redundant_constraints;
-  c["J_T"] = Matrix(k.J_T);
-  c["J_C"] = Matrix(k.J_C);
+  c["J_T"] = Matrix(MatrixXd(k.J_T));
+  c["J_C"] = Matrix(MatrixXd(k.J_C));
   c["active"] = k.active_ids;
   c["passive"] = k.passive_ids;
   json stuck = json::array(), force = json::array(), velocity = json::array();

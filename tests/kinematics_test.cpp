@@ -71,17 +71,20 @@ TEST_CASE("J_T and J_C follow Wen & Wilfinger's block structure", "[kinematics]"
   const Mechanism m = test::CubicHexapod();
   const FaultedState s = ApplyFaults(m, ParseFaultList(m, "strut4-top"));
   const Kinematics k = SolveDense(m, s, {});
-  CHECK(k.J_T.rows() == 6);
-  CHECK(k.J_T.cols() == 42);
-  CHECK(k.J_C.rows() == 5 * 6 + 3);
+  // Stored sparse: a block row holds chain 1's and chain i's 6 × 7 entries only.
+  CHECK(k.J_C.nonZeros() <= 5 * 2 * 42 + 3);
+  const MatrixXd J_T = k.J_T, J_C = k.J_C;
+  CHECK(J_T.rows() == 6);
+  CHECK(J_T.cols() == 42);
+  CHECK(J_C.rows() == 5 * 6 + 3);
   const MatrixXd J1 = ChainJacobian(m.chains[0], m.p_BO_B, m.characteristic_length);
   const MatrixXd J3 = ChainJacobian(m.chains[2], m.p_BO_B, m.characteristic_length);
-  CHECK((k.J_T.leftCols(7) - J1).norm() == 0);
-  CHECK(k.J_T.rightCols(35).norm() == 0);
-  CHECK((k.J_C.block(6, 0, 6, 7) - J1).norm() == 0);
-  CHECK((k.J_C.block(6, 14, 6, 7) + J3).norm() == 0);
+  CHECK((J_T.leftCols(7) - J1).norm() == 0);
+  CHECK(J_T.rightCols(35).norm() == 0);
+  CHECK((J_C.block(6, 0, 6, 7) - J1).norm() == 0);
+  CHECK((J_C.block(6, 14, 6, 7) + J3).norm() == 0);
   // Stuck rows e_jᵀ for strut 4's top axes (θ indices 3·7 + 4..6).
-  for (int r = 0; r < 3; ++r) CHECK(k.J_C(30 + r, 21 + 4 + r) == 1.0);
+  for (int r = 0; r < 3; ++r) CHECK(J_C(30 + r, 21 + 4 + r) == 1.0);
 }
 
 TEST_CASE("random mechanisms: J̄ agrees with the constraint equation solved directly", "[kinematics]") {
@@ -95,9 +98,10 @@ TEST_CASE("random mechanisms: J̄ agrees with the constraint equation solved dir
     if (!k.stable || k.T.cols() == 0 || k.J_C.rows() == 0) continue;
     const VectorXd bar = VectorXd::Random(k.T.cols());
     const VectorXd rate_a = k.T * bar;
-    MatrixXd J_Cp(k.J_C.rows(), k.passive_ids.size()), J_Ca(k.J_C.rows(), k.active_ids.size());
-    for (size_t j = 0; j < k.passive_ids.size(); ++j) J_Cp.col(j) = k.J_C.col(k.passive_ids[j]);
-    for (size_t j = 0; j < k.active_ids.size(); ++j) J_Ca.col(j) = k.J_C.col(k.active_ids[j]);
+    const MatrixXd J_C = k.J_C;
+    MatrixXd J_Cp(J_C.rows(), k.passive_ids.size()), J_Ca(J_C.rows(), k.active_ids.size());
+    for (size_t j = 0; j < k.passive_ids.size(); ++j) J_Cp.col(j) = J_C.col(k.passive_ids[j]);
+    for (size_t j = 0; j < k.active_ids.size(); ++j) J_Ca.col(j) = J_C.col(k.active_ids[j]);
     const VectorXd rhs = -J_Ca * rate_a;
     const VectorXd rate_p = J_Cp.completeOrthogonalDecomposition().solve(rhs);
     CHECK((J_Cp * rate_p - rhs).norm() < 1e-8 * (1 + rhs.norm()));  // constraints honoured
@@ -126,7 +130,7 @@ TEST_CASE("random mechanisms: τ = T J̄ᵀ f balances f through some internal f
     for (size_t j = 0; j < k.active_ids.size(); ++j) lhs[k.active_ids[j]] = tau[j];
     // [τ; 0] − J_Tᵀ f must lie in range(J_Cᵀ): some f_C balances it.
     const VectorXd residual_target = lhs - k.J_T.transpose() * f;
-    const MatrixXd JCt = k.J_C.transpose();
+    const MatrixXd JCt = MatrixXd(k.J_C).transpose();
     const VectorXd f_C = JCt.completeOrthogonalDecomposition().solve(residual_target);
     CHECK((JCt * f_C - residual_target).norm() < 1e-8 * (1 + f.norm()));
     ++checked;

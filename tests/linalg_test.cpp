@@ -91,3 +91,30 @@ TEST_CASE("sign fixing makes the largest entry positive", "[linalg]") {
   CHECK(D(1, 0) == Approx(0.8));
   CHECK(D(0, 1) == Approx(0.9));
 }
+
+TEST_CASE("LeftAnnihilatorTimes = LeftAnnihilator of the full SVD times B, up to the left basis", "[linalg]") {
+  // The Gram (ᴸÃ B)ᵀ(ᴸÃ B) = Bᵀ(I − U_r U_rᵀ)B fixes everything a right null
+  // space and the singular values depend on; the row count is m − rank.
+  std::mt19937 rng(8);
+  std::normal_distribution<double> normal;
+  int checked = 0;
+  for (const auto& [m, rank_A] : {std::pair{40, 6}, {40, 4}, {6, 6}, {5, 5}, {60, 3}, {12, 6}}) {
+    const int n = 6;
+    MatrixXd A = MatrixXd::NullaryExpr(m, rank_A, [&] { return normal(rng); }) *
+                 MatrixXd::NullaryExpr(rank_A, n, [&] { return normal(rng); });
+    const MatrixXd B = MatrixXd::NullaryExpr(m, 9, [&] { return normal(rng); });
+    const Svd full = FullSvd(A), thin = ThinSvd(A);
+    INFO(m << " rows, rank " << rank_A);
+    CHECK(thin.U.cols() == std::min(m, n));
+    CHECK((thin.s - full.s).cwiseAbs().maxCoeff() < 1e-12 * full.s(0));
+    const int rank = DecideRank("test", "A", thin.s, thin.s(0), 1e-9).rank;
+    CHECK(rank == rank_A);
+    const MatrixXd expected = LeftAnnihilator(full, rank) * B, got = LeftAnnihilatorTimes(thin, rank, B);
+    REQUIRE(got.rows() == m - rank);
+    CHECK((got.transpose() * got - expected.transpose() * expected).cwiseAbs().maxCoeff() < 1e-10);
+    // And it annihilates A: ᴸÃ A = 0 (B = A).
+    CHECK(LeftAnnihilatorTimes(thin, rank, A).norm() < 1e-10 * full.s(0));  // norm: 0 rows when rank = m
+    ++checked;
+  }
+  CHECK(checked == 6);
+}

@@ -44,7 +44,7 @@ TEST_CASE("statics: eq. (11) [τ; 0] = J_Tᵀ f + J_Cᵀ f_C on random mechanism
     const StaticForces s = SolveStatics(k, f, tau_eta);
     REQUIRE(s.balanced);
     // Eq. (11), every row: actuated joints carry τ, passive ones nothing.
-    const VectorXd lhs = k.J_T.transpose() * f + k.J_C.transpose() * s.f_C;
+    const VectorXd lhs = MatrixXd(k.J_T).transpose() * f + MatrixXd(k.J_C).transpose() * s.f_C;
     const double scale = 1 + f.norm() + s.tau.norm();
     CHECK((Columns(lhs.transpose(), k.active_ids).transpose() - s.tau).norm() < 1e-9 * scale);
     CHECK(Columns(lhs.transpose(), k.passive_ids).norm() < 1e-9 * scale);
@@ -52,8 +52,9 @@ TEST_CASE("statics: eq. (11) [τ; 0] = J_Tᵀ f + J_Cᵀ f_C on random mechanism
     CHECK((k.T.transpose() * s.tau - k.Jbar.transpose() * f).norm() < 1e-9 * scale);
     CHECK((k.tau_eta_directions.transpose() * s.tau - tau_eta).norm() < 1e-9 * scale);
     // Eq. (22): f_C from τ and f in one closed form (its f_η part where resolvable).
-    const MatrixXd J_Tp = Columns(k.J_T, k.passive_ids), J_Ca = Columns(k.J_C, k.active_ids),
-                   J_Cp = Columns(k.J_C, k.passive_ids);
+    const MatrixXd J_T = k.J_T, J_C = k.J_C;
+    const MatrixXd J_Tp = Columns(J_T, k.passive_ids), J_Ca = Columns(J_C, k.active_ids),
+                   J_Cp = Columns(J_C, k.passive_ids);
     const Svd svd_Cp = FullSvd(J_Cp);
     const MatrixXd L_Cp = LeftAnnihilator(svd_Cp, k.rank_J_Cp.rank);
     const Svd svd_A = FullSvd(L_Cp * J_Ca);

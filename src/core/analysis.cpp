@@ -80,12 +80,18 @@ void Hexapod(const Mechanism& m, Analysis& a) {
   a.hexapod = h;
 }
 
-CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Options& options) {
+// `nominal` and `k` are the analyses without faults and with all of them: the
+// stuck-only set is one of the two unless the set mixes stuck joints with other
+// faults, and then it is solved (a large mechanism's solve is its cost).
+CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Options& options,
+                          const Kinematics& nominal, const Kinematics& k) {
   CountingEstimate c;
   FaultSet stuck_only;
   for (const Fault& f : faults)
     if (f.kind == FaultKind::kStuck) stuck_only.push_back(f);
-  c.n = Solve(m, ApplyFaults(m, stuck_only), options).redundant_constraints;
+  if (stuck_only.empty()) c.n = nominal.redundant_constraints;
+  else if (stuck_only.size() == faults.size()) c.n = k.redundant_constraints;
+  else c.n = Solve(m, ApplyFaults(m, stuck_only), options).redundant_constraints;
   const FaultedState state = ApplyFaults(m, faults);
   for (size_t ch = 0; ch < m.chains.size(); ++ch) {
     const Chain& chain = m.chains[ch];
@@ -292,7 +298,7 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
                     k.rank_J_C};
   // Resolvability (the last decision) is reported but does not decide the verdict.
   a.ill_conditioned = VerdictIllConditioned(k, figures);
-  a.counting = Counting(m, faults, options);
+  a.counting = Counting(m, faults, options, nominal, k);
   std::optional<CapacityFigures> capacity;
   if (ref.capacity.load || ref.capacity.rates) {
     capacity = EvaluateCapacity(m, ApplyFaults(m, faults), k, figures, ref);

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 
 #include "ocmb/io/report.hpp"
 
@@ -135,7 +136,10 @@ ordered_json ReportTree(const Analysis& a) {
 }
 
 void WriteJsonReport(const Analysis& analysis, std::ostream& out) {
-  out << ReportTree(analysis).dump(2) << "\n";
+  // Streamed, not dump()ed into one string first: a 2000-strut report is 200 MB of text.
+  const std::streamsize width = out.width();
+  out << std::setw(2) << ReportTree(analysis) << "\n";
+  out.width(width);
 }
 
 }  // namespace ocmb::io

@@ -4,6 +4,7 @@
 /// non-dimensionalised problem: lengths divided by the characteristic length
 /// L, so V = [ω; v/L] and prismatic rates are divided by L too.
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
@@ -39,12 +40,19 @@ MatrixXd ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L);
 /// The same into `J_i` (already 6 × axes): no allocation, for a per-cycle pose update.
 void ChainJacobian(const Chain& chain, const Vector3d& p_BO_B, double L, MatrixXd& J_i);
 
+using SparseMatrixXd = Eigen::SparseMatrix<double>;
+
+/// Dense copy of the columns `ids` of J_T or J_C: J_Ta, J_Tp, J_Ca, J_Cp of eq. (5)–(6).
+MatrixXd DenseColumns(const SparseMatrixXd& A, const std::vector<int>& ids);
+
 /// Everything of paper §2 for one fault set. Matrices are dimensionless.
 struct Kinematics {
   std::vector<std::string> joint_names;  ///< θ: one-axis joints of the present chains
   std::vector<int> active_ids, passive_ids;  ///< indices into θ
   std::vector<bool> active_is_prismatic;
-  MatrixXd J_T, J_C;                     ///< eq. (1)–(2): 6×n and m×n
+  /// eq. (1)–(2): 6×n and m×n, sparse (README "Conventions and choices": a block
+  /// row couples chain 1 and chain i only); empty on the fast path.
+  SparseMatrixXd J_T, J_C;
   RankDecision rank_J_Cp, rank_unactuated, rank_constrained, rank_Jbar, rank_J_C;
   MatrixXd unactuated_task_motion;       ///< 6×r orthonormal basis of range(J_Tp ᴿJ̃_Cp)
   MatrixXd J;                            ///< eq. (6): J_Ta − J_Tp J_Cp⁺ J_Ca, 6×n_a

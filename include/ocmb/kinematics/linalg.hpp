@@ -16,8 +16,32 @@ struct Svd {
   VectorXd s;
 };
 Svd FullSvd(const MatrixXd& A);
+/// The same, factoring a matrix the caller is done with in place (no copy).
+Svd FullSvd(MatrixXd&& A);
+/// Thin SVD: U of min(m, n) columns (a tall A's U would be rows²), V n × n.
+Svd ThinSvd(const MatrixXd& A);
+/// ᴸÃ B from A's thin SVD, ᴸÃ never formed: rows U's columns past `rank`, then
+/// an orthonormal basis of range(U)'s complement (Householder), times B. The
+/// same singular values and right singular vectors as LeftAnnihilator(full, rank) * B.
+MatrixXd LeftAnnihilatorTimes(const Svd& thin, int rank, const MatrixXd& B);
+/// s and V alone, U left empty: for a right null space, where U would be
+/// rows² of memory and most of the time.
+Svd RightSvd(MatrixXd&& A);
+/// A = U diag(s) Vᵀ with U and V applied instead of formed: s, Uᵀ C and D V,
+/// for C of A's rows and D of its columns (eq. 5–6 need J_Cp's factors only
+/// so: U_rᵀ J_Ca, ᴸJ̃_Cp J_Ca, J_Tp V_r and J_Tp ᴿJ̃_Cp). Bidiagonalization and
+/// implicit QR (LAPACK's dgebrd, dormbr, dbdsqr: dgesvd's own steps), so s is
+/// FullSvd's (small matrices take its Jacobi SVD); memory is A's, in place,
+/// plus C's and D's.
+struct AppliedSvd {
+  VectorXd s;       ///< min(m, n), descending
+  MatrixXd Ut_C;    ///< Uᵀ C: m × C's columns
+  MatrixXd D_V;     ///< D V: D's rows × n
+};
+AppliedSvd ApplySvd(MatrixXd&& A, const MatrixXd& C, const MatrixXd& D);
 /// The singular values of A alone (FullSvd's `s`, without U and V: for a rank decision).
 VectorXd SingularValues(const MatrixXd& A);
+VectorXd SingularValues(MatrixXd&& A);
 
 /// The ill-conditioned band (README "Conventions and choices"): a rank decision
 /// is fragile when a singular value lies within this factor of its threshold,

@@ -5,16 +5,6 @@
 
 namespace ocmb {
 
-namespace {
-
-MatrixXd Columns(const MatrixXd& A, const std::vector<int>& ids) {
-  MatrixXd out(A.rows(), ids.size());
-  for (size_t j = 0; j < ids.size(); ++j) out.col(j) = A.col(ids[j]);
-  return out;
-}
-
-}  // namespace
-
 StaticForces ActuatorForces(const Kinematics& k, const VectorXd& f, const VectorXd& tau_eta) {
   OCMB_DEMAND(f.size() == 6 && (tau_eta.size() == 0 || tau_eta.size() == k.tau_eta_directions.cols()));
   StaticForces s;
@@ -30,9 +20,8 @@ StaticForces ActuatorForces(const Kinematics& k, const VectorXd& f, const Vector
 StaticForces SolveStatics(const Kinematics& k, const VectorXd& f, const VectorXd& tau_eta) {
   OCMB_DEMAND(k.J_T.cols() == static_cast<Eigen::Index>(k.joint_names.size()));  // the dense form
   StaticForces s = ActuatorForces(k, f, tau_eta);
-  const MatrixXd J_Tp = Columns(k.J_T, k.passive_ids);
-  const MatrixXd J_Ca = Columns(k.J_C, k.active_ids), J_Cp = Columns(k.J_C, k.passive_ids);
-  const Svd svd_Cp = FullSvd(J_Cp);
+  const MatrixXd J_Tp = DenseColumns(k.J_T, k.passive_ids), J_Ca = DenseColumns(k.J_C, k.active_ids);
+  const Svd svd_Cp = FullSvd(DenseColumns(k.J_C, k.passive_ids));
   const int rank = k.rank_J_Cp.rank;
   const MatrixXd L_Cp = LeftAnnihilator(svd_Cp, rank);  // ᴸJ̃_Cp
   // Eq. (21): f_η = ((ᴸJ̃_Cp J_Ca)ᵀ)⁺ (τ − Jᵀ f), the minimum-norm one when

@@ -234,13 +234,14 @@ void Stability(const StackedChains& s, const Svd& svd_W, double tol, Kinematics&
 // B θ̇_a must lie in range(W), and the stuck actuators stay at rest.
 void ConstrainedActuators(const StackedChains& s, const Svd& svd_W, int rank_W, double tol, Kinematics& k) {
   const Eigen::Index n_a = s.B.cols(), stuck = static_cast<Eigen::Index>(s.stuck_actives.size());
-  const MatrixXd L_W = LeftAnnihilator(svd_W, rank_W);
-  MatrixXd A(L_W.rows() + stuck, n_a);
-  A.topRows(L_W.rows()) = L_W * s.B;
+  const MatrixXd L_W_B = LeftAnnihilatorTimes(svd_W, rank_W, s.B);  // ᴸW̃ B, ᴸW̃ never formed (rows²)
+  const Eigen::Index rows = L_W_B.rows();
+  MatrixXd A(rows + stuck, n_a);
+  A.topRows(rows) = L_W_B;
   A.bottomRows(stuck).setZero();
-  for (Eigen::Index i = 0; i < stuck; ++i) A(L_W.rows() + i, s.stuck_actives[static_cast<size_t>(i)]) = 1.0;
-  const Svd svd_A = FullSvd(A);
-  const double scale_A = A.rows() == 0 ? 0 : std::max(s.active_norm, stuck == 0 ? 0.0 : 1.0);
+  for (Eigen::Index i = 0; i < stuck; ++i) A(rows + i, s.stuck_actives[static_cast<size_t>(i)]) = 1.0;
+  const Svd svd_A = RightSvd(std::move(A));  // T and the τ_η directions are right singular vectors
+  const double scale_A = rows + stuck == 0 ? 0 : std::max(s.active_norm, stuck == 0 ? 0.0 : 1.0);
   k.rank_constrained = DecideRank("constrained_actuators", "[L(W)*B; E]", svd_A.s, scale_A, tol);
   k.redundant_constraints = k.rank_constrained.rank;
   k.case_number = k.redundant_constraints == 0 ? 1 : 2;
@@ -321,7 +322,7 @@ Kinematics FastAnalyzer::Impl::Solve(const FaultedState& state) {
   const int stuck_rows = static_cast<int>(ListAxes(mechanism_, state, k).size());
   k.rank_J_Cp = s.passive;
   k.rank_J_Cp.rank = static_cast<int>(k.passive_ids.size());
-  const Svd svd_W = FullSvd(s.W);
+  const Svd svd_W = ThinSvd(s.W);  // W: one row per wrench of every chain, 6 columns
   Stability(s, svd_W, tol, k);
   const int rank_W = 6 - k.rank_unactuated.rank;
   ConstrainedActuators(s, svd_W, rank_W, tol, k);

@@ -26,50 +26,109 @@ bool ByJacobi(const MatrixXd& A) { return A.cols() < kDivideAndConquerFrom && A.
 extern "C" void dgesvd_(const char* jobu, const char* jobvt, const int* m, const int* n, double* a, const int* lda,
                         double* s, double* u, const int* ldu, double* vt, const int* ldvt, double* work,
                         const int* lwork, int* info);
+extern "C" void dgebrd_(const int* m, const int* n, double* a, const int* lda, double* d, double* e, double* tauq,
+                        double* taup, double* work, const int* lwork, int* info);
+extern "C" void dormbr_(const char* vect, const char* side, const char* trans, const int* m, const int* n, const int* k,
+                        const double* a, const int* lda, const double* tau, double* c, const int* ldc, double* work,
+                        const int* lwork, int* info);
+extern "C" void dbdsqr_(const char* uplo, const int* n, const int* ncvt, const int* nru, const int* ncc, double* d,
+                        double* e, double* vt, const int* ldvt, double* u, const int* ldu, double* c, const int* ldc,
+                        double* work, int* info);
 
-// A = U diag(s) Vᵀ; `vectors` false: s only (U, V untouched).
-void Gesvd(const MatrixXd& A, bool vectors, Svd& out) {
-  const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols());
-  MatrixXd a = A;  // dgesvd overwrites its input
+// A = U diag(s) Vᵀ by Golub–Kahan bidiagonalization and implicit QR (dgesvd).
+// Which factors: U and V, V alone (most of dgesvd's time goes into applying
+// its rotations to U and V, and U is rows²), or neither. `a` is overwritten
+// (dgesvd works in place), so a caller that is done with its matrix hands it
+// over and no copy is made.
+enum class Factors { kUV, kThinUV, kV, kNone };  // kThinUV: U of min(m, n) columns
+void Gesvd(MatrixXd& a, Factors factors, Svd& out) {
+  const int m = static_cast<int>(a.rows()), n = static_cast<int>(a.cols());
+  const bool thin = factors == Factors::kThinUV;
+  const bool with_U = factors == Factors::kUV || thin, with_V = factors != Factors::kNone;
   out.s.resize(std::min(m, n));
   MatrixXd VT;
-  if (vectors) {
-    out.U.resize(m, m);
-    VT.resize(n, n);
-  }
-  const char* job = vectors ? "A" : "N";
-  const int ldu = vectors ? m : 1, ldvt = vectors ? n : 1;
+  if (with_U) out.U.resize(m, thin ? std::min(m, n) : m);
+  if (with_V) VT.resize(n, n);
+  const char* job_U = with_U ? (thin ? "S" : "A") : "N";
+  const char* job_V = with_V ? "A" : "N";
+  const int ldu = with_U ? m : 1, ldvt = with_V ? n : 1;
   double unused = 0, size = 0;
-  double* u = vectors ? out.U.data() : &unused;
-  double* vt = vectors ? VT.data() : &unused;
+  double* u = with_U ? out.U.data() : &unused;
+  double* vt = with_V ? VT.data() : &unused;
   int lwork = -1, info = 0;
-  dgesvd_(job, job, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, &size, &lwork, &info);
+  dgesvd_(job_U, job_V, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, &size, &lwork, &info);
   lwork = static_cast<int>(size);
   std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
-  dgesvd_(job, job, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, work.data(), &lwork, &info);
+  dgesvd_(job_U, job_V, &m, &n, a.data(), &m, out.s.data(), u, &ldu, vt, &ldvt, work.data(), &lwork, &info);
   OCMB_DEMAND(info == 0);  // info > 0: the QR iteration did not converge (LAPACK's 30·n sweeps)
-  if (vectors) out.V = VT.transpose();
+  if (with_V) {
+    VT.transposeInPlace();  // square: no second n × n
+    out.V = std::move(VT);
+  }
+}
+
+// Empty matrices and those ByJacobi take: true, with `out` filled.
+bool SvdWithoutLapack(const MatrixXd& A, Svd& out) {
+  const Eigen::Index m = A.rows(), n = A.cols();
+  if (m == 0 || n == 0) {
+    out.U = MatrixXd::Identity(m, m);
+    out.V = MatrixXd::Identity(n, n);
+    out.s = VectorXd::Zero(0);
+    return true;
+  }
+  if (!ByJacobi(A)) return false;
+  const small::Svd svd(small::Matrix(A), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  out.U = svd.matrixU();
+  out.V = svd.matrixV();
+  out.s = svd.singularValues();
+  return true;
 }
 
 }  // namespace
 
 Svd FullSvd(const MatrixXd& A) {
   Svd out;
-  const Eigen::Index m = A.rows(), n = A.cols();
-  if (m == 0 || n == 0) {
-    out.U = MatrixXd::Identity(m, m);
-    out.V = MatrixXd::Identity(n, n);
-    out.s = VectorXd::Zero(0);
+  if (SvdWithoutLapack(A, out)) return out;
+  MatrixXd a = A;
+  Gesvd(a, Factors::kUV, out);
+  return out;
+}
+
+Svd FullSvd(MatrixXd&& A) {
+  Svd out;
+  if (!SvdWithoutLapack(A, out)) Gesvd(A, Factors::kUV, out);
+  return out;
+}
+
+Svd ThinSvd(const MatrixXd& A) {
+  Svd out;
+  if (SvdWithoutLapack(A, out)) {
+    out.U.conservativeResize(A.rows(), std::min(A.rows(), A.cols()));  // its first columns
     return out;
   }
-  if (ByJacobi(A)) {
-    const small::Svd svd(small::Matrix(A), Eigen::ComputeFullU | Eigen::ComputeFullV);
-    out.U = svd.matrixU();
-    out.V = svd.matrixV();
-    out.s = svd.singularValues();
-    return out;
+  MatrixXd a = A;
+  Gesvd(a, Factors::kThinUV, out);
+  return out;
+}
+
+MatrixXd LeftAnnihilatorTimes(const Svd& thin, int rank, const MatrixXd& B) {
+  const Eigen::Index m = thin.U.rows(), q = thin.U.cols();
+  OCMB_DEMAND(B.rows() == m && rank <= q);
+  MatrixXd out(m - rank, B.cols());
+  out.topRows(q - rank) = thin.U.rightCols(q - rank).transpose() * B;
+  if (m > q) {
+    // range(U)'s complement: the last m − q columns of the Householder Q of U.
+    const Eigen::HouseholderQR<MatrixXd> qr(thin.U);
+    const MatrixXd QtB = qr.householderQ().transpose() * B;
+    out.bottomRows(m - q) = QtB.bottomRows(m - q);
   }
-  Gesvd(A, true, out);
+  return out;
+}
+
+Svd RightSvd(MatrixXd&& A) {
+  Svd out;
+  if (!SvdWithoutLapack(A, out)) Gesvd(A, Factors::kV, out);
+  else out.U.resize(0, 0);  // the same contract on every size
   return out;
 }
 
@@ -96,9 +155,74 @@ RankDecision DecideRank(const std::string& what, const std::string& matrix, cons
 VectorXd SingularValues(const MatrixXd& A) {
   if (A.size() == 0) return VectorXd::Zero(0);
   if (ByJacobi(A)) return small::Svd(small::Matrix(A)).singularValues();
+  MatrixXd a = A;
+  return SingularValues(std::move(a));
+}
+
+VectorXd SingularValues(MatrixXd&& A) {
+  if (A.size() == 0) return VectorXd::Zero(0);
+  if (ByJacobi(A)) return small::Svd(small::Matrix(A)).singularValues();
   Svd values;
-  Gesvd(A, false, values);
+  Gesvd(A, Factors::kNone, values);
   return values.s;
+}
+
+namespace {
+
+// C := Qᵀ C (vect "Q", side "L", trans "T") or C := C P (vect "P", side "R",
+// trans "N") with dgebrd's Q or P, held in `a`; `k` as dormbr defines it.
+void ApplyBidiagonalFactor(const char* vect, const char* side, const char* trans, int k, const MatrixXd& a,
+                           const VectorXd& tau, MatrixXd& c) {
+  if (c.size() == 0) return;
+  const int rows = static_cast<int>(c.rows()), cols = static_cast<int>(c.cols()), lda = static_cast<int>(a.rows());
+  double size = 0;
+  int lwork = -1, info = 0;
+  dormbr_(vect, side, trans, &rows, &cols, &k, a.data(), &lda, tau.data(), c.data(), &rows, &size, &lwork, &info);
+  lwork = static_cast<int>(size);
+  std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
+  dormbr_(vect, side, trans, &rows, &cols, &k, a.data(), &lda, tau.data(), c.data(), &rows, work.data(), &lwork, &info);
+  OCMB_DEMAND(info == 0);
+}
+
+}  // namespace
+
+AppliedSvd ApplySvd(MatrixXd&& A, const MatrixXd& C, const MatrixXd& D) {
+  OCMB_DEMAND(C.rows() == A.rows() && D.cols() == A.cols());
+  AppliedSvd out;
+  out.Ut_C = C;
+  out.D_V = D;
+  const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols()), q = std::min(m, n);
+  out.s = VectorXd::Zero(q);
+  if (q == 0) return out;
+  if (ByJacobi(A)) {  // small: FullSvd's one-sided Jacobi, the factors formed (they are small)
+    const Svd svd = FullSvd(A);
+    out.s = svd.s;
+    out.Ut_C = svd.U.transpose() * C;
+    out.D_V = D * svd.V;
+    return out;
+  }
+  // A = Q B Pᵀ, B bidiagonal (upper when m ≥ n, lower otherwise: A = Q [B 0] Pᵀ).
+  VectorXd e = VectorXd::Zero(q), tauq(q), taup(q);
+  double size = 0;
+  int lwork = -1, info = 0;
+  dgebrd_(&m, &n, A.data(), &m, out.s.data(), e.data(), tauq.data(), taup.data(), &size, &lwork, &info);
+  lwork = static_cast<int>(size);
+  std::vector<double> work(static_cast<size_t>(std::max(lwork, 1)));
+  dgebrd_(&m, &n, A.data(), &m, out.s.data(), e.data(), tauq.data(), taup.data(), work.data(), &lwork, &info);
+  OCMB_DEMAND(info == 0);
+  ApplyBidiagonalFactor("Q", "L", "T", n, A, tauq, out.Ut_C);  // Qᵀ C
+  ApplyBidiagonalFactor("P", "R", "N", m, A, taup, out.D_V);   // D P
+  // B = U_B Σ V_Bᵀ by implicit QR (dgesvd's dbdsqr), sorted descending, with
+  // U_Bᵀ applied to the first q rows of Qᵀ C and V_B to the first q columns of D P.
+  MatrixXd VT = out.D_V.leftCols(q).transpose();  // q × D's rows
+  const int ncvt = static_cast<int>(VT.cols()), ncc = static_cast<int>(C.cols()), nru = 0, one = 1;
+  std::vector<double> rotations(4 * static_cast<size_t>(q));
+  double unused = 0;
+  dbdsqr_(m >= n ? "U" : "L", &q, &ncvt, &nru, &ncc, out.s.data(), e.data(), ncvt > 0 ? VT.data() : &unused, &q,
+          &unused, &one, ncc > 0 ? out.Ut_C.data() : &unused, &m, rotations.data(), &info);
+  OCMB_DEMAND(info == 0);  // info > 0: the QR iteration did not converge (LAPACK's 30·n sweeps)
+  out.D_V.leftCols(q) = VT.transpose();
+  return out;
 }
 
 double SpectralNorm(const MatrixXd& A) { return A.size() == 0 ? 0.0 : SingularValues(A)(0); }
