@@ -166,7 +166,7 @@ BENCHMARK(BM_Capacity)->Args({6, 0})->Args({8, 0})->Args({6, 1})->Args({8, 1})->
     ->Args({50, 0})->Args({50, 1});
 BENCHMARK(BM_SolveFast)->Arg(6);
 BENCHMARK(BM_AnalysisCold)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
-BENCHMARK(BM_AnalysisDense)->Arg(6)->Arg(8)->Arg(12)->Arg(24);
+BENCHMARK(BM_AnalysisDense)->Arg(6)->Arg(8)->Arg(12)->Arg(24)->Arg(200);
 
 class Collector : public benchmark::BenchmarkReporter {
  public:
@@ -203,11 +203,12 @@ double LostScanSeconds(const Mechanism& m, int k, std::uint64_t& sets) {
   return ScanSeconds(m, o, sets);
 }
 
-// The peak RSS of a process that builds the 2000-strut platform and analyses
-// one fault set (this program run with --analysis-rss, below), in MB.
-double AnalysisRssMb(const char* self) {
-  char flag[] = "--analysis-rss";
-  char* argv[] = {const_cast<char*>(self), flag, nullptr};
+// The peak RSS of a process that builds a platform and analyses one fault set
+// (this program run with `flag`, below: --analysis-rss the 2000-strut fast one,
+// --dense-rss the 200-strut dense one), in MB.
+double AnalysisRssMb(const char* self, const char* flag_text) {
+  std::string flag = flag_text;
+  char* argv[] = {const_cast<char*>(self), flag.data(), nullptr};
   pid_t pid = 0;
   if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv, environ) != 0) return -1;
   int status = 0;
@@ -222,6 +223,13 @@ int AnalyseLargePlatform() {
   const TaskReference ref = analyzer.Reference();
   const FastAnalyzer::Figures f = analyzer.Evaluate(ApplyFaults(m, ParseFaultList(m, "s4-actuator")), ref);
   return f.dof == 5 && analyzer.svd_evaluations() == 0 ? 0 : 1;  // the stuck strut holds one DOF
+}
+
+// The paper's dense form on 200 struts: J_C sparse, J_Cp's factors applied, never formed.
+int AnalyseDensePlatform() {
+  const Mechanism m = Platform(200);
+  const Kinematics k = SolveDense(m, ApplyFaults(m, ParseFaultList(m, "s4-actuator")), {});
+  return k.dof == 5 && k.redundant_constraints == 195 ? 0 : 1;
 }
 
 // README "Reliability": the UW (cubic) hexapod, every kind at joint granularity,
@@ -270,6 +278,11 @@ double CertifySeconds(const Certification*& out) {
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--analysis-rss") return AnalyseLargePlatform();
+  if (argc == 2 && std::string(argv[1]) == "--dense-rss") return AnalyseDensePlatform();
+  // Peak RSS first: a child spawned later inherits the high-water mark of the
+  // parent's address space at the spawn (vfork), which the benchmarks below raise.
+  const double rss_fast_mb = AnalysisRssMb(argv[0], "--analysis-rss");
+  const double rss_dense_mb = AnalysisRssMb(argv[0], "--dense-rss");
   benchmark::Initialize(&argc, argv);
   Collector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
@@ -307,7 +320,10 @@ int main(int argc, char** argv) {
   const double count = std::size(kLargeStruts);
   std::printf("analysis_cost_exponent_6_to_2000_struts: %.2f\n", (count * sxy - sx * sy) / (count * sxx - sx * sx));
   std::printf("analysis_us_per_strut_max_over_min: %.2f\n", per_strut_max / per_strut_min);
-  std::printf("analysis_rss_mb_2000_struts: %.1f\n", AnalysisRssMb(argv[0]));
+  std::printf("analysis_rss_mb_2000_struts: %.1f\n", rss_fast_mb);
+  // The dense reference path at scale (README "Large mechanisms").
+  std::printf("analysis_dense_s_200_struts: %.3f\n", us("BM_AnalysisDense/200") * 1e-6);
+  std::printf("analysis_dense_rss_mb_200_struts: %.1f\n", rss_dense_mb);
   double gx = 0, gy = 0, gxx = 0, gxy = 0, per_chain_min = 1e300, per_chain_max = 0;
   for (int n : kGraspChains) {
     const double t = us("BM_AnalysisGrasp/" + std::to_string(n)), x = std::log(n), y = std::log(t);
