@@ -143,7 +143,7 @@ void FastAnalyzer::Impl::FillVariant(int chain, const std::vector<bool>& stuck, 
 
 void FastAnalyzer::Impl::FactorVariant(int chain, Variant& v) const {
   const MatrixXd& J_i = J_[chain];
-  v.exact_margins = v.complete = false;
+  v.exact_margins = v.complete = v.chain_factors.made = false;
   v.generation = generation_;
   const bool on_stack = v.passive_axes.size() <= small::kMax && v.active_axes.size() <= small::kMax;
   Eigen::Matrix<double, 1, 6> line;

@@ -150,6 +150,64 @@ Eigen::Index FastAnalyzer::Impl::CountBelow(const Eigen::Matrix<double, 6, 6>& R
   return below;
 }
 
+// A variant's ChainFactors (fast_impl.hpp): B_i = Q_i R_i for σ_min(P) and the
+// rows g_i of G R_W; for each stuck actuator H̃'s column (row `slot` of P⁻¹ over
+// its norm D_j); the free actuators' rates R_F⁻¹ g_F and the constraint rows.
+const FastAnalyzer::Impl::ChainFactors& FastAnalyzer::Impl::MadeFactors(const Variant& v) {
+  ChainFactors& f = v.chain_factors;
+  if (f.made) return f;
+  f.made = true;
+  f.usable = false;
+  const Eigen::Index m = v.W.rows(), a = static_cast<Eigen::Index>(v.active_axes.size());
+  const Eigen::Index n_s = static_cast<Eigen::Index>(v.stuck_slots.size());
+  if (a == 0) {  // a passive chain: every wrench row a constraint
+    f.constraints = v.W;
+    f.rates.resize(0, 6);
+    f.G_S.resize(0, 6);
+    f.HtH.resize(0, 0);
+    f.gram.setZero();
+    f.sigma = std::numeric_limits<double>::infinity();
+    f.D_min = 1;
+    f.usable = true;
+    return f;
+  }
+  std::vector<int> all, free;
+  for (int j = 0; j < a; ++j) {
+    all.push_back(j);
+    if (!v.IsStuck(j)) free.push_back(j);
+  }
+  const Eigen::Index a_F = static_cast<Eigen::Index>(free.size());
+  small::Vector tau;
+  Square R_inverse, R_F_inverse;
+  const ChainRows QtBW = FactorChain(v.W, v.B, all, tau);
+  f.sigma = small::InvertTriangle(QtBW, a, R_inverse);
+  if (!(f.sigma > 0)) return f;
+  const auto g = QtBW.block(0, a, a, 6);
+  f.gram.noalias() = g.transpose() * g;
+  f.G_S.resize(n_s, 6);
+  f.HtH.resize(n_s, n_s);
+  f.D_min = 1;
+  for (Eigen::Index s = 0; s < n_s; ++s) {
+    const int slot = v.stuck_slots[static_cast<size_t>(s)];
+    const double D = R_inverse.row(slot).norm();
+    f.D_min = std::min(f.D_min, D);
+    f.G_S.row(s) = R_inverse.row(slot) * g / D;
+    for (Eigen::Index t = 0; t <= s; ++t) {
+      const int other = v.stuck_slots[static_cast<size_t>(t)];
+      f.HtH(s, t) = f.HtH(t, s) = R_inverse.row(slot).dot(R_inverse.row(other)) / (D * R_inverse.row(other).norm());
+    }
+  }
+  // The free actuators: θ̇_iF = R_F⁻¹ g_F V, the rest of W_i a constraint.
+  const ChainRows QtFBW = a_F == a ? QtBW : FactorChain(v.W, v.B, free, tau);
+  if (a_F > 0 && !(small::InvertTriangle(QtFBW, a_F, R_F_inverse) > 0)) return f;
+  f.rates = ChainFactors::Rows::Zero(a, 6);
+  for (Eigen::Index j = 0; j < a_F; ++j)
+    f.rates.row(free[static_cast<size_t>(j)]) = R_F_inverse.row(j) * QtFBW.block(0, a_F, a_F, 6);
+  f.constraints = QtFBW.block(a_F, a_F, m - a_F, 6);
+  f.usable = true;
+  return f;
+}
+
 bool FastAnalyzer::Impl::EvaluateByChains(const TaskReference& reference, Figures& f, Maps* maps) const {
   // Chains that hold nothing (no wrench row) must have no actuator either (it
   // would move freely: an internal motion), and each chain's actuators at most
@@ -187,56 +245,27 @@ bool FastAnalyzer::Impl::EvaluateByChains(const TaskReference& reference, Figure
   if (!(sigma_W > keep * norm_W)) return false;
   const double sigma_W_upper = X.diagonal().head(6).cwiseAbs().minCoeff();
 
-  // Per chain: the constraint rows C, the rate rows M, the rows g_i = Q_iᵀ W_i of
-  // G R_W gathered as GᵀG, the stuck actuators' rows of H̃ᵀG R_W (G_S_raw) and
-  // H̃ᵀH̃, and the bounds on σ_min(P) and min D.
-  MatrixXd C(c_rows, 6), M = MatrixXd::Zero(n, 6);
+  // Per chain (its factors made once per pose, MadeFactors): the constraint rows
+  // C, the rate rows M, GᵀG R_W's part, the stuck actuators' rows of H̃ᵀG R_W
+  // (G_S_raw) and H̃ᵀH̃, and the bounds on σ_min(P) and min D.
+  MatrixXd C(c_rows, 6), M(n, 6);
   small::SixCols G_S_raw(n_stuck, 6);
   small::Matrix HtH = small::Matrix::Zero(n_stuck, n_stuck);
   Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
   double sigma_P = std::numeric_limits<double>::infinity(), D_min = 1;
-  std::vector<int> all, free;
-  Square R_inverse, R_F_inverse;
   for (Eigen::Index i = 0, c = 0, s = 0, row = 0; i < static_cast<Eigen::Index>(variants_.size()); ++i) {
-    const Variant& v = *variants_[static_cast<size_t>(i)];
-    const Eigen::Index m = v.W.rows(), a = static_cast<Eigen::Index>(v.active_axes.size());
-    all.clear();
-    free.clear();
-    for (int j = 0; j < a; ++j) {
-      all.push_back(j);
-      if (!v.IsStuck(j)) free.push_back(j);
-    }
-    const Eigen::Index a_F = static_cast<Eigen::Index>(free.size());
-    if (a > 0) {  // B_i = Q_i R_i: P's block and U_B's
-      const ChainRows QtBW = FactorChain(v.W, v.B, all, tau);
-      const double sigma = small::InvertTriangle(QtBW, a, R_inverse);
-      if (!(sigma > 0)) return false;
-      sigma_P = std::min(sigma_P, sigma);
-      const auto g = QtBW.block(0, a, a, 6);
-      gram.noalias() += g.transpose() * g;
-      const Eigen::Index s0 = s;
-      for (int slot : v.stuck_slots) {  // H̃'s column: row `slot` of P⁻¹ over its norm D_j
-        const double D = R_inverse.row(slot).norm();
-        D_min = std::min(D_min, D);
-        G_S_raw.row(s) = R_inverse.row(slot) * g / D;
-        for (Eigen::Index t = s0; t <= s; ++t) {
-          const int other = v.stuck_slots[static_cast<size_t>(t - s0)];
-          const double h = R_inverse.row(slot).dot(R_inverse.row(other)) /
-                           (D * R_inverse.row(other).norm());
-          HtH(s, t) = HtH(t, s) = h;
-        }
-        ++s;
-      }
-      // The free actuators: θ̇_iF = R_F⁻¹ g_F V, the rest of W_i a constraint.
-      const ChainRows QtFBW = a_F == a ? QtBW : FactorChain(v.W, v.B, free, tau);
-      if (a_F > 0 && !(small::InvertTriangle(QtFBW, a_F, R_F_inverse) > 0)) return false;
-      for (Eigen::Index j = 0; j < a_F; ++j)
-        M.row(row + free[static_cast<size_t>(j)]) = R_F_inverse.row(j) * QtFBW.block(0, a_F, a_F, 6);
-      C.middleRows(c, m - a_F) = QtFBW.block(a_F, a_F, m - a_F, 6);
-    } else {
-      C.middleRows(c, m) = v.W;  // a passive chain: every wrench row a constraint
-    }
-    c += m - a_F;
+    const ChainFactors& cf = MadeFactors(*variants_[static_cast<size_t>(i)]);
+    if (!cf.usable) return false;
+    const Eigen::Index a = cf.rates.rows(), s_i = cf.G_S.rows(), r_i = cf.constraints.rows();
+    sigma_P = std::min(sigma_P, cf.sigma);
+    D_min = std::min(D_min, cf.D_min);
+    gram += cf.gram;
+    G_S_raw.middleRows(s, s_i) = cf.G_S;
+    HtH.block(s, s, s_i, s_i) = cf.HtH;
+    M.middleRows(row, a) = cf.rates;
+    C.middleRows(c, r_i) = cf.constraints;
+    s += s_i;
+    c += r_i;
     row += a;
   }
   const double scale_A = std::max(active_norm_, n_stuck > 0 ? 1.0 : 0.0);

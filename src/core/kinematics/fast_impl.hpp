@@ -64,6 +64,21 @@ class FastAnalyzer::Impl {
     MatrixXd W_all;                 ///< rows spanning N(J_i'ᵀ), J_i' = every non-stuck column
     int free_axes = 0;              ///< non-stuck axes
     int free_rank = 0;              ///< rank J_i'
+    /// The chain route's factors of this variant's [B W] (fast_chains.cpp), made
+    /// there on first use at each pose: a scan factors a chain once, not once a set.
+    struct ChainFactors {
+      using Rows = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
+      bool made = false;
+      bool usable = false;            ///< B_i and B_iF of full column rank
+      double sigma = 0;               ///< 1/‖R_i⁻¹‖_F ≤ σ_min(B_i), B_i = Q_i R_i
+      Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();  ///< g_iᵀg_i, g_i = Q_iᵀ W_i
+      Rows G_S;                       ///< per stuck actuator its row of H̃ᵀ G R_W
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> HtH;  ///< H̃ᵀH̃ among them
+      double D_min = 1;               ///< min(1, their D_j = ‖e_jᵀ R_i⁻¹‖)
+      Rows rates;                     ///< a rows: θ̇_j = rates.row(j) V (0 for the stuck)
+      Rows constraints;               ///< U⊥ᵀ W_i: the rows V must satisfy
+    };
+    mutable ChainFactors chain_factors;
     bool IsStuck(int slot) const {
       return std::find(stuck_slots.begin(), stuck_slots.end(), slot) != stuck_slots.end();
     }
@@ -85,6 +100,9 @@ class FastAnalyzer::Impl {
   /// Beyond the stack, when every present chain's actuators move the payload
   /// (struts, fingers, arms): the same certified decisions in O(n) (fast_chains.cpp).
   bool EvaluateByChains(const TaskReference& reference, Figures& figures, Maps* maps) const;
+  /// A variant's chain-route factors, made on first use at each pose (fast_chains.cpp).
+  using ChainFactors = Variant::ChainFactors;
+  static const ChainFactors& MadeFactors(const Variant& v);
   /// The chain route's exact count of the eigenvalues of AᵀA below μ; −1 when unsure.
   Eigen::Index CountBelow(const Eigen::Matrix<double, 6, 6>& R_W_inverse, double mu) const;
   Figures EvaluateBySvd(const TaskReference& reference, Maps* maps) const;
