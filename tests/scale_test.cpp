@@ -57,6 +57,22 @@ void CheckSame(const FastAnalyzer::Figures& a, const FastAnalyzer::Figures& b, d
 // Each set twice per pose (the second from the cache), the poses after the first
 // reached by `move` (the mechanism edited in place) and Refresh: the reused
 // analyzer against a fresh one each time. Returns the evaluations compared.
+// Evaluates `state` by the route Evaluate picks and by the SVD route, checks the
+// figures agree, and says whether the clear (chain) route decided it.
+struct RoutePair {
+  FastAnalyzer::Figures figures, svd;
+  bool by_clear_route = false;
+};
+RoutePair CompareWithSvdRoute(FastAnalyzer& analyzer, const FaultedState& state, const TaskReference& ref) {
+  RoutePair pair;
+  const std::uint64_t before = analyzer.clear_evaluations();
+  pair.figures = analyzer.Evaluate(state, ref);
+  pair.by_clear_route = analyzer.clear_evaluations() > before;
+  pair.svd = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
+  CheckSame(pair.figures, pair.svd, 1e-9);
+  return pair;
+}
+
 template <class Move>
 int CompareReusedWithFresh(Mechanism& m, FastAnalyzer& reused, const TaskReference& ref,
                            const std::vector<FaultSet>& sets, Move move) {
@@ -99,13 +115,10 @@ TEST_CASE("the chain route gives the SVD route's figures on platforms of 24–12
     const int sets = capacity ? 12 : 40;
     for (int s = 0; s < sets; ++s) {
       const FaultSet faults = RandomStrutFaults(struts, rng, m);
-      const FaultedState state = ApplyFaults(m, faults);
-      const std::uint64_t before = analyzer.clear_evaluations();
-      const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
-      by_struts += analyzer.clear_evaluations() > before ? 1 : 0;
-      const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
       INFO("platform " << platform << " (" << struts << " struts), set " << s << ", " << faults.size() << " faults");
-      CheckSame(a, b, 1e-9);
+      const RoutePair pair = CompareWithSvdRoute(analyzer, ApplyFaults(m, faults), ref);
+      const FastAnalyzer::Figures& a = pair.figures;
+      by_struts += pair.by_clear_route ? 1 : 0;
       ++compared;
       with_capacity += capacity ? 1 : 0;
       failing += a.tolerated() ? 0 : 1;
@@ -143,13 +156,10 @@ TEST_CASE("the chain route gives the SVD route's figures on grasps and teams of 
     const int sets = capacity ? 10 : 30;
     for (int s = 0; s < sets; ++s) {
       const FaultSet faults = test::RandomFaults(m, rng);
-      const FaultedState state = ApplyFaults(m, faults);
-      const std::uint64_t before = analyzer.clear_evaluations();
-      const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
-      by_chains += analyzer.clear_evaluations() > before ? 1 : 0;
-      const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
       INFO("mechanism " << mechanism << " (" << chains << " chains), set " << s << ", " << faults.size() << " faults");
-      CheckSame(a, b, 1e-9);
+      const RoutePair pair = CompareWithSvdRoute(analyzer, ApplyFaults(m, faults), ref);
+      const FastAnalyzer::Figures& a = pair.figures;
+      by_chains += pair.by_clear_route ? 1 : 0;
       ++compared;
       with_capacity += capacity ? 1 : 0;
       failing += a.tolerated() ? 0 : 1;
@@ -191,13 +201,10 @@ TEST_CASE("the chain route leaves a finger near its singularity to the SVD route
     FastAnalyzer analyzer(m, {});
     const TaskReference ref = analyzer.Reference();
     for (const FaultSet& faults : {FaultSet{}, ParseFaultList(m, "c3-j1"), ParseFaultList(m, "c1-j1")}) {
-      const FaultedState state = ApplyFaults(m, faults);
-      const std::uint64_t before = analyzer.clear_evaluations();
-      const FastAnalyzer::Figures a = analyzer.Evaluate(state, ref);
-      const bool chains = analyzer.clear_evaluations() > before;
-      const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
       INFO("ε = " << eps << ", " << faults.size() << " faults");
-      CheckSame(a, b, 1e-9);
+      const RoutePair pair = CompareWithSvdRoute(analyzer, ApplyFaults(m, faults), ref);
+      const FastAnalyzer::Figures& b = pair.svd;
+      const bool chains = pair.by_clear_route;
       ++compared;
       by_chains += chains ? 1 : 0;
       ill += b.ill_conditioned ? 1 : 0;
