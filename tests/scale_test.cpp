@@ -287,6 +287,13 @@ TEST_CASE("a large mechanism unstable from the start: the chain route defers to 
     const FastAnalyzer::Figures b = analyzer.Evaluate(state, ref, FastAnalyzer::Route::kSvd);
     INFO(faults.size() << " faults");
     CheckSame(a, b, 1e-9);
+    // The paper's dense form (J_Cp's factors applied, LAPACK-sized and rank-deficient:
+    // each S-S strut spins about its line) says the same: the three rotations unactuated.
+    const Kinematics dense = SolveDense(m, state, {}), fast = analyzer.Solve(state);
+    CHECK_FALSE(dense.stable);
+    CHECK(dense.unactuated_task_motion.cols() == 3);
+    CHECK(test::Gap(dense.unactuated_task_motion, fast.unactuated_task_motion) < 1e-9);
+    CHECK(dense.dof == fast.dof);
     CHECK_FALSE(a.stable);
     CHECK_FALSE(a.tolerated());
     CHECK(a.manipulability_ratio == 0);
