@@ -2,6 +2,10 @@
 // and axis resolved by the library's own frame semantics into the model frame.
 #include <sdf/sdf.hh>
 
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
 #include "model_graph.hpp"
 #include "sdf_reader.hpp"
 
@@ -24,6 +28,33 @@ int LineOf(const sdf::ElementPtr& e) {
   while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
   if (errors.size() > 1) message += " (and " + std::to_string(errors.size() - 1) + " more error(s))";
   Fail(file, e.LineNumber() ? *e.LineNumber() : 0, message);
+}
+
+// The 1-based line of the first <sdf element, or 0.
+int LineOfSdfElement(const std::string& text) {
+  for (size_t at = text.find("<sdf"); at != std::string::npos; at = text.find("<sdf", at + 1)) {
+    const char next = at + 4 < text.size() ? text[at + 4] : ' ';
+    if (std::isspace(static_cast<unsigned char>(next)) || next == '>')
+      return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  }
+  return 0;
+}
+
+// libsdformat reports a bad file as sdf::Errors, except that its version
+// converter throws std::invalid_argument (from std::stoi) when <sdf version>
+// is not numbers ("x.8", "1.x", ".8"). Any exception becomes an InputError.
+sdf::Errors LoadRoot(sdf::Root& root, const std::string& text, const sdf::ParserConfig& config, const std::string& file) {
+  try {
+    return root.LoadSdfString(text, config);
+  } catch (const std::invalid_argument& e) {
+    Fail(file, LineOfSdfElement(text),
+         std::string("<sdf> version: libsdformat threw std::invalid_argument (") + e.what() +
+             ") reading the file; it does so when the version attribute is not MAJOR.MINOR: write the SDFormat version "
+             "the file follows, such as version=\"1.9\"");
+  } catch (const std::exception& e) {
+    Fail(file, 0, std::string("SDFormat: libsdformat threw an exception (") + e.what() +
+                      ") reading the file instead of reporting an error; check the file against the SDFormat specification");
+  }
 }
 
 const sdf::Model* ChooseModel(const sdf::Root& root, const std::string& file, const std::string& wanted) {
@@ -53,7 +84,7 @@ ModelGraph ReadSdf(const std::string& text, const std::string& file, const Impor
   config.SetWarningsPolicy(sdf::EnforcementPolicy::LOG);
   config.SetDeprecatedElementsPolicy(sdf::EnforcementPolicy::LOG);
   sdf::Root root;
-  const sdf::Errors errors = root.LoadSdfString(text, config);
+  const sdf::Errors errors = LoadRoot(root, text, config, file);
   if (!errors.empty()) LibraryError(errors, file);
   const sdf::Model* model = ChooseModel(root, file, options.model);
   if (model->ModelCount() > 0)
