@@ -218,6 +218,35 @@ TEST_CASE("the chain route leaves a finger near its singularity to the SVD route
   CHECK(by_chains > compared / 3);  // and decides clear of it
 }
 
+TEST_CASE("the chain route counts where a grasp's smallest kept value lies between the band's edge and keep", "[scale]") {
+  // Seed 18's 30-chain grasp: an ill-conditioned finger makes the product bound
+  // fail on every set, and σ_{k+1}([ᴸW̃ B; E]) lies between the band's edge
+  // (1e3 · tol · scale) and keep (2e3 · tol · scale), so the count below keep
+  // is k + 1: the count below the band's edge (KeptByCount) decides it, kept
+  // clear of the band, as the SVD route does. Every stuck joint and 40 random sets.
+  std::mt19937 rng(18);
+  const Mechanism m = test::RandomGrasp(30, rng);
+  FastAnalyzer analyzer(m, {});
+  const TaskReference ref = analyzer.Reference();
+  std::vector<FaultSet> sets;
+  for (int c = 0; c < static_cast<int>(m.chains.size()); ++c)
+    for (int j = 0; j < static_cast<int>(m.chains[static_cast<size_t>(c)].joints.size()); ++j)
+      sets.push_back({Fault{FaultKind::kStuck, c, j, -1}});
+  for (int s = 0; s < 40; ++s) sets.push_back(test::RandomFaults(m, rng));
+  int compared = 0, by_chains = 0, ill = 0;
+  for (const FaultSet& faults : sets) {
+    if (!Contradiction(m, faults).empty()) continue;
+    INFO(faults.size() << " faults" << (faults.empty() ? "" : ", the first on chain " + std::to_string(faults.front().chain + 1)));
+    const RoutePair pair = CompareWithSvdRoute(analyzer, ApplyFaults(m, faults), ref);
+    ++compared;
+    by_chains += pair.by_clear_route ? 1 : 0;
+    ill += pair.svd.ill_conditioned ? 1 : 0;
+  }
+  INFO(compared << " sets, " << by_chains << " by the chain route, " << ill << " ill-conditioned");
+  CHECK(compared > 170);
+  CHECK(by_chains > compared * 9 / 10);  // with the keep count alone: none
+}
+
 TEST_CASE("an analyzer reused across fault sets and poses gives a fresh analyzer's figures", "[scale]") {
   std::mt19937 rng(7);
   const int struts = 100;

@@ -21,7 +21,8 @@
 //   KᵀK = I + H̃H̃ᵀ − G Gᵀ with G = U_Bᵀ Q_W = U_Bᵀ W R_W⁻¹ (W = Q_W R_W): 1 off the
 //   span of F = [H̃, G], on it 1 + the eigenvalues of J FᵀF, J = diag(I, −I),
 //   from the (s+6)² FᵀF; where that is too weak, an exact count of AᵀA's eigenvalues
-//   below (keep · scale)² by inertia (CountBelow); the k dropped ones are at most
+//   below (keep · scale)², or below the band's edge (tol · 1e3 · scale)², by
+//   inertia (CountBelow, KeptByCount); the k dropped ones are at most
 //   ‖A T‖ ≤ ‖C Z‖ ‖R_Y⁻¹‖ + ‖E T‖, and J̄ = Z R_Y⁻¹ differs from W⁺ B T by at most
 //   ‖W⁺‖ ‖C Z‖ ‖R_Y⁻¹‖, kept within the drop margin of J̄'s decisions.
 // W's rank (stability) and J̄'s (DOF, task) are decided as on the stack.
@@ -148,6 +149,17 @@ Eigen::Index FastAnalyzer::Impl::CountBelow(const Eigen::Matrix<double, 6, 6>& R
     below += lambda < 0 ? 1 : 0;
   }
   return below;
+}
+
+// σ_{k+1}(A) kept clear of the ill-conditioned band, as DecideRank decides it:
+// exactly k of AᵀA's eigenvalues below (keep · threshold)², or, when σ_{k+1} is
+// between the band's edge and keep, below (1e3 · threshold)². The k dropped
+// ones are certified below drop · threshold already, so a count of k places
+// σ_{k+1} above the level counted.
+bool FastAnalyzer::Impl::KeptByCount(const Eigen::Matrix<double, 6, 6>& R_W_inverse, Eigen::Index k, double threshold) const {
+  for (const double c : {kClearOfBand, kIllConditionedBand})
+    if (CountBelow(R_W_inverse, c * threshold * c * threshold) == k) return true;
+  return false;
 }
 
 // A variant's ChainFactors (fast_impl.hpp): B_i = Q_i R_i for σ_min(P) and the
@@ -307,11 +319,10 @@ bool FastAnalyzer::Impl::EvaluateByChains(const TaskReference& reference, Figure
   }
   // The kept ones: above keep · scale_A from the (k+1)-th smallest eigenvalue of KᵀK,
   // or, where σ_min(P) makes that bound too weak (an ill-conditioned chain), from
-  // the exact count of AᵀA's eigenvalues below (keep · scale_A)²: only the k dropped.
+  // exact counts of AᵀA's eigenvalues (KeptByCount).
   const double kept = one_row_each ? KeptEigenvalueOfStruts(G_S_raw, R_W_inverse, rho)
                                    : KeptEigenvalue(HtH, G_S_raw, gram, R_W_inverse, k);
-  if (!(factor * std::sqrt(std::max(0.0, kept)) > keep * scale_A) &&
-      CountBelow(R_W_inverse.topLeftCorner(6, 6), keep * scale_A * keep * scale_A) != k)
+  if (!(factor * std::sqrt(std::max(0.0, kept)) > keep * scale_A) && !KeptByCount(R_W_inverse.topLeftCorner(6, 6), k, tol * scale_A))
     return false;
   f.stable = true;
   f.redundant_constraints = static_cast<int>(n - k);

@@ -105,6 +105,8 @@ class FastAnalyzer::Impl {
   static const ChainFactors& MadeFactors(const Variant& v);
   /// The chain route's exact count of the eigenvalues of AᵀA below μ; −1 when unsure.
   Eigen::Index CountBelow(const Eigen::Matrix<double, 6, 6>& R_W_inverse, double mu) const;
+  /// σ_{k+1}(A) certified above the ill-conditioned band by such counts.
+  bool KeptByCount(const Eigen::Matrix<double, 6, 6>& R_W_inverse, Eigen::Index k, double threshold) const;
   Figures EvaluateBySvd(const TaskReference& reference, Maps* maps) const;
   /// The verdict (and capacity when asked) from the decided ranks and the
   /// dimensionless T, J̄ and unactuated motion of either route.
