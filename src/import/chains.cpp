@@ -19,6 +19,10 @@ void Fail(const std::string& display_name, int line, const std::string& message)
   throw InputError(message, display_name, line, 0);  // the libraries give lines, not columns
 }
 
+int LineAt(const std::string& text, size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
 int LineOfName(const std::string& text, const std::string& tag, const std::string& name) {
   if (name.empty()) return 0;
   for (const char quote : {'"', '\''}) {
@@ -26,7 +30,7 @@ int LineOfName(const std::string& text, const std::string& tag, const std::strin
     for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
       const size_t open = text.rfind('<', at);
       if (open == std::string::npos || text.compare(open + 1, tag.size(), tag) != 0) continue;
-      return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(open), '\n'));
+      return LineAt(text, open);
     }
   }
   return 0;

@@ -44,6 +44,9 @@ Imported WriteMechanism(const ModelGraph& graph, const std::string& display_name
 /// An InputError at `line` of `display_name` (0: no line).
 [[noreturn]] void Fail(const std::string& display_name, int line, const std::string& message);
 
+/// The 1-based line of byte `at` of `text`.
+int LineAt(const std::string& text, size_t at);
+
 /// The 1-based line of the first `name="NAME"` in `text` inside an element
 /// `<TAG`, or 0: MuJoCo's compiled model keeps no lines.
 int LineOfName(const std::string& text, const std::string& tag, const std::string& name);

@@ -2,7 +2,6 @@
 // and axis resolved by the library's own frame semantics into the model frame.
 #include <sdf/sdf.hh>
 
-#include <algorithm>
 #include <cctype>
 #include <stdexcept>
 
@@ -35,7 +34,7 @@ int LineOfSdfElement(const std::string& text) {
   for (size_t at = text.find("<sdf"); at != std::string::npos; at = text.find("<sdf", at + 1)) {
     const char next = at + 4 < text.size() ? text[at + 4] : ' ';
     if (std::isspace(static_cast<unsigned char>(next)) || next == '>')
-      return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+      return LineAt(text, at);
   }
   return 0;
 }
