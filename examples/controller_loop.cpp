@@ -4,7 +4,7 @@
 // the actuators with θ̇_a = T (S J̄)⁺ ẋ; the payload then moves with V = J̄ Tᵀ θ̇_a.
 // Usage: controller_loop [mechanisms/uw_hexapod.yaml]
 #include <ocmb/control/controller.hpp>
-#include <ocmb/io/load.hpp>
+#include <ocmb/io/load/load.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -5,8 +5,7 @@ pybind11_add_module(ocmb_python MODULE NO_EXTRAS  # no LTO: the libraries are no
   module.cpp conversions.cpp expose_mechanism.cpp expose_analysis.cpp expose_scan.cpp expose_controller.cpp)
 set_target_properties(ocmb_python PROPERTIES OUTPUT_NAME ocmb
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(ocmb_python PRIVATE ocmb_io)
-target_include_directories(ocmb_python PRIVATE ${PROJECT_SOURCE_DIR}/src/core)  # number_text.hpp
+target_link_libraries(ocmb_python PRIVATE ocmb_io ocmb_common)  # "common/number_text.hpp"
 target_compile_options(ocmb_python PRIVATE ${OCMB_WARNINGS})
 # One compilation for the six files (a unity build): pybind11's and Eigen's
 # headers are most of each file's compile time. Private names stay unique across them.

@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "ocmb/io/load.hpp"
+#include "ocmb/io/load/load.hpp"
 
 namespace ocmb::python {
 

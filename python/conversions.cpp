@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "ocmb/error.hpp"
-#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/model/mechanism.hpp"
 #include "ocmb/units.hpp"
 
 namespace ocmb::python {

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "ocmb/faults/fault.hpp"
 #include "ocmb/kinematics/kinematics.hpp"
+#include "ocmb/model/fault.hpp"
 
 namespace ocmb::python {
 

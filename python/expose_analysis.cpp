@@ -7,9 +7,9 @@
 
 #include "bindings.hpp"
 #include "conversions.hpp"
-#include "ocmb/analysis.hpp"
-#include "ocmb/io/report.hpp"
-#include "number_text.hpp"
+#include "common/number_text.hpp"
+#include "ocmb/analysis/analysis.hpp"
+#include "ocmb/io/report/report.hpp"
 
 namespace ocmb::python {
 

@@ -10,7 +10,7 @@
 #include "conversions.hpp"
 #include "ocmb/control/controller.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/faults/fault.hpp"
+#include "ocmb/model/fault.hpp"
 
 namespace ocmb::python {
 

@@ -5,7 +5,7 @@
 
 #include "bindings.hpp"
 #include "conversions.hpp"
-#include "ocmb/faults/fault.hpp"
+#include "ocmb/model/fault.hpp"
 
 namespace ocmb::python {
 

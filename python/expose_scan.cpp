@@ -8,8 +8,8 @@
 #include "conversions.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/faults/scan.hpp"
-#include "ocmb/io/scan_report.hpp"
-#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/io/report/scan_report.hpp"
+#include "ocmb/model/hexapod.hpp"
 #include "ocmb/workspace/workspace_map.hpp"
 
 namespace ocmb::python {

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <string>
 
-#include "common.hpp"
+#include "cli/commands.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/version.hpp"
 

@@ -1,4 +1,4 @@
-#include "progress.hpp"
+#include "cli/progress.hpp"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "number_text.hpp"
+#include "common/number_text.hpp"
 
 namespace ocmb::cli {
 

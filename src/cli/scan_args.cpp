@@ -1,4 +1,4 @@
-#include "scan_args.hpp"
+#include "cli/scan_args.hpp"
 
 #include <unistd.h>
 

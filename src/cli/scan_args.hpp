@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "common.hpp"
-#include "progress.hpp"
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
 #include "ocmb/faults/scan.hpp"
 #include "ocmb/workspace/certify.hpp"
 

@@ -1,15 +1,15 @@
 // Command-line syntax of plot and track: "--coords rx,ry" and
 // "--spiral turns=3,amplitude=0.002,samples=200" (README "Pictures and tracking").
-#include "track_args.hpp"
+#include "cli/track_args.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-#include "names.hpp"
+#include "common/names.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/faults/fault.hpp"
-#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/model/fault.hpp"
+#include "ocmb/model/mechanism.hpp"
 
 namespace ocmb::cli {
 

@@ -1,11 +1,11 @@
-#include "design_problem.hpp"
+#include "design/design_problem.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "number_text.hpp"
-#include "ocmb/analysis.hpp"
+#include "common/number_text.hpp"
+#include "ocmb/analysis/analysis.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/units.hpp"
 

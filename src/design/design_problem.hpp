@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/model/hexapod.hpp"
 
 namespace ocmb::design {
 

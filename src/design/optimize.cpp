@@ -1,4 +1,4 @@
-#include "optimize.hpp"
+#include "design/optimize.hpp"
 
 #include <nlopt.hpp>
 

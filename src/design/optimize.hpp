@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "design_problem.hpp"
+#include "design/design_problem.hpp"
 
 namespace ocmb::design {
 

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "model_graph.hpp"
+#include "import/model_graph.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb::import {

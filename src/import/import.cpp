@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <cstring>
 
-#include "mjcf_reader.hpp"
-#include "model_graph.hpp"
-#include "ocmb/io/read.hpp"
-#include "sdf_reader.hpp"
+#include "import/mjcf_reader.hpp"
+#include "import/model_graph.hpp"
+#include "import/sdf_reader.hpp"
+#include "ocmb/io/load/read.hpp"
 
 namespace ocmb::import {
 

@@ -10,8 +10,8 @@
 #include <mutex>
 #include <regex>
 
-#include "mjcf_reader.hpp"
-#include "model_graph.hpp"
+#include "import/mjcf_reader.hpp"
+#include "import/model_graph.hpp"
 
 namespace ocmb::import {
 

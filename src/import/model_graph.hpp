@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "ocmb/import/import.hpp"
-#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/model/mechanism.hpp"
 
 namespace ocmb::import {
 

@@ -5,8 +5,8 @@
 #include <cctype>
 #include <stdexcept>
 
-#include "model_graph.hpp"
-#include "sdf_reader.hpp"
+#include "import/model_graph.hpp"
+#include "import/sdf_reader.hpp"
 
 namespace ocmb::import {
 

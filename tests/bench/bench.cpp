@@ -14,11 +14,12 @@
 #include <string>
 #include <thread>
 
+#include "ocmb/analysis/set_evaluator.hpp"
 #include "ocmb/control/controller.hpp"
-#include "ocmb/kinematics/fast.hpp"
-#include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/faults/reliability.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/kinematics/constraint_jacobian.hpp"
+#include "ocmb/model/hexapod.hpp"
 #include "ocmb/workspace/certify.hpp"
 #include "test_util.hpp"
 
@@ -51,8 +52,8 @@ Mechanism Platform(int struts) {
 // One fault-set analysis with the per-chain work cached, as in a scan.
 void BM_AnalysisFast(benchmark::State& state) {
   const Mechanism m = Platform(static_cast<int>(state.range(0)));
-  FastAnalyzer analyzer(m, {});
-  const TaskReference ref = MakeTaskReference(m, analyzer.Solve(ApplyFaults(m, {})), 1e-9);
+  SetEvaluator analyzer(m, {});
+  const TaskReference ref = MakeTaskReference(m, analyzer.solver().Solve(ApplyFaults(m, {})), 1e-9);
   const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
   analyzer.Evaluate(faulted, ref);  // warm the cache
   for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
@@ -62,7 +63,7 @@ void BM_AnalysisFast(benchmark::State& state) {
 // actuator stuck, per-chain work cached, as in a scan.
 void BM_AnalysisLarge(benchmark::State& state) {
   const Mechanism m = Platform(static_cast<int>(state.range(0)));
-  FastAnalyzer analyzer(m, {});
+  SetEvaluator analyzer(m, {});
   const TaskReference ref = analyzer.Reference();
   const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-actuator"));
   analyzer.Evaluate(faulted, ref);
@@ -70,13 +71,13 @@ void BM_AnalysisLarge(benchmark::State& state) {
 }
 constexpr int kLargeStruts[] = {6, 12, 24, 50, 100, 200, 500, 1000, 2000};
 
-// Grasps and teams (tests/test_util.hpp RandomGrasp: fingers of 3 and 4
+// Grasps and teams (tests/support/test_util.hpp RandomGrasp: fingers of 3 and 4
 // actuators, arms of 6): one fault set's figures, finger 1's first actuator
 // stuck, per-chain work cached. Beyond 10 chains the stack cannot hold them.
 void BM_AnalysisGrasp(benchmark::State& state) {
   std::mt19937 rng(3);
   const Mechanism m = test::RandomGrasp(static_cast<int>(state.range(0)), rng);
-  FastAnalyzer analyzer(m, {});
+  SetEvaluator analyzer(m, {});
   const TaskReference ref = analyzer.Reference();
   const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, "c1-j1"));
   analyzer.Evaluate(faulted, ref);
@@ -89,7 +90,7 @@ void BM_AnalysisCold(benchmark::State& state) {
   const Mechanism m = Platform(static_cast<int>(state.range(0)));
   const FaultSet faults = ParseFaultList(m, m.chains[3].name + "-top");
   for (auto _ : state) {
-    FastAnalyzer analyzer(m, {});
+    SetEvaluator analyzer(m, {});
     const TaskReference ref = analyzer.Reference();
     benchmark::DoNotOptimize(analyzer.Evaluate(ApplyFaults(m, faults), ref));
   }
@@ -109,10 +110,10 @@ void BM_AnalysisDense(benchmark::State& state) {
 // For comparison: the fast method's full kinematics (names, T, J̄, margins), as `ocmb analyze` uses.
 void BM_SolveFast(benchmark::State& state) {
   const Mechanism m = Platform(static_cast<int>(state.range(0)));
-  FastAnalyzer analyzer(m, {});
+  SetEvaluator analyzer(m, {});
   const TaskReference ref = analyzer.Reference();
   const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
-  for (auto _ : state) benchmark::DoNotOptimize(EvaluateTask(analyzer.Solve(faulted), ref, 1e-9));
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateTask(analyzer.solver().Solve(faulted), ref, 1e-9));
 }
 
 // Limits on every strut, a payload with a 6-D disturbance box (64 vertices) and,
@@ -134,7 +135,7 @@ Mechanism WithCapacity(Mechanism m, bool rates) {
 // One fault set's figures with the capacity criteria, per-chain work cached, as in a scan.
 void BM_Capacity(benchmark::State& state) {
   const Mechanism m = WithCapacity(Platform(static_cast<int>(state.range(0))), state.range(1) != 0);
-  FastAnalyzer analyzer(m, {});
+  SetEvaluator analyzer(m, {});
   const TaskReference ref = analyzer.Reference();
   const FaultedState faulted = ApplyFaults(m, ParseFaultList(m, m.chains[3].name + "-top"));
   analyzer.Evaluate(faulted, ref);
@@ -219,10 +220,10 @@ double AnalysisRssMb(const char* self, const char* flag_text) {
 
 int AnalyseLargePlatform() {
   const Mechanism m = Platform(2000);
-  FastAnalyzer analyzer(m, {});
+  SetEvaluator analyzer(m, {});
   const TaskReference ref = analyzer.Reference();
-  const FastAnalyzer::Figures f = analyzer.Evaluate(ApplyFaults(m, ParseFaultList(m, "s4-actuator")), ref);
-  return f.dof == 5 && analyzer.svd_evaluations() == 0 ? 0 : 1;  // the stuck strut holds one DOF
+  const SetFigures f = analyzer.Evaluate(ApplyFaults(m, ParseFaultList(m, "s4-actuator")), ref);
+  return f.dof == 5 && analyzer.solver().svd_evaluations() == 0 ? 0 : 1;  // the stuck strut holds one DOF
 }
 
 // The paper's dense form on 200 struts: J_C sparse, J_Cp's factors applied, never formed.
@@ -332,15 +333,15 @@ int main(int argc, char** argv) {
     per_chain_max = std::max(per_chain_max, t / n);
     std::mt19937 rng(3);
     const Mechanism grasp = test::RandomGrasp(n, rng);
-    FastAnalyzer analyzer(grasp, {});
+    SetEvaluator analyzer(grasp, {});
     const TaskReference ref = analyzer.Reference();
-    const std::uint64_t before = analyzer.svd_evaluations();
+    const std::uint64_t before = analyzer.solver().svd_evaluations();
     analyzer.Evaluate(ApplyFaults(grasp, ParseFaultList(grasp, "c1-j1")), ref);
     int actuators = 0;
     for (const Chain& c : grasp.chains)
       for (const Joint& j : c.joints) actuators += j.IsActive() ? 1 : 0;
     std::printf("analysis_grasp_us_%d_chains: %.3f (%d actuators, %s)\n", n, us("BM_AnalysisGrasp/" + std::to_string(n)),
-                actuators, analyzer.svd_evaluations() > before ? "SVD route" : "certified");
+                actuators, analyzer.solver().svd_evaluations() > before ? "SVD route" : "certified");
   }
   const double grasps = std::size(kGraspChains);
   std::printf("analysis_grasp_cost_exponent_10_to_1000_chains: %.2f\n", (grasps * gxy - gx * gy) / (grasps * gxx - gx * gx));
@@ -364,10 +365,10 @@ int main(int argc, char** argv) {
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const Mechanism hexapod = Platform(6);
   {  // which route analysis_fast_us measured: 1 when the certified QR route decided
-    FastAnalyzer analyzer(hexapod, {});
+    SetEvaluator analyzer(hexapod, {});
     const TaskReference ref = analyzer.Reference();
     analyzer.Evaluate(ApplyFaults(hexapod, ParseFaultList(hexapod, hexapod.chains[3].name + "-top")), ref);
-    std::printf("analysis_fast_certified: %d\n", analyzer.svd_evaluations() == 0 ? 1 : 0);
+    std::printf("analysis_fast_certified: %d\n", analyzer.solver().svd_evaluations() == 0 ? 1 : 0);
   }
   std::uint64_t sets = 0;
   for (int k = 1; k <= 3; ++k) {

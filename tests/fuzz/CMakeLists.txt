@@ -11,12 +11,11 @@ set(OCMB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
 # instrumentation and sanitizers, then linked into each fuzzer.
 set(src ${PROJECT_SOURCE_DIR}/src)
 add_library(ocmb_fuzz_lib OBJECT
-  ${src}/core/error.cpp ${src}/core/kinematics/linalg.cpp ${src}/core/kinematics/small_svd.cpp ${src}/core/kinematics/mechanism.cpp
-  ${src}/core/kinematics/hexapod.cpp ${src}/core/faults/fault.cpp ${src}/core/kinematics/kinematics.cpp
-  ${src}/io/yaml_node.cpp ${src}/io/load.cpp ${src}/io/load_chains.cpp ${src}/io/load_hexapod.cpp
-  ${src}/io/load_reliability.cpp
-  ${src}/io/load_source.cpp ${src}/io/read.cpp)
-target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${src}/core)  # names.hpp
+  ${src}/core/error.cpp ${src}/core/numerics/linalg.cpp ${src}/core/numerics/small_svd.cpp ${src}/core/model/mechanism.cpp
+  ${src}/core/model/hexapod.cpp ${src}/core/model/fault.cpp ${src}/core/kinematics/kinematics.cpp
+  ${src}/io/load/yaml_node.cpp ${src}/io/load/load.cpp ${src}/io/load/load_chains.cpp ${src}/io/load/load_hexapod.cpp
+  ${src}/io/load/load_reliability.cpp ${src}/io/load/load_source.cpp ${src}/io/load/read.cpp)
+target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${src})  # "common/names.hpp"
 target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp ${OCMB_LAPACK_LIBRARY})
 target_compile_options(ocmb_fuzz_lib PUBLIC -fsanitize=fuzzer-no-link,address,undefined
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -37,7 +36,7 @@ target_compile_definitions(fuzz_fault_list PRIVATE OCMB_SOURCE_DIR="${PROJECT_SO
 if(TARGET ocmb_import)
   add_library(ocmb_fuzz_import OBJECT ${src}/import/import.cpp ${src}/import/chains.cpp ${src}/import/sdf_reader.cpp
               ${src}/import/mjcf_reader.cpp)
-  target_include_directories(ocmb_fuzz_import PRIVATE ${src}/import ${OCMB_MUJOCO_INCLUDE_DIR})
+  target_include_directories(ocmb_fuzz_import PRIVATE ${src} ${OCMB_MUJOCO_INCLUDE_DIR})
   target_link_libraries(ocmb_fuzz_import PUBLIC ocmb_fuzz_lib sdformat12::sdformat12 ${OCMB_MUJOCO_LIBRARY})
   foreach(f fuzz_import_sdf fuzz_import_mjcf)
     add_executable(${f} ${f}.cpp $<TARGET_OBJECTS:ocmb_fuzz_lib> $<TARGET_OBJECTS:ocmb_fuzz_import>)

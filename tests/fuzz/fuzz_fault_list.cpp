@@ -6,8 +6,8 @@
 #include <string>
 
 #include "ocmb/error.hpp"
-#include "ocmb/faults/fault.hpp"
-#include "ocmb/io/load.hpp"
+#include "ocmb/io/load/load.hpp"
+#include "ocmb/model/fault.hpp"
 
 namespace {
 const ocmb::Mechanism& Hexapod() {

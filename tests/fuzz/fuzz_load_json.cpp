@@ -6,7 +6,7 @@
 #include <string>
 
 #include "ocmb/error.hpp"
-#include "ocmb/io/load.hpp"
+#include "ocmb/io/load/load.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,8 +1,8 @@
 // Embeds ocmb as a controller would: loads the UW hexapod from its file
 // (ocmb::io), analyses strut 4's top stuck (ocmb::core) and runs one cycle.
-#include <ocmb/analysis.hpp>
+#include <ocmb/analysis/analysis.hpp>
 #include <ocmb/control/controller.hpp>
-#include <ocmb/io/load.hpp>
+#include <ocmb/io/load/load.hpp>
 
 #include <iostream>
 

@@ -16,9 +16,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "ocmb/faults/fault.hpp"
 #include "ocmb/kinematics/kinematics.hpp"
-#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/model/fault.hpp"
+#include "ocmb/model/mechanism.hpp"
 
 namespace ocmb {
 

@@ -8,15 +8,15 @@
 ///   const ocmb::CycleMaps& c = controller.Evaluate();
 ///   theta_dot = c.command_map * x_dot;           // θ̇_a = T (S J̄)⁺ ẋ
 ///
-/// with no heap allocation once warm (tests/alloc_test.cpp), in a few
+/// with no heap allocation once warm (tests/unit/analysis/alloc_test.cpp), in a few
 /// microseconds (scripts/bench: controller_cycle_us).
 #include <Eigen/Dense>
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include "ocmb/kinematics/fast.hpp"
-#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/analysis/set_evaluator.hpp"
+#include "ocmb/model/hexapod.hpp"
 
 namespace ocmb {
 
@@ -90,9 +90,9 @@ class Controller {
   FaultedState state_;
   std::vector<bool> prismatic_;           // per active joint
   std::vector<int> active_struts_;        // hexapods: the strut of each active joint
-  FastAnalyzer analyzer_;
+  SetEvaluator analyzer_;
   TaskReference reference_;
-  FastAnalyzer::Maps dimensionless_;
+  SetMaps dimensionless_;
   CycleMaps maps_;
 };
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/analysis.hpp"
-#include "ocmb/kinematics/hexapod.hpp"
+#include "ocmb/analysis/analysis.hpp"
+#include "ocmb/model/hexapod.hpp"
 
 namespace ocmb {
 

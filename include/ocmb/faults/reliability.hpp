@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/faults/fault.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/model/fault.hpp"
 
 namespace ocmb {
 

@@ -8,9 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/analysis.hpp"
-#include "ocmb/faults/exact_sum.hpp"
-#include "ocmb/faults/fault.hpp"
+#include "ocmb/analysis/verdict.hpp"
+#include "ocmb/kinematics/kinematics.hpp"
+#include "ocmb/model/fault.hpp"
+#include "ocmb/numerics/exact_sum.hpp"
 
 namespace ocmb {
 

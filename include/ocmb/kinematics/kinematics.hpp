@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "ocmb/faults/fault.hpp"
-#include "ocmb/kinematics/linalg.hpp"
-#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/model/fault.hpp"
+#include "ocmb/model/mechanism.hpp"
+#include "ocmb/numerics/linalg.hpp"
 
 namespace ocmb {
 
@@ -69,10 +69,5 @@ struct Kinematics {
   int constraints() const { return constraint_rows; }
 };
 
-/// The dense paper form: assembles J_T and J_C (one block row per chain 2..k,
-/// one row e_jᵀ per stuck axis) and works through eq. (5)–(25). Lost chains
-/// are left out. T's basis is canonical: the right singular vectors of J̄,
-/// signs fixed.
-Kinematics SolveDense(const Mechanism& mechanism, const FaultedState& state, const Options& options);
 
 }  // namespace ocmb

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "ocmb/faults/fault.hpp"
-#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/model/fault.hpp"
+#include "ocmb/model/mechanism.hpp"
 
 namespace ocmb {
 

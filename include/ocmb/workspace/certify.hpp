@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "ocmb/faults/scan.hpp"
-#include "ocmb/kinematics/hexapod.hpp"
-#include "ocmb/workspace/interval.hpp"
+#include "ocmb/model/hexapod.hpp"
+#include "ocmb/numerics/interval.hpp"
 
 namespace ocmb {
 

@@ -5,8 +5,8 @@
 #include <functional>
 #include <vector>
 
-#include "ocmb/kinematics/hexapod.hpp"
 #include "ocmb/faults/scan.hpp"
+#include "ocmb/model/hexapod.hpp"
 
 namespace ocmb {
 

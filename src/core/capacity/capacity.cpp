@@ -14,10 +14,10 @@
 #include <limits>
 #include <vector>
 
+#include "core/capacity/gauge_lp.hpp"
+#include "core/numerics/small_qr.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/units.hpp"
-#include "gauge_lp.hpp"
-#include "kinematics/small_qr.hpp"
 
 namespace ocmb {
 

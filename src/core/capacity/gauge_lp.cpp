@@ -4,7 +4,7 @@
 // (B z)_i − hi_i t ≤ 0 and (B z)_i − lo_i t ≥ 0 (n rows each). CLP's row price
 // is ∂t*/∂rhs: c = the equality prices, and s_i = −(price of the upper row) −
 // (price of the lower row), the Lagrange multipliers of the bounds.
-#include "gauge_lp.hpp"
+#include "core/capacity/gauge_lp.hpp"
 
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>

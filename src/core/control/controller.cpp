@@ -1,16 +1,16 @@
-// The per-cycle maps: FastAnalyzer::Evaluate's dimensionless T and J̄ (paper
-// eq. 9–10, the fast path of fast.hpp), taken to file units and to the command
+// The per-cycle maps: SetEvaluator::Evaluate's dimensionless T and J̄ (paper
+// eq. 9–10, the reciprocal-wrench route of reciprocal_wrench.hpp), taken to file units and to the command
 // map T (S J̄)⁺, on fixed-capacity matrices so that a cycle allocates nothing.
 #include "ocmb/control/controller.hpp"
 
 #include <algorithm>
 
+#include "core/file_units.hpp"
+#include "core/numerics/small_qr.hpp"
+#include "core/numerics/small_svd.hpp"
 #include "ocmb/capacity/capacity.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/kinematics/hexapod.hpp"
-#include "file_units.hpp"
-#include "kinematics/small_qr.hpp"
-#include "kinematics/small_svd.hpp"
+#include "ocmb/model/hexapod.hpp"
 
 namespace ocmb {
 
@@ -44,7 +44,7 @@ std::vector<int> TaskRows(const Mechanism& m, std::vector<int> rows) {
 // The verdict's reference with the physical criteria (the stroke, the load and
 // the rates, as `ocmb analyze` judges them); the file's rates are on its own task
 // rows, so they are judged only when the controller's rows are those.
-TaskReference CycleReference(FastAnalyzer& analyzer, const Mechanism& m, const std::vector<int>& rows) {
+TaskReference CycleReference(SetEvaluator& analyzer, const Mechanism& m, const std::vector<int>& rows) {
   TaskReference ref = analyzer.Reference(Sorted(rows), /*physical=*/true);
   if (ref.capacity.rates && ref.rows != m.task_required) ref.capacity.rates = false;
   return ref;
@@ -109,7 +109,7 @@ void Controller::Refresh() {
 }
 
 const CycleMaps& Controller::Evaluate() {
-  const FastAnalyzer::Figures f = analyzer_.Evaluate(state_, reference_, FastAnalyzer::Route::kAuto, &dimensionless_);
+  const SetFigures f = analyzer_.Evaluate(state_, reference_, SetEvaluator::Route::kAuto, &dimensionless_);
   maps_.stable = f.stable;
   maps_.dof = f.dof;
   maps_.task_rank = f.task_rank;

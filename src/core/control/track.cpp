@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "number_text.hpp"
+#include "common/number_text.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/units.hpp"
 

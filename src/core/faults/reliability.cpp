@@ -10,9 +10,9 @@
 #include <thread>
 #include <unordered_map>
 
-#include "number_text.hpp"
+#include "common/number_text.hpp"
+#include "core/faults/scan_figures.hpp"
 #include "ocmb/error.hpp"
-#include "scan_figures.hpp"
 
 namespace ocmb {
 
@@ -178,7 +178,7 @@ std::vector<VerdictStatus> Decide(const Mechanism& m, const std::vector<std::vec
     if (needed[i]) todo.push_back(i);
   std::atomic<size_t> next{0};
   auto run = [&] {
-    FastAnalyzer analyzer(m, o.scan.analysis);
+    SetEvaluator analyzer(m, o.scan.analysis);
     FaultedState state;
     FaultSet faults;
     for (size_t j; (j = next++) < todo.size();) {

@@ -8,10 +8,12 @@
 #include <thread>
 #include <unordered_set>
 
-#include "number_text.hpp"
-#include "scan_figures.hpp"
+#include "common/number_text.hpp"
+#include "core/faults/scan_figures.hpp"
+#include "ocmb/analysis/analysis.hpp"
+#include "ocmb/analysis/set_evaluator.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/kinematics/fast.hpp"
+#include "ocmb/kinematics/constraint_jacobian.hpp"
 #include "ocmb/kinematics/manipulability.hpp"
 
 namespace ocmb {
@@ -96,7 +98,7 @@ TaskReference ScanReference(const Mechanism& m, const Kinematics& nominal, const
   return MakeTaskReference(m, nominal, o.rank_tol);
 }
 
-FastAnalyzer::Figures ScanFigures(FastAnalyzer& analyzer, const Mechanism& m, const FaultedState& state,
+SetFigures ScanFigures(SetEvaluator& analyzer, const Mechanism& m, const FaultedState& state,
                                   const TaskReference& reference, const Options& o) {
   return o.method == Method::kDense ? FiguresOf(m, state, SolveDense(m, state, o), reference, o.rank_tol)
                                     : analyzer.Evaluate(state, reference);
@@ -172,7 +174,7 @@ struct Worker {
   const ScanOptions& options;
   double nominal_volume;  // VelocityVolume of the nominal mechanism
   int nominal_dof;
-  FastAnalyzer analyzer;
+  SetEvaluator analyzer;
   FaultedState nominal = {}, state = {};
   FaultSet faults = {};
 
@@ -194,7 +196,7 @@ struct Worker {
   }
 
   void Figures(SetResult& r) {
-    const FastAnalyzer::Figures f = ScanFigures(analyzer, m, state, reference, options.analysis);
+    const SetFigures f = ScanFigures(analyzer, m, state, reference, options.analysis);
     r.stable = f.stable;
     r.dof = f.dof;
     r.redundant_constraints = f.redundant_constraints;
@@ -297,11 +299,11 @@ Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
   for (const Fault& f : s.universe) summary.universe.push_back(FaultName(m, f));
   summary.cauchy_binet_struts = CauchyBinetStruts(m, s.universe);
   if (o.analysis.method == Method::kFast) {
-    // The nominal figures by the route every set takes (FastAnalyzer::Evaluate):
+    // The nominal figures by the route every set takes (SetEvaluator::Evaluate):
     // O(n) for large mechanisms, where a full nominal Analyze is cubic.
-    FastAnalyzer analyzer(m, o.analysis);
+    SetEvaluator analyzer(m, o.analysis);
     s.reference = analyzer.Reference();
-    const FastAnalyzer::Figures f = analyzer.Evaluate(ApplyFaults(m, {}), s.reference);
+    const SetFigures f = analyzer.Evaluate(ApplyFaults(m, {}), s.reference);
     s.nominal_dof = f.dof;
     s.nominal_volume = f.stable ? f.velocity_volume : 0;
     summary.nominal_tolerated = f.tolerated();
@@ -434,7 +436,7 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   std::vector<Worker> workers;
   for (int t = 0; t < ThreadCount(o.threads); ++t)
     workers.push_back(Worker{m, setup.universe, setup.reference, o, setup.nominal_volume,
-                             setup.nominal_dof, FastAnalyzer(m, o.analysis)});
+                             setup.nominal_dof, SetEvaluator(m, o.analysis)});
   for (Worker& w : workers) w.state = w.nominal = ApplyFaults(m, {});
 
   std::uint64_t total = 0, done = 0, index_base = 0;

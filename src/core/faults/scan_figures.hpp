@@ -2,7 +2,7 @@
 // Internal to the core's fault scans (scan.cpp, reliability.cpp): the one way a
 // fault set is judged (README "Fault scans"): against the nominal mechanism's
 // task reference, by the fast path or, with --method dense, SolveDense.
-#include "ocmb/kinematics/fast.hpp"
+#include "ocmb/analysis/set_evaluator.hpp"
 
 namespace ocmb {
 
@@ -12,7 +12,7 @@ TaskReference ScanReference(const Mechanism& mechanism, const Options& options);
 TaskReference ScanReference(const Mechanism& mechanism, const Kinematics& nominal, const Options& options);
 
 /// The figures and verdict of the faulted `state`.
-FastAnalyzer::Figures ScanFigures(FastAnalyzer& analyzer, const Mechanism& mechanism, const FaultedState& state,
+SetFigures ScanFigures(SetEvaluator& analyzer, const Mechanism& mechanism, const FaultedState& state,
                                   const TaskReference& reference, const Options& options);
 
 }  // namespace ocmb

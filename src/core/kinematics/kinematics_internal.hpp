@@ -1,5 +1,5 @@
 #pragma once
-// Helpers both methods share (kinematics.cpp, fast.cpp, analysis.cpp), not part
+// Helpers both methods share (constraint_jacobian.cpp, reciprocal_wrench.cpp, analysis.cpp), not part
 // of the public API.
 #include <vector>
 

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <set>
 
-#include "ocmb/kinematics/linalg.hpp"
+#include "ocmb/numerics/linalg.hpp"
 
 namespace ocmb {
 
 double VelocityVolume(const Eigen::Ref<const Eigen::MatrixXd>& Jbar, int dof) {
   if (dof <= 0) return 1;
-  const Eigen::VectorXd s = FullSvd(Jbar).s;  // the fast path has its own (FastAnalyzer::Figures)
+  const Eigen::VectorXd s = FullSvd(Jbar).s;  // the fast path has its own (SetFigures)
   return s.head(std::min<Eigen::Index>(dof, s.size())).prod();
 }
 

@@ -1,9 +1,9 @@
-#include "strut_basis.hpp"
+#include "core/kinematics/strut_basis.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "ocmb/kinematics/linalg.hpp"
+#include "ocmb/numerics/linalg.hpp"
 
 namespace ocmb {
 

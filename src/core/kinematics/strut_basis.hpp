@@ -5,7 +5,7 @@
 // J_ip, when a certificate shows that J_ip's rank decision is the SVD's.
 #include <Eigen/Dense>
 
-#include "ocmb/kinematics/mechanism.hpp"
+#include "ocmb/model/mechanism.hpp"
 
 namespace ocmb {
 

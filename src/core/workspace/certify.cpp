@@ -15,9 +15,9 @@
 #include <set>
 #include <thread>
 
-#include "ocmb/analysis.hpp"
+#include "ocmb/analysis/analysis.hpp"
+#include "ocmb/analysis/set_evaluator.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/kinematics/fast.hpp"
 
 namespace ocmb {
 
@@ -138,7 +138,7 @@ class Search {
       : m_(m), spec_(spec), pose_(pose), o_(o), universe_(FaultUniverse(m, o.scan)),
         sets_(FaultSets(m, universe_, o.scan.max_faults)), margin_(CertifyMargin(o.scan.analysis.rank_tol)),
         global_cause_(UnboundedCriterion(m)) {
-    FastAnalyzer at_file(m, o.scan.analysis);
+    SetEvaluator at_file(m, o.scan.analysis);
     task_rows_ = at_file.Reference().rows;
   }
 
@@ -272,7 +272,7 @@ class Search {
       *failed = kStroke;
       return true;
     }
-    FastAnalyzer analyzer(at, o_.scan.analysis);
+    SetEvaluator analyzer(at, o_.scan.analysis);
     const TaskReference ref = analyzer.Reference();
     const std::vector<size_t>& order = pending;
     Options dense = o_.scan.analysis;

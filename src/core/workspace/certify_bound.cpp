@@ -7,9 +7,9 @@
 #include <cmath>
 #include <limits>
 
-#include "kinematics/strut_basis.hpp"
+#include "core/kinematics/strut_basis.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/kinematics/linalg.hpp"
+#include "ocmb/numerics/linalg.hpp"
 
 namespace ocmb {
 

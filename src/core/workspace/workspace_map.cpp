@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "ocmb/analysis.hpp"
+#include "ocmb/analysis/analysis.hpp"
 #include "ocmb/error.hpp"
 
 namespace ocmb {

@@ -1,3 +1,0 @@
-#include "small_svd.hpp"
-
-template class Eigen::JacobiSVD<ocmb::small::Matrix>;

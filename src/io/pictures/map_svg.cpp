@@ -1,0 +1,193 @@
+// `ocmb map`: the heat map of a workspace slice (README "ocmb map"), drawn
+// from the report tree: one square per pose, blank outside the stroke, the
+// file's pose ringed, the figure's colours explained in the legend.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "io/pictures/svg_builder.hpp"
+#include "ocmb/io/report/map_report.hpp"
+
+namespace ocmb::io {
+
+using namespace svg;
+using nlohmann::ordered_json;
+
+namespace {
+
+struct Rgb {
+  double r, g, b;
+};
+std::string Hex(const Rgb& c) {
+  char buffer[8];
+  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", static_cast<int>(std::lround(c.r)),
+                static_cast<int>(std::lround(c.g)), static_cast<int>(std::lround(c.b)));
+  return buffer;
+}
+Rgb Mix(const Rgb& a, const Rgb& b, double t) {
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+}
+
+constexpr const char* kNominalFails = "#4d4d4d";
+constexpr const char* kNotHeld = "#7f0f1e";
+
+// Order 0 (no single fault tolerated) warm; 1 … K blues from light to dark.
+std::string OrderColour(int order, int K) {
+  if (K == 0 && order == 0) return Hex({8, 48, 107});  // the nominal set, tolerated
+  if (order <= 0) return "#f4a582";
+  const double t = K <= 1 ? 1.0 : (order - 1) / static_cast<double>(K - 1);
+  return Hex(Mix({171, 208, 230}, {8, 48, 107}, t));
+}
+
+// Utilization 0 green, 0.5 yellow, 1 red; past 1 (not held) dark red.
+std::string UtilizationColour(double t) {
+  const Rgb green{26, 152, 80}, yellow{254, 224, 139}, red{215, 48, 39};
+  t = std::clamp(t, 0.0, 1.0);
+  return Hex(t < 0.5 ? Mix(green, yellow, 2 * t) : Mix(yellow, red, 2 * t - 1));
+}
+
+std::string AxisLabel(const std::string& axis, const ordered_json& units) {
+  static const std::map<std::string, std::string> words = {
+      {"rx", "rx (roll)"}, {"ry", "ry (pitch)"}, {"rz", "rz (yaw)"}, {"x", "x"}, {"y", "y"}, {"z", "z"}};
+  const bool rotation = axis[0] == 'r';
+  return words.at(axis) + " [" + units[rotation ? "angle" : "length"].get<std::string>() + "]";
+}
+
+// The pose coordinate along `axis` (position or rpy entry) of a {position, rpy} tree.
+double PoseCoordinate(const ordered_json& pose, const std::string& axis) {
+  const int i = axis.back() - 'x';
+  return axis[0] == 'r' && axis.size() == 2 ? pose["rpy"][i].get<double>() : pose["position"][i].get<double>();
+}
+
+std::string FigureTitle(const std::string& figure, int K) {
+  const std::string after = K == 0 ? "without faults" : K == 1 ? "after any single fault"
+                                                               : "after any ≤ " + std::to_string(K) + " faults";
+  if (figure == "worst_load_utilization") return "Worst load utilization " + after;
+  if (figure == "worst_rate_utilization") return "Worst rate utilization " + after;
+  return "Fault-tolerance order";
+}
+
+}  // namespace
+
+void WriteMapSvg(const ordered_json& report, std::ostream& out) {
+  const std::string figure = report["figure"];
+  const int n = report["grid"], K = report["options"]["max_faults"];
+  const std::string ax = report["axes"][0], ay = report["axes"][1];
+  const double span_x = report["span"][0], span_y = report["span"][1];
+  const double cx = PoseCoordinate(report["pose"], ax), cy = PoseCoordinate(report["pose"], ay);
+  constexpr double kWidth = 900, kX0 = 96, kY0 = 96, kSize = 480;
+  Svg svg(kWidth, kY0 + kSize + 70);
+  svg.Text(kWidth / 2, 26, FigureTitle(figure, K) + " over an " + ax + "–" + ay + " slice", 16, "middle",
+           "font-weight=\"bold\"");
+  svg.Text(kWidth / 2, 47, report["mechanism"].get<std::string>() + ": " + std::to_string(n) + "×" + std::to_string(n) +
+                               " poses around the file's pose",
+           12, "middle");
+  svg.Text(kWidth / 2, 65, DescribeScan(report), 12, "middle");
+
+  // Cell (column, row) covers [offset ± half a step]; rows go up the page.
+  const double step_x = 2 * span_x / (n - 1), step_y = 2 * span_y / (n - 1);
+  const double lo_x = cx - span_x - step_x / 2, lo_y = cy - span_y - step_y / 2;
+  const double w_x = 2 * span_x + step_x, w_y = 2 * span_y + step_y;
+  const auto X = [&](double v) { return kX0 + (v - lo_x) / w_x * kSize; };
+  const auto Y = [&](double v) { return kY0 + kSize - (v - lo_y) / w_y * kSize; };
+  const double cell = kSize / n;
+  svg.Rect(kX0, kY0, kSize, kSize, "fill=\"#ffffff\" stroke=\"none\"");
+  for (const auto& c : report["cells"]) {
+    const double x = X(cx + c["offset"][0].get<double>()) - cell / 2, y = Y(cy + c["offset"][1].get<double>()) - cell / 2;
+    const std::string where = " data-row=\"" + std::to_string(c["row"].get<int>()) + "\" data-column=\"" +
+                              std::to_string(c["column"].get<int>()) + "\"";
+    if (!c["within_stroke"].get<bool>()) {
+      svg.Rect(x, y, cell, cell, "class=\"cell blank\"" + where + " fill=\"#ffffff\" stroke=\"#e4e4e4\" stroke-width=\"0.6\"");
+      continue;
+    }
+    std::string colour;
+    if (figure == "fault_tolerance_order") {
+      if (c["fault_tolerance_order"].is_null()) {
+        colour = kNominalFails;
+      } else {
+        colour = OrderColour(c["fault_tolerance_order"].get<int>(), K);
+      }
+    } else if ((c.contains("tolerated") && !c["tolerated"].get<bool>()) || c[figure].is_null() ||
+               c[figure].get<double>() > 1) {  // the verdict first, whatever the figure
+      colour = kNotHeld;
+    } else {
+      colour = UtilizationColour(c[figure].get<double>());
+    }
+    svg.Rect(x, y, cell, cell, "class=\"cell\"" + where + " fill=\"" + colour + "\" stroke=\"#ffffff\" stroke-width=\"0.4\"");
+  }
+  svg.Rect(kX0, kY0, kSize, kSize, Stroke("#333333", 1));
+  // The file's pose.
+  svg.Circle(X(cx), Y(cy), std::max(5.0, cell * 0.45), "class=\"pose\" " + Stroke("#000000", 2.2));
+  svg.Circle(X(cx), Y(cy), std::max(5.0, cell * 0.45) + 2, Stroke("#ffffff", 1.2));
+
+  // Ticks in the file's units, absolute coordinates.
+  const double tx = NiceStep(2 * span_x / 1.6), ty = NiceStep(2 * span_y / 1.6);
+  for (double v = std::ceil((cx - span_x) / tx) * tx; v <= cx + span_x + 1e-9 * tx; v += tx) {
+    svg.Line(X(v), kY0 + kSize, X(v), kY0 + kSize + 5, Stroke("#333333", 1));
+    svg.Text(X(v), kY0 + kSize + 18, TickLabel(v, tx), 11, "middle");
+  }
+  for (double v = std::ceil((cy - span_y) / ty) * ty; v <= cy + span_y + 1e-9 * ty; v += ty) {
+    svg.Line(kX0 - 5, Y(v), kX0, Y(v), Stroke("#333333", 1));
+    svg.Text(kX0 - 8, Y(v) + 4, TickLabel(v, ty), 11, "end");
+  }
+  svg.Text(kX0 + kSize / 2, kY0 + kSize + 40, AxisLabel(ax, report["units"]), 13, "middle");
+  const double yx = kX0 - 66, yy = kY0 + kSize / 2;
+  svg.Text(yx, yy, AxisLabel(ay, report["units"]), 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
+
+  // Legend.
+  const double lx = kX0 + kSize + 28;
+  double ly = kY0 + 10;
+  svg.Text(lx, ly, figure == "fault_tolerance_order" ? "order" : "utilization (1 = at a limit)", 13, "start",
+           "font-weight=\"bold\"");
+  ly += 22;
+  const auto swatch = [&](const std::string& colour, const std::string& text, const std::string& stroke = "none") {
+    svg.Rect(lx, ly - 12, 18, 14, "fill=\"" + colour + "\" stroke=\"" + stroke + "\"");
+    svg.Text(lx + 26, ly, text, 12);
+    ly += 22;
+  };
+  if (figure == "fault_tolerance_order") {
+    for (int k = 0; k <= K; ++k) {
+      const std::string what = K == 0   ? "0: the nominal mechanism tolerated (no faults scanned)"
+                               : k == 0 ? "0: some single fault fails"
+                               : k == K ? std::to_string(k) + ": every set scanned (≤ K) tolerated"
+                               : k == 1 ? std::string("1: every single fault tolerated")
+                                        : std::to_string(k) + ": every set of ≤ " + std::to_string(k) + " faults tolerated";
+      swatch(OrderColour(k, K), what);
+    }
+    swatch(kNominalFails, "not tolerated even without faults");
+  } else {
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) swatch(UtilizationColour(t), Short(t));
+    swatch(kNotHeld, "not tolerated: > 1, unbounded, or a set of ≤ K faults fails");
+  }
+  swatch("#ffffff", "outside a strut's stroke (not scanned)", "#bbbbbb");
+  ly += 6;
+  svg.Circle(lx + 9, ly - 5, 6, Stroke("#000000", 2.2));
+  svg.Text(lx + 26, ly, "the file's pose", 12);
+  ly += 30;
+  int scanned = 0, total = 0;
+  for (const auto& c : report["cells"]) {
+    ++total;
+    scanned += c["within_stroke"].get<bool>();
+  }
+  svg.Text(lx, ly, std::to_string(scanned) + " of " + std::to_string(total) + " poses within the stroke", 12);
+  if (figure != "fault_tolerance_order") {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& c : report["cells"])
+      if (c.contains(figure) && c[figure].is_number()) {
+        lo = std::min(lo, c[figure].get<double>());
+        hi = std::max(hi, c[figure].get<double>());
+      }
+    if (lo <= hi) {
+      ly += 18;
+      svg.Text(lx, ly, "bounded values " + Short(lo, 3) + " to " + Short(hi, 3), 12);
+    }
+  }
+  ly += 18;
+  const std::string unit_x = report["units"][ax[0] == 'r' ? "angle" : "length"];
+  svg.Text(lx, ly, "slice: " + ax + " ± " + Short(span_x) + " " + unit_x + ", " + ay + " ± " + Short(span_y) + " " +
+                       report["units"][ay[0] == 'r' ? "angle" : "length"].get<std::string>(),
+           12);
+  svg.Write(out);
+}
+
+}  // namespace ocmb::io

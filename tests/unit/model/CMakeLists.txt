@@ -1,0 +1,3 @@
+foreach(t mechanism_test fault_test hexapod_test)
+  ocmb_catch_test(${t} model ocmb_core)
+endforeach()
