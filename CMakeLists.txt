@@ -78,41 +78,11 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3)
 endif()
 if(OCMB_PYTHON AND NOT OCMB_SANITIZE)  # an instrumented module would need an instrumented Python
-  find_package(Python 3 COMPONENTS Interpreter Development.Module)
-  if(Python_FOUND)
-    find_package(pybind11 2.6 CONFIG)
-  endif()
-  if(pybind11_FOUND)
-    add_subdirectory(python)
-  elseif(OCMB_BUILD_TESTS)
-    message(FATAL_ERROR "the tests need the Python module: pybind11 or the Python headers are missing "
-                        "(scripts/setup --tests installs pybind11-dev python3-dev), or configure with -DOCMB_PYTHON=OFF")
-  else()
-    message(STATUS "pybind11 or the Python headers not found: the Python module is not built "
-                   "(apt-get install pybind11-dev python3-dev)")
-  endif()
+  add_subdirectory(python)
 endif()
 
-# --- install: core library + headers + exported config ------------------------
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
-install(TARGETS ocmb_core ocmb_io EXPORT ocmbTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ocmb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_BINARY_DIR}/include/ocmb/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ocmb)
-if(OCMB_BUILD_CLI)
-  install(TARGETS ocmb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
-install(EXPORT ocmbTargets NAMESPACE ocmb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
-configure_package_config_file(cmake/ocmbConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ocmbConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
+# --- install: the libraries, their headers and the exported CMake config ------
+include(cmake/install.cmake)
 
 if(OCMB_BUILD_TESTS)
   # Test-only packages: scripts/ocmb configures with the tests off and does not install them.

@@ -1,6 +1,20 @@
-# The Python module `ocmb`: one native module, built into <build>/python so that
-# scripts/python (PYTHONPATH=<build>/python) imports it without installing.
-# One file per concept (module.cpp, expose_*.cpp; bindings.hpp declares them).
+# The Python module `ocmb` (README "Python"), when pybind11 and the Python headers
+# are found: one native module, built into <build>/python so that scripts/python
+# (PYTHONPATH=<build>/python) imports it without installing. One file per
+# concept (module.cpp, expose_*.cpp; bindings.hpp declares them).
+find_package(Python 3 COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 2.6 CONFIG)
+endif()
+if(NOT pybind11_FOUND)
+  if(OCMB_BUILD_TESTS)
+    message(FATAL_ERROR "the tests need the Python module: pybind11 or the Python headers are missing "
+                        "(scripts/setup --tests installs pybind11-dev python3-dev), or configure with -DOCMB_PYTHON=OFF")
+  endif()
+  message(STATUS "pybind11 or the Python headers not found: the Python module is not built "
+                 "(apt-get install pybind11-dev python3-dev)")
+  return()
+endif()
 pybind11_add_module(ocmb_python MODULE NO_EXTRAS  # no LTO: the libraries are not LTO objects
   module.cpp conversions.cpp expose_mechanism.cpp expose_analysis.cpp expose_scan.cpp expose_controller.cpp)
 set_target_properties(ocmb_python PROPERTIES OUTPUT_NAME ocmb

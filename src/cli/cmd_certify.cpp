@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/scan_args.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/io/pictures/certify_svg.hpp"
 #include "ocmb/io/report/certify_report.hpp"
 #include "ocmb/units.hpp"
 
@@ -79,7 +80,7 @@ void RegisterCertify(CLI::App& app, int& exit_code) {
     if (!a->plot.empty()) {
       Output picture(a->plot);
       try {
-        io::WriteCertifySvg(report, axes, picture.stream());
+        io::WriteCertifySvg(c, loaded.mechanism.name, units, axes, picture.stream());
       } catch (const InputError& e) {
         throw InputError(e.message(), "command line");
       }

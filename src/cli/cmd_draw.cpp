@@ -1,7 +1,7 @@
 // ocmb draw FILE [--fail F]… [--scenario NAME]… -o OUT.svg
 // The mechanism at its pose in four views, with the faults marked (README "ocmb draw").
 #include "cli/commands.hpp"
-#include "ocmb/io/pictures/svg.hpp"
+#include "ocmb/io/pictures/mechanism_svg.hpp"
 
 namespace ocmb::cli {
 

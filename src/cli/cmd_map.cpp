@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/scan_args.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/io/pictures/map_svg.hpp"
 #include "ocmb/io/report/map_report.hpp"
 #include "ocmb/units.hpp"
 
@@ -79,15 +80,14 @@ void RegisterMap(CLI::App& app, int& exit_code) {
       throw InputError(e.message(), "command line");
     }
     const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
-    nlohmann::ordered_json report;
     try {
-      report = io::MapReportTree(map, loaded.mechanism.name, units, a->figure);
+      io::MapFigure(map, a->figure);  // a figure the file cannot give: before any output
     } catch (const InputError& e) {
       throw InputError(e.message(), "command line");
     }
     Output out(a->output);
-    if (a->format == "json") out.stream() << report.dump(2) << "\n";
-    else io::WriteMapSvg(report, out.stream());
+    if (a->format == "json") out.stream() << io::MapReportTree(map, loaded.mechanism.name, units, a->figure).dump(2) << "\n";
+    else io::WriteMapSvg(map, loaded.mechanism.name, units, a->figure, out.stream());
     out.Close();
     exit_code = kOk;
   });

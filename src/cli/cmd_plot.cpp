@@ -9,7 +9,8 @@
 #include "ocmb/analysis/analysis.hpp"
 #include "ocmb/control/track.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/pictures/svg.hpp"
+#include "ocmb/io/pictures/capacity_svg.hpp"
+#include "ocmb/io/pictures/ellipse_svg.hpp"
 
 namespace ocmb::cli {
 

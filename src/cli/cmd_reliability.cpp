@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/faults/reliability.hpp"
+#include "ocmb/io/pictures/reliability_svg.hpp"
 #include "ocmb/io/report/reliability_report.hpp"
 #include "ocmb/io/report/report.hpp"
 
@@ -93,7 +94,7 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
     out.Close();
     if (!a->plot.empty()) {
       Output svg(a->plot);
-      io::WriteReliabilitySvg(io::ReliabilityReportTree(r, options), svg.stream());
+      io::WriteReliabilitySvg(r, svg.stream());
       svg.Close();
     }
     exit_code = kOk;

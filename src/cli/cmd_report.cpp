@@ -10,8 +10,14 @@
 #include "cli/track_args.hpp"
 #include "ocmb/control/track.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/pictures/html_report.hpp"
-#include "ocmb/io/pictures/svg.hpp"
+#include "ocmb/io/report/html_report.hpp"
+#include "ocmb/io/pictures/capacity_svg.hpp"
+#include "ocmb/io/pictures/ellipse_svg.hpp"
+#include "ocmb/io/pictures/mechanism_svg.hpp"
+#include "ocmb/io/pictures/map_svg.hpp"
+#include "ocmb/io/pictures/reliability_svg.hpp"
+#include "ocmb/io/pictures/scan_svg.hpp"
+#include "ocmb/io/pictures/certify_svg.hpp"
 #include "ocmb/io/report/certify_report.hpp"
 #include "ocmb/io/report/map_report.hpp"
 #include "ocmb/io/report/reliability_report.hpp"
@@ -86,17 +92,18 @@ void RegisterReport(CLI::App& app, int& exit_code) {
     }
     const io::ReportUnits units{loaded.mechanism.length_unit, loaded.angle_unit, loaded.mechanism.force_unit};
     Progress progress("sets");
-    r.scan = io::ScanReportTree(Scan(loaded.mechanism, scan_options, nullptr, std::ref(progress)), scan_options, units,
-                                {}, {});
+    const ScanSummary scan = Scan(loaded.mechanism, scan_options, nullptr, std::ref(progress));
+    r.scan = io::ScanReportTree(scan, scan_options, units, {}, {});
     r.scan_text = ToString([&](std::ostream& s) { io::WriteScanText(r.scan, s); });
-    r.scan_svg = ToString([&](std::ostream& s) { io::WriteScanSvg(r.scan, s); });
+    r.scan_svg = ToString([&](std::ostream& s) { io::WriteScanSvg(scan, scan_options, s); });
     if (loaded.reliability) {  // README "Reliability": K = 3 and the curve, the scan's kinds and globs
       ReliabilityOptions o;
       o.scan = scan_options;
       o.time_steps = kReportCurveSteps;
-      r.reliability = io::ReliabilityReportTree(AnalyzeReliability(loaded.mechanism, *loaded.reliability, o), o);
+      const Reliability reliability = AnalyzeReliability(loaded.mechanism, *loaded.reliability, o);
+      r.reliability = io::ReliabilityReportTree(reliability, o);
       r.reliability_text = ToString([&](std::ostream& s) { io::WriteReliabilityText(r.reliability, s); });
-      r.reliability_svg = ToString([&](std::ostream& s) { io::WriteReliabilitySvg(r.reliability, s); });
+      r.reliability_svg = ToString([&](std::ostream& s) { io::WriteReliabilitySvg(reliability, s); });
     }
     if (!loaded.hexapod_spec) {
       r.map_note = "No map: the platform is rebuilt at each pose of a slice, which needs a hexapod file.";
@@ -112,7 +119,7 @@ void RegisterReport(CLI::App& app, int& exit_code) {
       try {
         const WorkspaceMap map = MapWorkspace(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, m,
                                               [&](int done, int total) { poses(done, total); });
-        r.map_svg = ToString([&](std::ostream& s) { io::WriteMapSvg(io::MapReportTree(map, loaded.mechanism.name, units), s); });
+        r.map_svg = ToString([&](std::ostream& s) { io::WriteMapSvg(map, loaded.mechanism.name, units, "auto", s); });
       } catch (const InputError& e) {
         throw InputError(e.message(), "command line");
       }
@@ -126,10 +133,12 @@ void RegisterReport(CLI::App& app, int& exit_code) {
       std::string error;
       if (!c.IsValid(&error)) throw InputError(error, "command line");
       try {
-        const nlohmann::ordered_json tree = io::CertifyReportTree(
-            Certify(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, c), loaded.mechanism.name, units);
+        const Certification certification = Certify(loaded.mechanism, *loaded.hexapod_spec, loaded.pose, c);
+        const nlohmann::ordered_json tree = io::CertifyReportTree(certification, loaded.mechanism.name, units);
         r.certify_text = ToString([&](std::ostream& s) { io::WriteCertifyText(tree, s); });
-        r.certify_svg = ToString([&](std::ostream& s) { io::WriteCertifySvg(tree, CertifySliceAxes(c.box), s); });
+        r.certify_svg = ToString([&](std::ostream& s) {
+          io::WriteCertifySvg(certification, loaded.mechanism.name, units, CertifySliceAxes(c.box), s);
+        });
       } catch (const InputError& e) {
         throw InputError(e.message(), "command line");
       }

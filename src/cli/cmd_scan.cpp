@@ -10,6 +10,7 @@
 #include "ocmb/error.hpp"
 #include "ocmb/faults/scan.hpp"
 #include "ocmb/io/report/report.hpp"
+#include "ocmb/io/pictures/scan_svg.hpp"
 #include "ocmb/io/report/scan_report.hpp"
 #include "ocmb/workspace/workspace_map.hpp"
 
@@ -97,7 +98,7 @@ void RegisterScan(CLI::App& app, int& exit_code) {
     out.Close();
     if (!a->plot.empty()) {
       Output svg(a->plot);
-      io::WriteScanSvg(report, svg.stream());
+      io::WriteScanSvg(scans.at_pose, options, svg.stream());
       svg.Close();
     }
     exit_code = scans.partial ? kInterrupted : kOk;

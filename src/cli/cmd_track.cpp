@@ -10,7 +10,7 @@
 #include "cli/track_args.hpp"
 #include "ocmb/control/track.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/pictures/svg.hpp"
+#include "ocmb/io/pictures/track_svg.hpp"
 #include "ocmb/io/report/track_report.hpp"
 
 namespace ocmb::cli {

@@ -23,14 +23,15 @@ add_library(ocmb_io
   report/reliability_report.cpp
   report/track_report.cpp
   report/diff.cpp
-  pictures/svg.cpp
+  pictures/ellipse_svg.cpp
+  pictures/track_svg.cpp
   pictures/capacity_svg.cpp
   pictures/certify_svg.cpp
   pictures/map_svg.cpp
   pictures/mechanism_svg.cpp
   pictures/reliability_svg.cpp
   pictures/scan_svg.cpp
-  pictures/html_report.cpp)
+  report/html_report.cpp)
 add_library(ocmb::io ALIAS ocmb_io)
 set_target_properties(ocmb_io PROPERTIES EXPORT_NAME io OUTPUT_NAME ocmb_io)
 target_include_directories(ocmb_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -140,6 +140,11 @@ ScanSummary Scan(const Mechanism& mechanism, const ScanOptions& options, const R
 /// the nominal set is not tolerated.
 int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated);
 
+/// The verdict over the nominal set and every set scanned: not tolerated when one
+/// fails, else indeterminate when one is (or a size is incomplete), else tolerated.
+/// Tolerated exactly when the order reaches the largest size scanned.
+VerdictStatus ScanStatus(const ScanSummary& summary);
+
 /// `x` rounded to the 12 significant digits that reports carry. The scan ranks
 /// worst cases on this value (ties: first in enumeration order), so that merged
 /// shards and an unsharded run pick the same set.

@@ -27,9 +27,10 @@ struct MapCell {
   Pose pose;
   bool within_stroke = true;        ///< false: not scanned (the cell is blank)
   int fault_tolerance_order = -1;   ///< ScanSummary::fault_tolerance_order (−1: nominal not tolerated)
-  /// The nominal set and every set of size ≤ K tolerated (the verdict, capacity
-  /// included): what every figure's picture shows first.
-  bool tolerated = false;
+  /// ScanStatus of the cell's scan: the nominal set and every set of size ≤ K
+  /// judged (the verdict, capacity included); what every figure's picture shows first.
+  VerdictStatus status = VerdictStatus::kNotTolerated;
+  bool tolerated() const { return status == VerdictStatus::kTolerated; }
   double worst_manipulability_ratio = 1;  ///< over every analysed set of size ≤ K
   /// The largest load (rate) utilization over the nominal set and every set of
   /// size ≤ K (+inf when one is unbounded); capacity files only.

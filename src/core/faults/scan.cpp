@@ -259,6 +259,16 @@ int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_to
   return order;
 }
 
+VerdictStatus ScanStatus(const ScanSummary& summary) {
+  if (!summary.nominal_tolerated) return VerdictStatus::kNotTolerated;
+  bool indeterminate = false;
+  for (const SizeSummary& z : summary.by_size) {
+    if (z.failing > 0) return VerdictStatus::kNotTolerated;
+    indeterminate = indeterminate || z.indeterminate > 0 || !z.complete;
+  }
+  return indeterminate ? VerdictStatus::kIndeterminate : VerdictStatus::kTolerated;
+}
+
 // Ranked on the reported (rounded) value. Rounding is monotone and moves a
 // value by under 1e-11 of it: only a value that close to the extreme can win.
 void Extreme::Offer(double x, bool largest, const std::vector<int>& s, std::uint64_t i) {

@@ -75,7 +75,7 @@ std::array<bool, 2> ScanCell(const Mechanism& mechanism, const HexapodSpec& spec
   if (!cell.within_stroke) return {false, false};
   const ScanSummary s = Scan(at, options);
   cell.fault_tolerance_order = s.fault_tolerance_order;
-  cell.tolerated = s.fault_tolerance_order >= static_cast<int>(s.by_size.size());
+  cell.status = ScanStatus(s);
   cell.worst_load_utilization = s.nominal_load_utilization;
   cell.worst_rate_utilization = s.nominal_rate_utilization;
   for (const SizeSummary& z : s.by_size) {

@@ -13,7 +13,7 @@
 #include "io/pictures/svg_builder.hpp"
 #include "ocmb/capacity/capacity.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/pictures/svg.hpp"
+#include "ocmb/io/pictures/capacity_svg.hpp"
 
 namespace ocmb::io {
 

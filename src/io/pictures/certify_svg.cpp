@@ -1,12 +1,12 @@
 // `ocmb certify --plot`: a 2-D slice of the certified boxes (README "Certified
-// workspace"), drawn from the report tree: every box that meets the slice by
-// status, the file's pose ringed, the axes in the file's units.
+// workspace"): every box that meets the slice by status, the file's pose
+// ringed, the axes in the file's units (the report's conversions).
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "io/pictures/svg_builder.hpp"
 #include "ocmb/error.hpp"
+#include "ocmb/io/pictures/certify_svg.hpp"
 #include "ocmb/io/report/certify_report.hpp"
 
 namespace ocmb::io {
@@ -20,63 +20,55 @@ constexpr const char* kCertified = "#1a9850";
 constexpr const char* kFailing = "#d73027";
 constexpr const char* kUndecided = "#bdbdbd";
 
-const char* Colour(const std::string& status) {
-  return status == "certified" ? kCertified : status == "failing" ? kFailing : kUndecided;
-}
-
-// The file's pose coordinate along `axis` (file units).
-double Coordinate(const ordered_json& pose, const std::string& axis) {
-  const int i = axis.back() - 'x';
-  return axis[0] == 'r' ? pose["rpy"][i].get<double>() : pose["position"][i].get<double>();
-}
-
-std::string Label(const std::string& axis, const ordered_json& units) {
-  static const std::map<std::string, std::string> words = {
-      {"rx", "rx (roll)"}, {"ry", "ry (pitch)"}, {"rz", "rz (yaw)"}, {"x", "x"}, {"y", "y"}, {"z", "z"}};
-  return words.at(axis) + " [" + units[axis[0] == 'r' ? "angle" : "length"].get<std::string>() + "]";
+const char* Colour(BoxStatus status) {
+  return status == BoxStatus::kCertified ? kCertified : status == BoxStatus::kFailing ? kFailing : kUndecided;
 }
 
 }  // namespace
 
-void WriteCertifySvg(const ordered_json& r, const std::array<std::string, 2>& axes, std::ostream& out) {
-  const ordered_json& whole = r["box"];
+void WriteCertifySvg(const Certification& c, const std::string& mechanism, const ReportUnits& units,
+                     const std::array<std::string, 2>& axes, std::ostream& out) {
+  const PoseBox& box = c.options.box;
+  const ordered_json whole = CertifyBoundsTree(box, box, units);
   for (const std::string& a : axes)
     if (!whole.contains(a))
       throw InputError("--axes " + a + ": not an axis of the box; the box names " + whole.dump() +
                        ", so give two of those, e.g. --axes " + whole.items().begin().key() + ",…");
   const std::string ax = axes[0], ay = axes[1];
-  const double cx = Coordinate(r["pose"], ax), cy = Coordinate(r["pose"], ay);
+  const double cx = PoseCoordinate(c.centre, TaskCoordinateIndex(ax), units);
+  const double cy = PoseCoordinate(c.centre, TaskCoordinateIndex(ay), units);
   const double x0 = whole[ax][0], x1 = whole[ax][1], y0 = whole[ay][0], y1 = whole[ay][1];
   constexpr double kWidth = 900, kX0 = 96, kY0 = 96, kSize = 480;
   Svg svg(kWidth, kY0 + kSize + 70);
-  const int K = r["max_faults"];
+  const int K = c.options.scan.max_faults;
   svg.Text(kWidth / 2, 26, "Certified workspace, ≤ " + std::to_string(K) + " faults: an " + ax + "–" + ay + " slice",
            16, "middle", "font-weight=\"bold\"");
   std::string others;
   for (const auto& [axis, range] : whole.items())
     if (axis != ax && axis != ay) others += (others.empty() ? "" : ", ") + axis;
   svg.Text(kWidth / 2, 47,
-           r["mechanism"].get<std::string>() + (others.empty() ? std::string("")
+           mechanism + (others.empty() ? std::string("")
                                                                 : ": boxes that meet " + others + " at the file's pose"),
            12, "middle");
-  svg.Text(kWidth / 2, 65, "kinds " + r["options"]["kinds"].dump() + ", universe of " +
-                               std::to_string(r["universe"].size()) + " faults",
+  svg.Text(kWidth / 2, 65, "kinds " + KindsTree(c.options.scan).dump() + ", universe of " +
+                               std::to_string(c.universe.size()) + " faults",
            12, "middle");
   const auto X = [&](double offset) { return kX0 + (offset - x0) / (x1 - x0) * kSize; };
   const auto Y = [&](double offset) { return kY0 + kSize - (offset - y0) / (y1 - y0) * kSize; };
   svg.Rect(kX0, kY0, kSize, kSize, "fill=\"#ffffff\" stroke=\"none\"");
   int shown = 0;
-  for (const auto& b : r["boxes"]) {
+  for (const CertifiedBox& b : c.boxes) {
+    const ordered_json bounds = CertifyBoundsTree(b.bounds, box, units);
     bool meets = true;  // the slice: every other named axis at offset 0
-    for (const auto& [axis, range] : b["bounds"].items())
+    for (const auto& [axis, range] : bounds.items())
       if (axis != ax && axis != ay) meets = meets && range[0].get<double>() <= 0 && range[1].get<double>() >= 0;
     if (!meets) continue;
     ++shown;
-    const double bx0 = X(b["bounds"][ax][0].get<double>()), bx1 = X(b["bounds"][ax][1].get<double>());
-    const double by0 = Y(b["bounds"][ay][1].get<double>()), by1 = Y(b["bounds"][ay][0].get<double>());
-    const std::string status = b["status"];
+    const double bx0 = X(bounds[ax][0].get<double>()), bx1 = X(bounds[ax][1].get<double>());
+    const double by0 = Y(bounds[ay][1].get<double>()), by1 = Y(bounds[ay][0].get<double>());
     svg.Rect(bx0, by0, bx1 - bx0, by1 - by0,
-             "class=\"box " + status + "\" fill=\"" + Colour(status) + "\" stroke=\"#ffffff\" stroke-width=\"0.5\"");
+             "class=\"box " + ToString(b.status) + "\" fill=\"" + Colour(b.status) +
+                 "\" stroke=\"#ffffff\" stroke-width=\"0.5\"");
   }
   svg.Rect(kX0, kY0, kSize, kSize, Stroke("#333333", 1));
   if (x0 <= 0 && 0 <= x1 && y0 <= 0 && 0 <= y1) {
@@ -93,9 +85,9 @@ void WriteCertifySvg(const ordered_json& r, const std::array<std::string, 2>& ax
     svg.Line(kX0 - 5, Y(v - cy), kX0, Y(v - cy), Stroke("#333333", 1));
     svg.Text(kX0 - 8, Y(v - cy) + 4, TickLabel(v, ty), 11, "end");
   }
-  svg.Text(kX0 + kSize / 2, kY0 + kSize + 40, Label(ax, r["units"]), 13, "middle");
+  svg.Text(kX0 + kSize / 2, kY0 + kSize + 40, PoseAxisLabel(ax, units), 13, "middle");
   const double yx = kX0 - 66, yy = kY0 + kSize / 2;
-  svg.Text(yx, yy, Label(ay, r["units"]), 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
+  svg.Text(yx, yy, PoseAxisLabel(ay, units), 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
   // Legend.
   const double lx = kX0 + kSize + 28;
   double ly = kY0 + 10;
@@ -106,15 +98,14 @@ void WriteCertifySvg(const ordered_json& r, const std::array<std::string, 2>& ax
     svg.Text(lx + 26, ly, text, 12);
     ly += 22;
   };
-  const ordered_json& f = r["fractions"];
-  swatch(kCertified, "certified, proven (" + Short(100 * f["certified"].get<double>(), 4) + " %)");
-  swatch(kFailing, "failing, a witness (" + Short(100 * f["failing"].get<double>(), 4) + " %)");
-  swatch(kUndecided, "undecided (" + Short(100 * f["undecided"].get<double>(), 4) + " %)");
+  swatch(kCertified, "certified, proven (" + Short(100 * RoundedToReported(c.certified), 4) + " %)");
+  swatch(kFailing, "failing, a witness (" + Short(100 * RoundedToReported(c.failing), 4) + " %)");
+  swatch(kUndecided, "undecided (" + Short(100 * RoundedToReported(c.undecided), 4) + " %)");
   ly += 6;
   svg.Circle(lx + 9, ly - 5, 6, Stroke("#000000", 2.2));
   svg.Text(lx + 26, ly, "the file's pose", 12);
   ly += 30;
-  svg.Text(lx, ly, std::to_string(shown) + " of " + std::to_string(r["boxes"].size()) + " boxes meet the slice", 12);
+  svg.Text(lx, ly, std::to_string(shown) + " of " + std::to_string(c.boxes.size()) + " boxes meet the slice", 12);
   ly += 18;
   svg.Text(lx, ly, "fractions are of the whole " + std::to_string(whole.size()) + "-D box", 12);
   svg.Write(out);

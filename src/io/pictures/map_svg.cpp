@@ -1,17 +1,17 @@
-// `ocmb map`: the heat map of a workspace slice (README "ocmb map"), drawn
-// from the report tree: one square per pose, blank outside the stroke, the
-// file's pose ringed, the figure's colours explained in the legend.
+// `ocmb map`: the heat map of a workspace slice (README "ocmb map"): one square
+// per pose, blank outside the stroke, the file's pose ringed, the figure's
+// colours explained in the legend; offsets and values as the report gives them.
 #include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "io/pictures/svg_builder.hpp"
+#include "ocmb/io/pictures/map_svg.hpp"
 #include "ocmb/io/report/map_report.hpp"
 
 namespace ocmb::io {
 
 using namespace svg;
-using nlohmann::ordered_json;
 
 namespace {
 
@@ -46,19 +46,6 @@ std::string UtilizationColour(double t) {
   return Hex(t < 0.5 ? Mix(green, yellow, 2 * t) : Mix(yellow, red, 2 * t - 1));
 }
 
-std::string AxisLabel(const std::string& axis, const ordered_json& units) {
-  static const std::map<std::string, std::string> words = {
-      {"rx", "rx (roll)"}, {"ry", "ry (pitch)"}, {"rz", "rz (yaw)"}, {"x", "x"}, {"y", "y"}, {"z", "z"}};
-  const bool rotation = axis[0] == 'r';
-  return words.at(axis) + " [" + units[rotation ? "angle" : "length"].get<std::string>() + "]";
-}
-
-// The pose coordinate along `axis` (position or rpy entry) of a {position, rpy} tree.
-double PoseCoordinate(const ordered_json& pose, const std::string& axis) {
-  const int i = axis.back() - 'x';
-  return axis[0] == 'r' && axis.size() == 2 ? pose["rpy"][i].get<double>() : pose["position"][i].get<double>();
-}
-
 std::string FigureTitle(const std::string& figure, int K) {
   const std::string after = K == 0 ? "without faults" : K == 1 ? "after any single fault"
                                                                : "after any ≤ " + std::to_string(K) + " faults";
@@ -67,22 +54,33 @@ std::string FigureTitle(const std::string& figure, int K) {
   return "Fault-tolerance order";
 }
 
+// A figure as the report writes it: rounded to the reported digits; NaN for null (unbounded).
+double Reported(double x) { return std::isfinite(x) ? RoundedToReported(x) : std::nan(""); }
+
 }  // namespace
 
-void WriteMapSvg(const ordered_json& report, std::ostream& out) {
-  const std::string figure = report["figure"];
-  const int n = report["grid"], K = report["options"]["max_faults"];
-  const std::string ax = report["axes"][0], ay = report["axes"][1];
-  const double span_x = report["span"][0], span_y = report["span"][1];
-  const double cx = PoseCoordinate(report["pose"], ax), cy = PoseCoordinate(report["pose"], ay);
+void WriteMapSvg(const WorkspaceMap& map, const std::string& mechanism, const ReportUnits& units,
+                 const std::string& requested, std::ostream& out) {
+  const MapOptions& o = map.options;
+  const std::string figure = MapFigure(map, requested);
+  const int n = o.grid, K = o.scan.max_faults;
+  const std::string ax = kTaskCoordinateNames[static_cast<size_t>(o.axes[0])];
+  const std::string ay = kTaskCoordinateNames[static_cast<size_t>(o.axes[1])];
+  const double span_x = RoundedToReported(o.span[0] * ToFile(o.axes[0], units));
+  const double span_y = RoundedToReported(o.span[1] * ToFile(o.axes[1], units));
+  const double cx = PoseCoordinate(map.centre, o.axes[0], units), cy = PoseCoordinate(map.centre, o.axes[1], units);
+  // The cell's figure, NaN when unbounded.
+  const auto value = [&](const MapCell& c) {
+    return Reported(figure == "worst_load_utilization" ? c.worst_load_utilization : c.worst_rate_utilization);
+  };
   constexpr double kWidth = 900, kX0 = 96, kY0 = 96, kSize = 480;
   Svg svg(kWidth, kY0 + kSize + 70);
   svg.Text(kWidth / 2, 26, FigureTitle(figure, K) + " over an " + ax + "–" + ay + " slice", 16, "middle",
            "font-weight=\"bold\"");
-  svg.Text(kWidth / 2, 47, report["mechanism"].get<std::string>() + ": " + std::to_string(n) + "×" + std::to_string(n) +
+  svg.Text(kWidth / 2, 47, mechanism + ": " + std::to_string(n) + "×" + std::to_string(n) +
                                " poses around the file's pose",
            12, "middle");
-  svg.Text(kWidth / 2, 65, DescribeScan(report), 12, "middle");
+  svg.Text(kWidth / 2, 65, DescribeScan(o.scan), 12, "middle");
 
   // Cell (column, row) covers [offset ± half a step]; rows go up the page.
   const double step_x = 2 * span_x / (n - 1), step_y = 2 * span_y / (n - 1);
@@ -92,26 +90,22 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
   const auto Y = [&](double v) { return kY0 + kSize - (v - lo_y) / w_y * kSize; };
   const double cell = kSize / n;
   svg.Rect(kX0, kY0, kSize, kSize, "fill=\"#ffffff\" stroke=\"none\"");
-  for (const auto& c : report["cells"]) {
-    const double x = X(cx + c["offset"][0].get<double>()) - cell / 2, y = Y(cy + c["offset"][1].get<double>()) - cell / 2;
-    const std::string where = " data-row=\"" + std::to_string(c["row"].get<int>()) + "\" data-column=\"" +
-                              std::to_string(c["column"].get<int>()) + "\"";
-    if (!c["within_stroke"].get<bool>()) {
+  for (const MapCell& c : map.cells) {
+    const double offset_x = RoundedToReported(c.offset[0] * ToFile(o.axes[0], units));
+    const double offset_y = RoundedToReported(c.offset[1] * ToFile(o.axes[1], units));
+    const double x = X(cx + offset_x) - cell / 2, y = Y(cy + offset_y) - cell / 2;
+    const std::string where = " data-row=\"" + std::to_string(c.row) + "\" data-column=\"" + std::to_string(c.column) + "\"";
+    if (!c.within_stroke) {
       svg.Rect(x, y, cell, cell, "class=\"cell blank\"" + where + " fill=\"#ffffff\" stroke=\"#e4e4e4\" stroke-width=\"0.6\"");
       continue;
     }
     std::string colour;
     if (figure == "fault_tolerance_order") {
-      if (c["fault_tolerance_order"].is_null()) {
-        colour = kNominalFails;
-      } else {
-        colour = OrderColour(c["fault_tolerance_order"].get<int>(), K);
-      }
-    } else if ((c.contains("tolerated") && !c["tolerated"].get<bool>()) || c[figure].is_null() ||
-               c[figure].get<double>() > 1) {  // the verdict first, whatever the figure
+      colour = c.fault_tolerance_order < 0 ? kNominalFails : OrderColour(c.fault_tolerance_order, K);
+    } else if (!c.tolerated() || !(value(c) <= 1)) {  // the verdict first, whatever the figure
       colour = kNotHeld;
     } else {
-      colour = UtilizationColour(c[figure].get<double>());
+      colour = UtilizationColour(value(c));
     }
     svg.Rect(x, y, cell, cell, "class=\"cell\"" + where + " fill=\"" + colour + "\" stroke=\"#ffffff\" stroke-width=\"0.4\"");
   }
@@ -130,9 +124,9 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
     svg.Line(kX0 - 5, Y(v), kX0, Y(v), Stroke("#333333", 1));
     svg.Text(kX0 - 8, Y(v) + 4, TickLabel(v, ty), 11, "end");
   }
-  svg.Text(kX0 + kSize / 2, kY0 + kSize + 40, AxisLabel(ax, report["units"]), 13, "middle");
+  svg.Text(kX0 + kSize / 2, kY0 + kSize + 40, PoseAxisLabel(ax, units), 13, "middle");
   const double yx = kX0 - 66, yy = kY0 + kSize / 2;
-  svg.Text(yx, yy, AxisLabel(ay, report["units"]), 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
+  svg.Text(yx, yy, PoseAxisLabel(ay, units), 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
 
   // Legend.
   const double lx = kX0 + kSize + 28;
@@ -164,18 +158,16 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
   svg.Circle(lx + 9, ly - 5, 6, Stroke("#000000", 2.2));
   svg.Text(lx + 26, ly, "the file's pose", 12);
   ly += 30;
-  int scanned = 0, total = 0;
-  for (const auto& c : report["cells"]) {
-    ++total;
-    scanned += c["within_stroke"].get<bool>();
-  }
+  int scanned = 0;
+  for (const MapCell& c : map.cells) scanned += c.within_stroke;
+  const int total = static_cast<int>(map.cells.size());
   svg.Text(lx, ly, std::to_string(scanned) + " of " + std::to_string(total) + " poses within the stroke", 12);
   if (figure != "fault_tolerance_order") {
     double lo = 1e300, hi = -1e300;
-    for (const auto& c : report["cells"])
-      if (c.contains(figure) && c[figure].is_number()) {
-        lo = std::min(lo, c[figure].get<double>());
-        hi = std::max(hi, c[figure].get<double>());
+    for (const MapCell& c : map.cells)
+      if (c.within_stroke && std::isfinite(value(c))) {
+        lo = std::min(lo, value(c));
+        hi = std::max(hi, value(c));
       }
     if (lo <= hi) {
       ly += 18;
@@ -183,9 +175,9 @@ void WriteMapSvg(const ordered_json& report, std::ostream& out) {
     }
   }
   ly += 18;
-  const std::string unit_x = report["units"][ax[0] == 'r' ? "angle" : "length"];
-  svg.Text(lx, ly, "slice: " + ax + " ± " + Short(span_x) + " " + unit_x + ", " + ay + " ± " + Short(span_y) + " " +
-                       report["units"][ay[0] == 'r' ? "angle" : "length"].get<std::string>(),
+  const std::string unit_x = o.axes[0] < 3 ? units.angle : units.length;
+  const std::string unit_y = o.axes[1] < 3 ? units.angle : units.length;
+  svg.Text(lx, ly, "slice: " + ax + " ± " + Short(span_x) + " " + unit_x + ", " + ay + " ± " + Short(span_y) + " " + unit_y,
            12);
   svg.Write(out);
 }

@@ -9,7 +9,7 @@
 #include <set>
 
 #include "io/pictures/svg_builder.hpp"
-#include "ocmb/io/pictures/svg.hpp"
+#include "ocmb/io/pictures/mechanism_svg.hpp"
 #include "ocmb/model/hexapod.hpp"
 #include "ocmb/numerics/linalg.hpp"
 #include "ocmb/units.hpp"

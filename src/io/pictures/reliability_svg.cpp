@@ -8,18 +8,17 @@
 #include <vector>
 
 #include "io/pictures/svg_builder.hpp"
-#include "ocmb/io/report/reliability_report.hpp"
+#include "ocmb/io/pictures/reliability_svg.hpp"
 
 namespace ocmb::io {
 
-void WriteReliabilitySvg(const nlohmann::ordered_json& report, std::ostream& out) {
+void WriteReliabilitySvg(const Reliability& r, std::ostream& out) {
   using svg::Stroke;
-  const auto& curve = report["curve"];
   std::vector<double> t, lower, upper;
-  for (const auto& c : curve) {
-    t.push_back(c["time"].get<double>());
-    lower.push_back(c["lower"].get<double>());
-    upper.push_back(c["upper"].get<double>());
+  for (const CurvePoint& c : r.curve) {
+    t.push_back(c.time);
+    lower.push_back(c.lower);
+    upper.push_back(c.upper);
   }
   // Decades from below the smallest positive lower bound to above the largest upper.
   double smallest = 1, largest = 1e-300;
@@ -36,8 +35,8 @@ void WriteReliabilitySvg(const nlohmann::ordered_json& report, std::ostream& out
   svg::Svg s(width, height);
   auto X = [&](double time) { return x0 + w * time / T; };
   auto Y = [&](double p) { return y0 + h * (top - std::log10(p)) / (top - bottom); };
-  s.Text(width / 2, 26, report["mechanism"].get<std::string>(), 15, "middle");
-  const double pl = report["p_mission_lost"]["lower"], pu = report["p_mission_lost"]["upper"];
+  s.Text(width / 2, 26, r.mechanism, 15, "middle");
+  const double pl = r.p_lower, pu = r.p_upper;
   s.Text(width / 2, 48,
          "reliability R(t) = 1 − p(mission lost by t); at " + svg::Short(T, 6) + " h: R " +
              (pl == pu ? "= " + Significant(1 - pl, 6) : "in [" + Significant(1 - pu, 6) + ", " + Significant(1 - pl, 6) + "]"),

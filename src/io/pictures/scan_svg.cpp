@@ -1,12 +1,15 @@
 // `ocmb scan --plot`: per fault count k, the tolerated fraction of the analysed
 // sets and the worst-case relative task manipulability of the tolerated sets,
 // as two bar charts.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "common/number_text.hpp"
 #include "common/xml_escape.hpp"
 #include "io/pictures/svg_text.hpp"
+#include "ocmb/io/pictures/scan_svg.hpp"
 #include "ocmb/io/report/scan_report.hpp"
 
 namespace ocmb::io {
@@ -47,61 +50,37 @@ void BarPanel(std::ostream& out, double x0, double y0, double w, double h, const
       << "\" text-anchor=\"middle\" font-size=\"12\">faults per set (k)</text>\n";
 }
 
-std::string Join(const nlohmann::ordered_json& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
-  return out;
-}
-
 }  // namespace
 
-// "fault kinds stuck, torque (axis), only *-actuator; every set of 1 to K = 5 faults"
-std::string DescribeScan(const nlohmann::ordered_json& report) {
-  const nlohmann::ordered_json options = report.value("options", nlohmann::ordered_json::object());
-  std::string s = "fault kinds " + (options.contains("kinds") ? Join(options["kinds"]) : "?");
-  if (options.contains("granularity")) s += " (" + options["granularity"].get<std::string>() + ")";
-  if (options.contains("only") && !options["only"].empty()) s += ", only " + Join(options["only"]);
-  const std::string K = options.contains("max_faults") ? std::to_string(options["max_faults"].get<int>())
-                                                       : std::to_string(report["by_size"].size());
-  return s + "; every set of 1 to K = " + K + " faults";
-}
-
-void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out) {
+void WriteScanSvg(const ScanSummary& summary, const ScanOptions& options, std::ostream& out) {
   // The worst ratio over the tolerated sets: a failing set's 0 says nothing
-  // about how much a tolerable fault costs. Reports that predate the key give
-  // the worst over every analysed set, and the panel says so.
-  const char* const kTolerated = "worst_tolerated_manipulability_ratio";
-  bool tolerated_only = true;
-  for (const auto& z : report["by_size"]) tolerated_only = tolerated_only && z.contains(kTolerated);
-  const char* const worst_key = tolerated_only ? kTolerated : "worst_manipulability_ratio";
+  // about how much a tolerable fault costs.
   std::vector<double> fraction, worst;
   std::vector<bool> analysed, has_worst;
   double top_worst = 1;
-  for (const auto& z : report["by_size"]) {
-    const double n = static_cast<double>(z["sets"].get<std::uint64_t>() - z["skipped"].get<std::uint64_t>());
+  for (const SizeSummary& z : summary.by_size) {
+    const double n = static_cast<double>(z.sets - z.skipped);
     analysed.push_back(n > 0);
-    fraction.push_back(n > 0 ? static_cast<double>(z["tolerated"].get<std::uint64_t>()) / n : 0);
-    has_worst.push_back(z.contains(worst_key) && !z[worst_key].is_null());
-    worst.push_back(has_worst.back() ? z[worst_key].get<double>() : 0);
+    fraction.push_back(n > 0 ? static_cast<double>(z.tolerated) / n : 0);
+    has_worst.push_back(z.worst_tolerated.found() && std::isfinite(z.worst_tolerated.value));
+    worst.push_back(has_worst.back() ? z.worst_tolerated.value : 0);
     top_worst = std::max(top_worst, worst.back());
   }
   const double width = 880, height = 420;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
       << F(width) << "\" height=\"" << F(height) << "\" viewBox=\"0 0 " << F(width) << " " << F(height)
       << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  const std::string order = report["fault_tolerance_order"].is_null()
-                                ? "none (nominal not tolerated)"
-                                : std::to_string(report["fault_tolerance_order"].get<int>());
+  const std::string order = summary.fault_tolerance_order < 0 ? "none (nominal not tolerated)"
+                                                              : std::to_string(summary.fault_tolerance_order);
   const double room = width - 20;
   out << "<text x=\"" << F(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">"
-      << XmlEscape(FitText(report["mechanism"].get<std::string>(), 16, false, room)) << "</text>\n";
+      << XmlEscape(FitText(summary.mechanism, 16, false, room)) << "</text>\n";
   out << "<text x=\"" << F(width / 2) << "\" y=\"46\" text-anchor=\"middle\" font-size=\"13\">"
-      << XmlEscape(FitText("fault-tolerance order " + order + "; " + DescribeScan(report), 13, false, room))
+      << XmlEscape(FitText("fault-tolerance order " + order + "; " + DescribeScan(options), 13, false, room))
       << "</text>\n";
   BarPanel(out, 70, 104, 330, 250, "tolerated fraction of analysed sets", fraction, analysed, 1.0);
-  BarPanel(out, 520, 104, 330, 250,
-        tolerated_only ? "worst task velocity ratio, tolerated sets (over 1: faster)" : "worst task velocity ratio (all sets)",
-        worst, has_worst, top_worst);
+  BarPanel(out, 520, 104, 330, 250, "worst task velocity ratio, tolerated sets (over 1: faster)", worst, has_worst,
+           top_worst);
   out << "</svg>\n";
 }
 

@@ -15,6 +15,7 @@
 #include "common/xml_escape.hpp"
 #include "io/pictures/svg_text.hpp"
 #include "ocmb/control/track.hpp"
+#include "ocmb/io/report/scan_report.hpp"
 #include "ocmb/model/mechanism.hpp"
 #include "ocmb/units.hpp"
 
@@ -181,6 +182,18 @@ inline void DrawAxes(Svg& svg, const Panel& p, double step, const std::string& x
 }
 
 inline std::string ClipOpen(const Panel& p) { return "<g clip-path=\"url(#clip" + std::to_string(p.id) + ")\">"; }
+
+/// `text` cut to `limit` characters, "..." marking the cut.
+inline std::string Clip(const std::string& text, size_t limit) {
+  return text.size() <= limit ? text : text.substr(0, limit - 3) + "...";
+}
+
+/// The label of a pose axis of a slice: "rx (roll) [deg]", "x [mm]" (the file's units).
+inline std::string PoseAxisLabel(const std::string& axis, const ReportUnits& units) {
+  static const char* const words[] = {"rx (roll)", "ry (pitch)", "rz (yaw)", "x", "y", "z"};
+  const int i = TaskCoordinateIndex(axis);
+  return std::string(words[i]) + " [" + (i < 3 ? units.angle : units.length) + "]";
+}
 
 inline constexpr const char* kNominalColour = "#1f5fbf";
 inline constexpr const char* kFaultedColour = "#c8281e";

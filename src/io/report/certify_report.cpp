@@ -10,12 +10,11 @@ using nlohmann::ordered_json;
 
 namespace {
 
-// The factor from the core's offsets (rad, length unit) to the file's along `axis`.
-double ToFile(int axis, const ReportUnits& units) { return axis < 3 ? ToFileAngle(units) : 1.0; }
-
 bool Named(const PoseBox& whole, int k) { return whole[static_cast<size_t>(k)].hi > whole[static_cast<size_t>(k)].lo; }
 
-ordered_json BoundsTree(const PoseBox& box, const PoseBox& whole, const ReportUnits& units) {
+}  // namespace
+
+ordered_json CertifyBoundsTree(const PoseBox& box, const PoseBox& whole, const ReportUnits& units) {
   ordered_json b = ordered_json::object();
   for (int k = 0; k < 6; ++k) {
     if (!Named(whole, k)) continue;
@@ -26,8 +25,6 @@ ordered_json BoundsTree(const PoseBox& box, const PoseBox& whole, const ReportUn
   return b;
 }
 
-}  // namespace
-
 ordered_json CertifyReportTree(const Certification& c, const std::string& mechanism, const ReportUnits& units) {
   const PoseBox& whole = c.options.box;
   ordered_json r;
@@ -36,7 +33,7 @@ ordered_json CertifyReportTree(const Certification& c, const std::string& mechan
   r["mechanism"] = mechanism;
   r["units"] = {{"length", units.length}, {"angle", units.angle}, {"force", units.force}};
   r["pose"] = PoseTree(c.centre, units);
-  r["box"] = BoundsTree(whole, whole, units);
+  r["box"] = CertifyBoundsTree(whole, whole, units);
   r["max_faults"] = c.options.scan.max_faults;
   ordered_json options = ScanOptionsTree(c.options.scan);
   options["resolution"] = c.options.resolution;
@@ -51,7 +48,7 @@ ordered_json CertifyReportTree(const Certification& c, const std::string& mechan
   ordered_json boxes = ordered_json::array();
   for (const CertifiedBox& b : c.boxes) {
     ordered_json e;
-    e["bounds"] = BoundsTree(b.bounds, whole, units);
+    e["bounds"] = CertifyBoundsTree(b.bounds, whole, units);
     e["status"] = ToString(b.status);
     e["cause"] = b.cause.empty() ? ordered_json(nullptr) : ordered_json(b.cause);
     if (b.witness >= 0) e["witness"] = b.witness;

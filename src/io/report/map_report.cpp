@@ -54,7 +54,7 @@ ordered_json MapReportTree(const WorkspaceMap& map, const std::string& mechanism
                          {"pose", PoseTree(c.pose, units)},
                          {"within_stroke", c.within_stroke}};
     if (c.within_stroke) {
-      cell["tolerated"] = c.tolerated;
+      cell["tolerated"] = c.tolerated();
       cell["fault_tolerance_order"] = c.fault_tolerance_order < 0 ? ordered_json(nullptr) : ordered_json(c.fault_tolerance_order);
       cell["worst_manipulability_ratio"] = Figure(c.worst_manipulability_ratio);
       if (map.load) cell["worst_load_utilization"] = Figure(c.worst_load_utilization);

@@ -138,13 +138,42 @@ ordered_json ScanOptionsTree(const ScanOptions& o) {
           {"only", o.only}, {"method", ToString(o.analysis.method)}, {"rank_tol", o.analysis.rank_tol}};
 }
 
+namespace {
+
+std::string JoinItems(const ordered_json& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
+  return out;
+}
+
+}  // namespace
+
+// "fault kinds stuck, torque (axis), only *-actuator; every set of 1 to K = 5 faults"
+std::string DescribeScan(const ordered_json& report) {
+  const ordered_json options = report.value("options", ordered_json::object());
+  std::string s = "fault kinds " + (options.contains("kinds") ? JoinItems(options["kinds"]) : "?");
+  if (options.contains("granularity")) s += " (" + options["granularity"].get<std::string>() + ")";
+  if (options.contains("only") && !options["only"].empty()) s += ", only " + JoinItems(options["only"]);
+  const std::string K = options.contains("max_faults") ? std::to_string(options["max_faults"].get<int>())
+                                                       : std::to_string(report["by_size"].size());
+  return s + "; every set of 1 to K = " + K + " faults";
+}
+
+std::string DescribeScan(const ScanOptions& options) {
+  return DescribeScan(ordered_json{{"options", ScanOptionsTree(options)}});
+}
+
 double ToFileAngle(const ReportUnits& units) { return 1 / RadiansPer(units.angle); }
 
+double ToFile(int axis, const ReportUnits& units) { return axis < 3 ? ToFileAngle(units) : 1.0; }
+
+double PoseCoordinate(const Pose& pose, int axis, const ReportUnits& units) {
+  return axis < 3 ? RoundToReported(pose.rpy[axis] * ToFileAngle(units)) : pose.p_BP_B[axis - 3];
+}
+
 ordered_json PoseTree(const Pose& pose, const ReportUnits& units) {
-  const double to_file_angle = ToFileAngle(units);
-  return {{"position", {pose.p_BP_B.x(), pose.p_BP_B.y(), pose.p_BP_B.z()}},
-          {"rpy", {RoundToReported(pose.rpy.x() * to_file_angle), RoundToReported(pose.rpy.y() * to_file_angle),
-                   RoundToReported(pose.rpy.z() * to_file_angle)}}};
+  return {{"position", {PoseCoordinate(pose, 3, units), PoseCoordinate(pose, 4, units), PoseCoordinate(pose, 5, units)}},
+          {"rpy", {PoseCoordinate(pose, 0, units), PoseCoordinate(pose, 1, units), PoseCoordinate(pose, 2, units)}}};
 }
 
 ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, const ReportUnits& units,

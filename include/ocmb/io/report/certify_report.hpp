@@ -1,8 +1,7 @@
 #pragma once
 /// Certified-workspace reports (schema `ocmb-certify`, version 1; README
 /// "Certified workspace"): the box, every sub-box with its status, the
-/// witnesses, the volume fractions; the text summary and the 2-D slice
-/// picture are drawn from that tree.
+/// witnesses, the volume fractions; the text summary is written from that tree.
 #include <array>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -15,17 +14,14 @@ namespace ocmb::io {
 
 /// The key tree: offsets in the file's units (angles in its angle unit), the
 /// named axes only; poses absolute, as `PoseTree` writes them.
+/// A box's bounds as offsets in the file's units, keyed by the named axes of `whole`
+/// (those of nonzero width): {"x": [lo, hi], …}.
+nlohmann::ordered_json CertifyBoundsTree(const PoseBox& box, const PoseBox& whole, const ReportUnits& units);
+
 nlohmann::ordered_json CertifyReportTree(const Certification& certification, const std::string& mechanism,
                                          const ReportUnits& units);
 
 /// The summary: fractions, witnesses (the first few), undecided causes, time.
 void WriteCertifyText(const nlohmann::ordered_json& report, std::ostream& out);
-
-/// A 2-D slice through the box along `axes` (two of its named axes, or any
-/// two when the box names fewer) at the file's pose on the other axes: every
-/// box that meets the slice, coloured by status, the file's pose marked, the
-/// axes in file units. Throws InputError when an axis is not one of the box's.
-void WriteCertifySvg(const nlohmann::ordered_json& report, const std::array<std::string, 2>& axes,
-                     std::ostream& out);
 
 }  // namespace ocmb::io

@@ -1,7 +1,6 @@
 #pragma once
 /// Workspace map reports (schema `ocmb-map`, version 1; README "Workspace
-/// maps"): every cell's pose in the file's units and its figures, and the
-/// heat map drawn from that tree.
+/// maps"): every cell's pose in the file's units and its figures.
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
@@ -25,9 +24,5 @@ std::string MapFigure(const WorkspaceMap& map, const std::string& requested);
 /// figures; an order of a cell whose nominal set fails is null.
 nlohmann::ordered_json MapReportTree(const WorkspaceMap& map, const std::string& mechanism, const ReportUnits& units,
                                      const std::string& figure = "auto");
-
-/// The heat map of the tree's `figure` over the slice, blank cells outside the
-/// stroke, the file's pose marked, with title, axis units and legend (SVG).
-void WriteMapSvg(const nlohmann::ordered_json& report, std::ostream& out);
 
 }  // namespace ocmb::io

@@ -27,8 +27,6 @@ void WriteReliabilityText(const nlohmann::ordered_json& report, std::ostream& ou
 void WriteReliabilityCsv(const Reliability& reliability, const Mechanism& mechanism, const Options& options,
                          std::ostream& out);
 
-/// `--plot`: R(t) with both bounds from the report's `curve` (SVG; 1 − R on a log axis).
-void WriteReliabilitySvg(const nlohmann::ordered_json& report, std::ostream& out);
 
 /// The name SCRAM accepts for a component-mode (`[^-.]+(-[^-.]+)*`): `strut4-top_stuck`.
 std::string OpenPsaName(const ComponentMode& mode);

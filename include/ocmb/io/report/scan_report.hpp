@@ -24,11 +24,17 @@ nlohmann::ordered_json ScanOptionsTree(const ScanOptions& options);
 nlohmann::ordered_json KindsTree(const ScanOptions& options);
 /// Radians to the file's angle unit (1 or 180/π).
 double ToFileAngle(const ReportUnits& units);
+/// The factor from the core's units (rad, length unit) to the file's along task coordinate `axis`.
+double ToFile(int axis, const ReportUnits& units);
+/// The pose's coordinate along task coordinate `axis` (rx ry rz: its rpy; x y z: its
+/// position) in the file's units, as PoseTree writes it.
+double PoseCoordinate(const Pose& pose, int axis, const ReportUnits& units);
 /// A pose as {position, rpy} in the file's units (angles rounded to 12 significant digits).
 nlohmann::ordered_json PoseTree(const Pose& pose, const ReportUnits& units);
 /// "fault kinds stuck, torque (joint), only *-actuator; every set of 1 to K = 2
-/// faults", from a report's `options` (scan or map).
+/// faults", from a report's `options` (scan or map), or from the options themselves.
 std::string DescribeScan(const nlohmann::ordered_json& report);
+std::string DescribeScan(const ScanOptions& options);
 
 /// The whole report: options, the summary at the file's pose and, when given,
 /// the workspace poses with the failure-tolerant fraction per k.
@@ -45,13 +51,6 @@ void WriteRowJson(const SetResult& row, const std::vector<std::string>& universe
 /// One CSV row; the utilization columns are empty unless the file asks for a load (rates).
 void WriteRow(const SetResult& row, const std::vector<std::string>& universe, bool load, bool rates,
               std::ostream& out);
-
-/// `scan --plot`: per k, the tolerated fraction of the analysed sets and the
-/// worst-case manipulability ratio of the tolerated ones
-/// (`by_size[].worst_tolerated_manipulability_ratio`; reports without that key
-/// show `worst_manipulability_ratio` over every set, and say so). The title
-/// names the fault kinds, granularity, globs and K (SVG).
-void WriteScanSvg(const nlohmann::ordered_json& report, std::ostream& out);
 
 /// Combines the JSON reports of shards 0..N−1 of one scan into the report the
 /// unsharded scan writes. Throws InputError when they do not belong together.

@@ -1,4 +1,4 @@
-#include "ocmb/io/pictures/html_report.hpp"
+#include "ocmb/io/report/html_report.hpp"
 
 #include <cmath>
 #include <cstdio>
