@@ -144,15 +144,15 @@ void BindAnalysisSummary(py::class_<Analysis>& a) {
   a.def_readonly("characteristic_length", &Analysis::characteristic_length, "L, length unit.");
   a.def_readonly("rank_tol", &Analysis::rank_tol, "The relative tolerance of every rank decision.");
   a.def_readonly("method", &Analysis::method, "'fast' or 'dense'.");
-  a.def_readonly("joints", &Analysis::joints, "One-axis joints of the present chains.");
-  a.def_readonly("active", &Analysis::active, "Active one-axis joints (stuck actuators included).");
-  a.def_readonly("passive", &Analysis::passive, "Passive one-axis joints.");
-  a.def_readonly("constraints", &Analysis::constraints, "Rows of J_C.");
-  a.def_readonly("stable", &Analysis::stable, "No task motion with the actuators locked.");
-  a.def_readonly("dof", &Analysis::dof, "rank Jbar: the actuated degrees of freedom.");
+  a.def_property_readonly("joints", &Analysis::joints, "One-axis joints of the present chains.");
+  a.def_property_readonly("active", &Analysis::active, "Active one-axis joints (stuck actuators included).");
+  a.def_property_readonly("passive", &Analysis::passive, "Passive one-axis joints.");
+  a.def_property_readonly("constraints", &Analysis::constraints, "Rows of J_C.");
+  a.def_property_readonly("stable", &Analysis::stable, "No task motion with the actuators locked.");
+  a.def_property_readonly("dof", &Analysis::dof, "rank Jbar: the actuated degrees of freedom.");
   a.def_readonly("nominal_dof", &Analysis::nominal_dof, "The DOF without faults.");
-  a.def_readonly("redundant_constraints", &Analysis::redundant_constraints, "Active joints minus columns of T.");
-  a.def_readonly("case_number", &Analysis::case_number, "1: the actuators are unconstrained (T = I), 2: otherwise.");
+  a.def_property_readonly("redundant_constraints", &Analysis::redundant_constraints, "Active joints minus columns of T.");
+  a.def_property_readonly("case_number", &Analysis::case_number, "1: the actuators are unconstrained (T = I), 2: otherwise.");
   a.def_readonly("active_joints", &Analysis::active_names, "The rows of T.");
 }
 
@@ -170,12 +170,12 @@ void BindAnalysisMaps(py::class_<Analysis>& a) {
       py::return_value_policy::reference_internal,
       "Orthonormal dimensionless twists that move with the actuators locked (6 x r; empty when stable).");
   Matrix(a, "lost_motion", &Analysis::lost_motion, "Nominal mobility the faults took away (dimensionless twists, columns).");
-  a.def_readonly("internal_redundant_dimension", &Analysis::internal_redundant_dimension,
+  a.def_property_readonly("internal_redundant_dimension", &Analysis::internal_redundant_dimension,
                  "Redundant internal force directions.");
-  a.def_readonly("internal_dependent_dimension", &Analysis::internal_dependent_dimension, "dim N(J_C^T).");
+  a.def_property_readonly("internal_dependent_dimension", &Analysis::internal_dependent_dimension, "dim N(J_C^T).");
   Matrix(a, "actuator_null_directions", &Analysis::actuator_null_directions,
          "tau_eta directions (n_a x redundant), file units: torques that only make the chains fight.");
-  a.def_readonly("internal_force_resolvable", &Analysis::internal_force_resolvable, "N(J_C^T) = {0}.");
+  a.def_property_readonly("internal_force_resolvable", &Analysis::internal_force_resolvable, "N(J_C^T) = {0}.");
 }
 
 // The task, hexapod and capacity figures, the rank margins, the verdict and the report.
@@ -206,7 +206,7 @@ void BindAnalysisFigures(py::class_<Analysis>& a) {
   a.def("__repr__", [](const Analysis& x) {
     std::string faults;
     for (const std::string& f : x.faults) faults += (faults.empty() ? "" : ", ") + f;
-    return "<ocmb.Analysis '" + x.mechanism + "' faults=[" + faults + "] dof=" + std::to_string(x.dof) +
+    return "<ocmb.Analysis '" + x.mechanism + "' faults=[" + faults + "] dof=" + std::to_string(x.dof()) +
            " verdict=" + ToString(x.verdict.status) + ">";
   });
 }

@@ -44,7 +44,7 @@ void RegisterAnalyze(CLI::App& app, int& exit_code) {
     else io::WriteTextReport(analysis, out.stream());
     out.Close();
     if (!args->export_controller.empty()) {
-      if (!analysis.stable)
+      if (!analysis.stable())
         std::cerr << "analyze: warning: the fault set is unstable (the payload moves with every actuator "
                      "locked): the exported maps command the actuated motion only and cannot hold or steer "
                      "the unactuated one (see unactuated_task_motion in the report)\n";

@@ -369,8 +369,8 @@ Problem MakeProblem(const Mechanism& file_mechanism, const HexapodSpec& spec, co
 
 Figures CheckStart(Problem& p, const std::string& file) {
   const Analysis nominal = Analyze(p.file, {}, p.scan.analysis);
-  p.nominal_dof = nominal.dof;
-  if (!nominal.stable) throw InputError("the start is unstable: optimize needs a stable mechanism to start from", file);
+  p.nominal_dof = nominal.dof();
+  if (!nominal.stable()) throw InputError("the start is unstable: optimize needs a stable mechanism to start from", file);
   const Figures f = Evaluate(p, p.variables.ToSpec(p.variables.Start()));
   if (p.objective == Objective::kWorstLoadUtilization && !f.scan.load)
     throw InputError("--objective worst-load-utilization needs a load and actuator force limits in the file "

@@ -15,6 +15,6 @@ int main(int argc, char** argv) {
   ocmb::Controller controller(m, faults);
   controller.SetPose(loaded.pose);
   const ocmb::CycleMaps& c = controller.Evaluate();
-  std::cout << "dof " << a.dof << " redundant " << a.redundant_constraints << " cycle dof " << c.dof << "\n";
-  return a.dof == 4 && a.redundant_constraints == 2 && c.dof == 4 ? 0 : 1;
+  std::cout << "dof " << a.dof() << " redundant " << a.redundant_constraints() << " cycle dof " << c.dof << "\n";
+  return a.dof() == 4 && a.redundant_constraints() == 2 && c.dof == 4 ? 0 : 1;
 }

@@ -104,9 +104,7 @@ struct Analysis {
   Vector3d payload_origin = Vector3d::Zero();  ///< O, base frame: where the twists are taken
   double rank_tol = 1e-9;
   std::string method;                     ///< "fast" or "dense"
-  int joints = 0, active = 0, passive = 0, constraints = 0;
-  bool stable = true;
-  int dof = 0, nominal_dof = 0, redundant_constraints = 0, case_number = 1;
+  int nominal_dof = 0;
   std::vector<std::string> active_names;  ///< rows of T
   /// T and J̄ in file units (angles in rad), canonical basis; `dimensionless` holds
   /// the dimensionless T and J̄ every rank decision is made on (units.hpp).
@@ -117,10 +115,7 @@ struct Analysis {
   /// Orthonormal basis (dimensionless twists) of the nominal mobility range(J̄₀)
   /// orthogonal to the faulted range(J̄): the motions the faults took away.
   MatrixXd lost_motion;
-  int internal_redundant_dimension = 0;
-  int internal_dependent_dimension = 0;
   MatrixXd actuator_null_directions;      ///< n_a × redundant: τ_η directions, file units
-  bool internal_force_resolvable = true;
   TaskResult task;
   std::optional<HexapodResult> hexapod;
   std::vector<RankDecision> rank_margins;
@@ -129,6 +124,21 @@ struct Analysis {
   CountingEstimate counting;
   Verdict verdict;
   Kinematics dimensionless;               ///< the paper's quantities on the dimensionless problem (lengths / L)
+
+  // The counts of the faulted kinematics (`dimensionless`), read from it.
+  int joints() const { return static_cast<int>(dimensionless.joint_names.size()); }
+  int active() const { return static_cast<int>(dimensionless.active_ids.size()); }
+  int passive() const { return static_cast<int>(dimensionless.passive_ids.size()); }
+  int constraints() const { return dimensionless.constraints(); }
+  bool stable() const { return dimensionless.stable; }
+  int dof() const { return dimensionless.dof; }
+  int redundant_constraints() const { return dimensionless.redundant_constraints; }
+  int case_number() const { return dimensionless.case_number; }
+  /// Eq. (18), (20): the redundant internal force's dimension (τ_η, = redundant
+  /// constraints) and the dependent constraints' (N(J_Cᵀ)); resolvable when the latter is 0.
+  int internal_redundant_dimension() const { return dimensionless.redundant_constraints; }
+  int internal_dependent_dimension() const { return dimensionless.dependent_constraints; }
+  bool internal_force_resolvable() const { return dimensionless.dependent_constraints == 0; }
 };
 
 /// The kinematics by the method in `options` (fast per-chain path or dense paper form).

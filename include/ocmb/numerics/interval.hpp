@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "ocmb/units.hpp"
+
 namespace ocmb {
 
 struct Interval {
@@ -63,7 +65,7 @@ namespace interval_detail {
 // (decided on a slightly wider range, which can only widen the result), and an
 // absolute margin of 4 ulp of 1 for the library's sin (glibc: < 1 ulp).
 inline Interval SinOf(double a, double b) {
-  constexpr double pi = 3.14159265358979323846, margin = 4 * std::numeric_limits<double>::epsilon();
+  constexpr double pi = kPi, margin = 4 * std::numeric_limits<double>::epsilon();
   if (!(b - a < pi)) return {-1, 1};
   const double sa = std::sin(a), sb = std::sin(b);
   double lo = std::min(sa, sb) - margin, hi = std::max(sa, sb) + margin;

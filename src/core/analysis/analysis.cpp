@@ -22,7 +22,7 @@ Kinematics Solve(const Mechanism& mechanism, const FaultedState& state, const Op
 namespace {
 
 // File units (units.hpp): T_file, J̄_file in a canonical basis, and the τ_η directions.
-void ToPhysical(const Mechanism& m, const Kinematics& k, Analysis& a) {
+void AddFileUnitMaps(const Mechanism& m, const Kinematics& k, Analysis& a) {
   ToFileUnits(k.T, k.Jbar, k.active_is_prismatic, m.characteristic_length, a.T_file, a.Jbar_file);
   CanonicalBasis(a.T_file, a.Jbar_file);
   a.T_projector = a.T_file * a.T_file.transpose();
@@ -32,7 +32,7 @@ void ToPhysical(const Mechanism& m, const Kinematics& k, Analysis& a) {
   FixSigns(a.actuator_null_directions);
 }
 
-void Ellipsoids(const Kinematics& k, Analysis& a) {
+void AddEllipsoids(const Kinematics& k, Analysis& a) {
   const Svd svd = FullSvd(k.Jbar);
   const int dof = k.dof;
   MatrixXd axes = svd.U.leftCols(dof);
@@ -57,7 +57,7 @@ void PhysicalTaskUnits(const Mechanism& m, const Kinematics& k, const std::vecto
 }
 
 
-void Hexapod(const Mechanism& m, Analysis& a) {
+void AddHexapodFigures(const Mechanism& m, Analysis& a) {
   const HexapodGeometry& g = *m.hexapod;
   HexapodResult h;
   // Rows of M: the struts whose actuator is still active, in T's row order.
@@ -81,11 +81,11 @@ void Hexapod(const Mechanism& m, Analysis& a) {
   a.hexapod = h;
 }
 
-// `nominal` and `k` are the analyses without faults and with all of them: the
-// stuck-only set is one of the two unless the set mixes stuck joints with other
-// faults, and then it is solved (a large mechanism's solve is its cost).
-CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Options& options,
-                          const Kinematics& nominal, const Kinematics& k) {
+// `nominal` and `k` are the analyses without faults and with all of them (at
+// `state`): the stuck-only set is one of the two unless the set mixes stuck
+// joints with other faults, and then it is solved (a large mechanism's solve is its cost).
+CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const FaultedState& state,
+                          const Options& options, const Kinematics& nominal, const Kinematics& k) {
   CountingEstimate c;
   FaultSet stuck_only;
   for (const Fault& f : faults)
@@ -93,7 +93,6 @@ CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Opti
   if (stuck_only.empty()) c.n = nominal.redundant_constraints;
   else if (stuck_only.size() == faults.size()) c.n = k.redundant_constraints;
   else c.n = Solve(m, ApplyFaults(m, stuck_only), options).redundant_constraints;
-  const FaultedState state = ApplyFaults(m, faults);
   for (size_t ch = 0; ch < m.chains.size(); ++ch) {
     const Chain& chain = m.chains[ch];
     int axis = 0;
@@ -116,7 +115,7 @@ CountingEstimate Counting(const Mechanism& m, const FaultSet& faults, const Opti
 // The reasons of the verdict, one code per criterion checked (the words are the writers').
 std::vector<Reason> Reasons(const Analysis& a, const VerdictCriteria& c) {
   std::vector<Reason> r;
-  r.push_back(a.stable ? Reason::kStable : Reason::kUnstable);
+  r.push_back(a.stable() ? Reason::kStable : Reason::kUnstable);
   if (a.task.given) r.push_back(a.task.available ? Reason::kTaskAvailable : Reason::kTaskUnavailable);
   else r.push_back(a.task.available ? Reason::kDofKept : Reason::kDofDropped);
   if (c.enough_manipulability)
@@ -127,11 +126,11 @@ std::vector<Reason> Reasons(const Analysis& a, const VerdictCriteria& c) {
     else r.push_back(a.capacity->load_holds ? Reason::kLoadHeld : Reason::kLoadNotHeld);
   }
   if (a.capacity && a.capacity->rates) {
-    if (!a.stable) r.push_back(Reason::kRatesUnstable);
+    if (!a.stable()) r.push_back(Reason::kRatesUnstable);
     else if (!a.task.available) r.push_back(Reason::kRatesTaskUnavailable);
     else r.push_back(a.capacity->rates_reached ? Reason::kRatesReached : Reason::kRatesNotReached);
   }
-  if (a.counting.stable != a.stable) r.push_back(Reason::kCountingDisagrees);
+  if (a.counting.stable != a.stable()) r.push_back(Reason::kCountingDisagrees);
   if (a.ill_conditioned) r.push_back(Reason::kIllConditioned);
   return r;
 }
@@ -254,27 +253,19 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   a.rank_tol = options.rank_tol;
 
   a.method = ToString(options.method);
-  const Kinematics nominal = Solve(m, ApplyFaults(m, {}), options);
-  a.dimensionless = faults.empty() ? nominal : Solve(m, ApplyFaults(m, faults), options);
+  // Each fault state once: the nominal and the faulted one.
+  const FaultedState nominal_state = ApplyFaults(m, {});
+  const FaultedState state = faults.empty() ? nominal_state : ApplyFaults(m, faults);
+  const Kinematics nominal = Solve(m, nominal_state, options);
+  a.dimensionless = faults.empty() ? nominal : Solve(m, state, options);
   const Kinematics& k = a.dimensionless;
-  a.joints = static_cast<int>(k.joint_names.size());
-  a.active = static_cast<int>(k.active_ids.size());
-  a.passive = static_cast<int>(k.passive_ids.size());
-  a.constraints = k.constraints();
-  a.stable = k.stable;
-  a.dof = k.dof;
   a.nominal_dof = nominal.dof;
-  a.redundant_constraints = k.redundant_constraints;
-  a.case_number = k.case_number;
   for (int id : k.active_ids) a.active_names.push_back(k.joint_names[id]);
-  ToPhysical(m, k, a);
-  Ellipsoids(k, a);
+  AddFileUnitMaps(m, k, a);
+  AddEllipsoids(k, a);
   a.manipulability = RatiosOverNominal(k.stable ? VelocityVolume(k.Jbar, k.dof) : 0, k.stable, k.dof,
                                        nominal.stable ? VelocityVolume(nominal.Jbar, nominal.dof) : 0, nominal.dof);
   a.lost_motion = LostMotion(nominal, k);
-  a.internal_redundant_dimension = k.redundant_constraints;
-  a.internal_dependent_dimension = k.dependent_constraints;
-  a.internal_force_resolvable = k.dependent_constraints == 0;
 
   const TaskReference ref = MakeTaskReference(m, nominal, options.rank_tol);
   const TaskFigures figures = EvaluateTask(k, ref, options.rank_tol);
@@ -293,17 +284,17 @@ Analysis Analyze(const Mechanism& mechanism, const FaultSet& faults, const Optio
   PhysicalTaskUnits(m, k, t.required, t.semi_axes, t.semi_axes_physical, t.physical_unit);
   PhysicalTaskUnits(m, nominal, t.required, t.nominal_semi_axes, t.nominal_semi_axes_physical, t.physical_unit);
 
-  if (m.hexapod) Hexapod(m, a);
+  if (m.hexapod) AddHexapodFigures(m, a);
 
   a.rank_margins = {k.rank_J_Cp, k.rank_unactuated, k.rank_constrained, k.rank_Jbar, t.rank,
                     k.rank_J_C};
   // Resolvability (the last decision) is reported but does not decide the verdict.
   a.ill_conditioned = VerdictIllConditioned(k, figures);
-  a.counting = Counting(m, faults, options, nominal, k);
+  a.counting = Counting(m, faults, state, options, nominal, k);
   std::optional<CapacityFigures> capacity;
   if (ref.capacity.load || ref.capacity.rates) {
-    capacity = EvaluateCapacity(m, ApplyFaults(m, faults), k, figures, ref);
-    const CapacityFigures before = EvaluateCapacity(m, ApplyFaults(m, {}), nominal, nominal_figures, ref);
+    capacity = EvaluateCapacity(m, state, k, figures, ref);
+    const CapacityFigures before = EvaluateCapacity(m, nominal_state, nominal, nominal_figures, ref);
     a.capacity = Capacity(m, nominal, k, *capacity, before, ref);
   }
   const VerdictCriteria criteria = Criteria(k, figures, ref, capacity ? &*capacity : nullptr);

@@ -371,7 +371,7 @@ TrackResult Track(const Mechanism& mechanism, const FaultSet& faults, const Trac
 
   const Analysis nominal = Analyze(mechanism, {}, options.analysis);
   const Analysis faulted = Analyze(mechanism, faults, options.analysis);
-  if (!faulted.stable)
+  if (!faulted.stable())
     throw InputError("with these faults the mechanism is unstable (the payload moves with every actuator "
                      "locked), so the actuator commands do not determine its motion; tracking needs a "
                      "stable mechanism (see 'ocmb analyze')");

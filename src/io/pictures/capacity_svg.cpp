@@ -173,7 +173,7 @@ void DrawSection(Svg& svg, const Section& s, const Analysis& nominal, const Anal
       continue;
     }
     const char* colour = i == 0 ? kNominalColour : kFaultedColour;
-    const bool stable = i == 0 ? nominal.stable : faulted.stable;
+    const bool stable = i == 0 ? nominal.stable() : faulted.stable();
     svg.Text(p.x0 + kSize / 2, y0 - 40, std::string(i == 0 ? "Nominal" : "With faults") + (stable ? "" : ", unstable"),
              14, "middle", std::string("font-weight=\"bold\" fill=\"") + colour + "\"");
     svg.Text(p.x0 + kSize / 2, y0 - 24, i == 0 ? "no faults" : faults_text, 12, "middle");
@@ -263,8 +263,8 @@ double WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const
   const Analysis* cases[2] = {&nominal, &faulted};
   for (int i = 0; i < 2; ++i) {
     const CapacityResult* cap = cases[i]->capacity ? &*cases[i]->capacity : nullptr;
-    s.summaries[i] = "DOF " + std::to_string(cases[i]->dof) + Utilization(cap, i == 0, true);
-    if (!cases[i]->stable) s.empty_note[i] = "none is held here: each pushes along the free motion";
+    s.summaries[i] = "DOF " + std::to_string(cases[i]->dof()) + Utilization(cap, i == 0, true);
+    if (!cases[i]->stable()) s.empty_note[i] = "none is held here: each pushes along the free motion";
   }
   s.marks = [&](const Panel& p) {
     if (!load) return;
@@ -335,8 +335,8 @@ double RateSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const A
   const Analysis* cases[2] = {&nominal, &faulted};
   for (int i = 0; i < 2; ++i) {
     const CapacityResult* cap = cases[i]->capacity ? &*cases[i]->capacity : nullptr;
-    s.summaries[i] = "DOF " + std::to_string(cases[i]->dof) + Utilization(cap, i == 0, false);
-    if (!cases[i]->stable) s.empty_note[i] = "no rate is reached: the task motion is not all actuated";
+    s.summaries[i] = "DOF " + std::to_string(cases[i]->dof()) + Utilization(cap, i == 0, false);
+    if (!cases[i]->stable()) s.empty_note[i] = "no rate is reached: the task motion is not all actuated";
     else if (!cases[i]->task.available) s.empty_note[i] = "no rate is reached: the task is not available";
   }
   s.marks = [&](const Panel& p) {

@@ -208,15 +208,15 @@ std::vector<EllipseCase> EllipseCases(const Analysis& nominal, const Analysis& f
                                       const std::vector<int>& rows, EllipseKind kind, const std::string& unit) {
   std::vector<EllipseCase> cases;
   EllipseCase n;
-  n.title = "Nominal: " + std::to_string(nominal.dof) + " DOF" + (nominal.stable ? "" : ", unstable");
+  n.title = "Nominal: " + std::to_string(nominal.dof()) + " DOF" + (nominal.stable() ? "" : ", unstable");
   n.faults = "no faults";
   n.ellipse = TaskPlaneEllipse(SelectTaskRows(nominal, rows), kind);
   n.summary = SemiAxesText(n.ellipse, unit);
   cases.push_back(n);
   if (!faulted.faults.empty()) {
     EllipseCase f;
-    f.title = "With faults: " + std::to_string(faulted.dof) + " DOF, " + StatusWords(faulted.verdict.status) +
-              (faulted.stable ? "" : ", unstable");
+    f.title = "With faults: " + std::to_string(faulted.dof()) + " DOF, " + StatusWords(faulted.verdict.status) +
+              (faulted.stable() ? "" : ", unstable");
     f.faults = Clip(FaultList(faulted), 56);
     f.ellipse = TaskPlaneEllipse(SelectTaskRows(faulted, rows), kind);
     f.summary = SemiAxesText(f.ellipse, unit);

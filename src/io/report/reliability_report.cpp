@@ -208,7 +208,7 @@ void WriteReliabilityCsv(const Reliability& r, const Mechanism& m, const Options
     const ComponentMode& cm = r.modes[i];
     const Analysis a = Analyze(m, {cm.fault}, options);
     out << cm.component << "," << ToString(cm.mode) << "," << csv_number(cm.rate) << "," << csv_number(cm.probability)
-        << "," << ToString(a.verdict.status) << "," << a.dof << "," << nominal.task.rank.rank - a.task.rank.rank << ",";
+        << "," << ToString(a.verdict.status) << "," << a.dof() << "," << nominal.task.rank.rank - a.task.rank.rank << ",";
     if (a.capacity && a.capacity->load) out << csv_number(a.capacity->load_utilization);
     out << ",";
     if (a.capacity && a.capacity->rates) out << csv_number(a.capacity->rate_utilization);

@@ -66,17 +66,17 @@ ordered_json ReportTree(const Analysis& a) {
   r["characteristic_length"] = Number(a.characteristic_length);
   r["rank_tol"] = a.rank_tol;
   r["method"] = a.method;
-  r["counts"] = {{"joints", a.joints}, {"active", a.active}, {"passive", a.passive},
-                 {"constraints", a.constraints}};
-  r["stable"] = a.stable;
+  r["counts"] = {{"joints", a.joints()}, {"active", a.active()}, {"passive", a.passive()},
+                 {"constraints", a.constraints()}};
+  r["stable"] = a.stable();
   r["unactuated_task_motion"] = Directions(a.dimensionless.unactuated_task_motion);
   r["unactuated_screws"] = Screws(a, a.dimensionless.unactuated_task_motion);
   r["lost_motion"] = Directions(a.lost_motion);
   r["lost_screws"] = Screws(a, a.lost_motion);
-  r["dof"] = a.dof;
+  r["dof"] = a.dof();
   r["nominal_dof"] = a.nominal_dof;
-  r["redundant_constraints"] = a.redundant_constraints;
-  r["case"] = a.case_number;
+  r["redundant_constraints"] = a.redundant_constraints();
+  r["case"] = a.case_number();
   r["active_joints"] = a.active_names;
   r["T"] = Rows(a.T_file);
   r["T_projector"] = Rows(a.T_projector);
@@ -89,10 +89,10 @@ ordered_json ReportTree(const Analysis& a) {
                           {"unbounded_axes", Directions(a.force.unbounded_axes)}};
   r["manipulability"] = {{"velocity_ratio", Number(a.manipulability.velocity_ratio)},
                          {"force_ratio", Number(a.manipulability.force_ratio)}};
-  r["internal_force"] = {{"redundant_dimension", a.internal_redundant_dimension},
-                         {"dependent_dimension", a.internal_dependent_dimension},
+  r["internal_force"] = {{"redundant_dimension", a.internal_redundant_dimension()},
+                         {"dependent_dimension", a.internal_dependent_dimension()},
                          {"actuator_null_directions", Directions(a.actuator_null_directions)},
-                         {"resolvable", a.internal_force_resolvable}};
+                         {"resolvable", a.internal_force_resolvable()}};
   ordered_json task;
   task["given"] = a.task.given;
   task["required"] = Names(a.task.required);

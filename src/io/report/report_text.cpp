@@ -117,8 +117,8 @@ void Capacity(const Analysis& a, std::ostream& out) {
 void WriteTextReport(const Analysis& a, std::ostream& out) {
   const std::string& unit = a.length_unit;
   out << "ocmb analyze: " << a.mechanism << "\n";
-  out << "  " << a.joints << " one-axis joints (" << a.active << " active, " << a.passive
-      << " passive), " << a.constraints << " constraint rows; L = " << G(a.characteristic_length)
+  out << "  " << a.joints() << " one-axis joints (" << a.active() << " active, " << a.passive()
+      << " passive), " << a.constraints() << " constraint rows; L = " << G(a.characteristic_length)
       << " " << unit << "\n";
   out << "  faults: ";
   if (a.faults.empty()) out << "none (nominal)";
@@ -130,14 +130,14 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   for (const std::string& r : VerdictReasons(a)) out << "  - " << r << "\n";
   out << "\n";
 
-  out << "Degrees of freedom: " << a.dof << " (nominal " << a.nominal_dof << ")\n";
-  out << "Redundant constraints: " << a.redundant_constraints;
-  if (a.case_number == 2)
+  out << "Degrees of freedom: " << a.dof() << " (nominal " << a.nominal_dof << ")\n";
+  out << "Redundant constraints: " << a.redundant_constraints();
+  if (a.case_number() == 2)
     out << " (case 2: the actuators are constrained; T is " << a.T_file.rows() << "x" << a.T_file.cols() << ")\n";
   else
     out << " (case 1: the actuators move freely; T spans every actuator rate, shown below in J̄'s basis)\n";
-  out << "Stable: " << (a.stable ? "yes" : "no");
-  if (!a.stable) {
+  out << "Stable: " << (a.stable() ? "yes" : "no");
+  if (!a.stable()) {
     out << "; unactuated task motion along";
     for (Eigen::Index c = 0; c < a.dimensionless.unactuated_task_motion.cols(); ++c)
       out << " [" << Direction(a.dimensionless.unactuated_task_motion.col(c)) << "]";
@@ -157,14 +157,14 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   if (t.given)
     out << "Task " << Coordinates(t.required) << ": rank " << t.rank.rank << " of " << t.required.size();
   else
-    out << "Task (none given: every nominal DOF is required): DOF " << a.dof << " of " << a.nominal_dof;
+    out << "Task (none given: every nominal DOF is required): DOF " << a.dof() << " of " << a.nominal_dof;
   out << (t.available ? ", available" : ", NOT available") << "\n";
   if (!t.physical_unit.empty())
     out << "  semi-axes: " << List(t.semi_axes_physical) << " " << t.physical_unit << " (nominal "
         << List(t.nominal_semi_axes_physical) << ")\n";
   out << "  semi-axes (dimensionless): " << List(t.semi_axes) << " (nominal " << List(t.nominal_semi_axes) << ")\n";
   out << "  manipulability: " << G(t.manipulability_ratio) << " x nominal"
-      << (a.stable ? "" : " (unstable: the payload moves with the actuators locked, so no task motion is commanded)")
+      << (a.stable() ? "" : " (unstable: the payload moves with the actuators locked, so no task motion is commanded)")
       << "\n\n";
 
   std::vector<std::string> rows = {"rx", "ry", "rz", "x", "y", "z"};
@@ -190,10 +190,10 @@ void WriteTextReport(const Analysis& a, std::ostream& out) {
   out << "\n";
 
   if (a.capacity) Capacity(a, out);
-  out << "Internal force: " << a.internal_redundant_dimension
+  out << "Internal force: " << a.internal_redundant_dimension()
       << " redundant direction(s) (actuator torques that only make the chains fight); "
-      << (a.internal_force_resolvable ? "resolvable" : "NOT resolvable: " +
-                                                           std::to_string(a.internal_dependent_dimension) +
+      << (a.internal_force_resolvable() ? "resolvable" : "NOT resolvable: " +
+                                                           std::to_string(a.internal_dependent_dimension()) +
                                                            " dependent constraint(s)")
       << "\n";
   if (a.hexapod) {

@@ -130,8 +130,8 @@ ordered_json ControllerTree(const Analysis& a) {
   t["mechanism"] = a.mechanism;
   t["units"] = {{"length", a.length_unit}, {"angle", "rad"}};
   t["faults"] = a.faults;
-  t["dof"] = a.dof;
-  t["stable"] = a.stable;
+  t["dof"] = a.dof();
+  t["stable"] = a.stable();
   t["tolerated"] = a.verdict.tolerated();
   t["active_joints"] = a.active_names;
   t["task_coordinates"] = Names(c.coordinates);

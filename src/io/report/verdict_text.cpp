@@ -47,7 +47,7 @@ std::string Sentence(const Analysis& a, Reason reason) {
       return "no task given: the nominal " + std::to_string(a.nominal_dof) + " DOF are kept";
     case Reason::kDofDropped:
       return "no task given, so every nominal DOF is required: DOF dropped from " + std::to_string(a.nominal_dof) +
-             " to " + std::to_string(a.dof);
+             " to " + std::to_string(a.dof());
     case Reason::kManipulabilityEnough:
     case Reason::kManipulabilityTooLow: {
       const bool enough = reason == Reason::kManipulabilityEnough;

@@ -28,7 +28,7 @@ TEST_CASE("verdict reasons are codes, and a lost DOF without a task fails", "[an
   CHECK_FALSE(a.verdict.tolerated());
   REQUIRE(a.verdict.reasons.size() >= 2);
   CHECK(a.verdict.reasons[1] == Reason::kDofDropped);
-  CHECK(a.dof == 4);
+  CHECK(a.dof() == 4);
   CHECK(a.verdict.status == VerdictStatus::kNotTolerated);
   Mechanism with_task = m;
   with_task.task_required = {2};  // rz only
@@ -80,7 +80,7 @@ TEST_CASE("random mechanisms never produce non-finite results", "[analysis]") {
     CHECK(a.force.semi_axes.allFinite());
     CHECK(a.task.semi_axes.allFinite());
     CHECK(std::isfinite(a.task.manipulability_ratio));
-    CHECK(a.redundant_constraints == a.active - a.T_file.cols());
+    CHECK(a.redundant_constraints() == a.active() - a.T_file.cols());
     CHECK_FALSE(a.verdict.reasons.empty());
   }
 }
@@ -94,8 +94,8 @@ TEST_CASE("mixed actuators: T is orthonormal in physical rates and spans the sam
     const Eigen::Index n = a.T_file.cols();
     CHECK((a.T_file.transpose() * a.T_file - MatrixXd::Identity(n, n)).norm() < 1e-10);
     // Physical ⇄ dimensionless: range(T_phys) = D_a range(T).
-    VectorXd D_a(a.active);
-    for (int i = 0; i < a.active; ++i) D_a[i] = a.dimensionless.active_is_prismatic[i] ? m.characteristic_length : 1;
+    VectorXd D_a(a.active());
+    for (int i = 0; i < a.active(); ++i) D_a[i] = a.dimensionless.active_is_prismatic[i] ? m.characteristic_length : 1;
     CHECK(test::Gap(a.T_file, D_a.asDiagonal() * a.dimensionless.T) < 1e-8);
   }
 }
@@ -103,9 +103,9 @@ TEST_CASE("mixed actuators: T is orthonormal in physical rates and spans the sam
 TEST_CASE("no chains left: unstable in every direction", "[analysis]") {
   const Mechanism m = test::CubicHexapod();
   const Analysis a = Analyze(m, ParseFaultList(m, "strut1:lost,strut2:lost,strut3:lost,strut4:lost,strut5:lost,strut6:lost"));
-  CHECK_FALSE(a.stable);
+  CHECK_FALSE(a.stable());
   CHECK(a.dimensionless.unactuated_task_motion.cols() == 6);
-  CHECK(a.dof == 0);
+  CHECK(a.dof() == 0);
   CHECK_FALSE(a.verdict.tolerated());
 }
 

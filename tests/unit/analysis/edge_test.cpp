@@ -91,7 +91,7 @@ TEST_CASE("a platform coplanar with its base is unstable, never tolerated", "[ed
   // Every strut lies in the plane z = 0: nothing resists z, rx, ry with the actuators locked.
   const Mechanism m = Build(Ring(0, 0.6, 0.8));
   const Analysis a = Analyze(m, {});
-  CHECK_FALSE(a.stable);
+  CHECK_FALSE(a.stable());
   CHECK_FALSE(a.verdict.tolerated());
   CHECK(a.dimensionless.rank_unactuated.rank == 3);
   RequireFiniteReport(a);
@@ -101,7 +101,7 @@ TEST_CASE("parallel struts are unstable, never tolerated", "[edge][singular]") {
   // All six struts vertical: x, y and rz are free with the actuators locked.
   const Mechanism m = Build(Ring(0.8, 1.0, 0));
   const Analysis a = Analyze(m, {});
-  CHECK_FALSE(a.stable);
+  CHECK_FALSE(a.stable());
   CHECK_FALSE(a.verdict.tolerated());
   CHECK(a.dimensionless.rank_unactuated.rank == 3);
   RequireFiniteReport(a);
@@ -113,12 +113,12 @@ TEST_CASE("a nearly singular pose is unstable or flagged, never a clean tolerate
   for (double h : {1e-15, 1e-13, 1e-11, 1e-10, 1e-9, 1e-8}) {
     INFO("height " << h);
     const Analysis a = Analyze(Build(Ring(h, 0.6, 0.8)), {});
-    CHECK((!a.stable || a.ill_conditioned));
+    CHECK((!a.stable() || a.ill_conditioned));
     if (a.verdict.tolerated()) CHECK(a.ill_conditioned);
     RequireFiniteReport(a);
   }
   const Analysis clear = Analyze(Build(Ring(0.8, 0.6, 0.8)), {});
-  CHECK(clear.stable);
+  CHECK(clear.stable());
   CHECK(clear.verdict.tolerated());
   CHECK_FALSE(clear.ill_conditioned);
 }
@@ -151,7 +151,7 @@ TEST_CASE("a nearly repeated strut line is flagged ill_conditioned", "[edge][ill
   same.struts[5].p_BB_B = spec.struts[4].p_BB_B;
   same.struts[5].p_PT_P = spec.struts[4].p_PT_P;
   const Analysis a = Analyze(Build(same), {});
-  CHECK_FALSE(a.stable);
+  CHECK_FALSE(a.stable());
   CHECK_FALSE(a.verdict.tolerated());
 }
 
@@ -183,9 +183,9 @@ TEST_CASE("lengths times 1e6 and times 1e-6 give the same verdicts", "[edge][uni
         const Analysis a = Analyze(m, ParseFaultList(m, text));
         const Analysis b = Analyze(s, ParseFaultList(s, text));
         CHECK(a.verdict.tolerated() == b.verdict.tolerated());
-        CHECK(a.stable == b.stable);
-        CHECK(a.dof == b.dof);
-        CHECK(a.redundant_constraints == b.redundant_constraints);
+        CHECK(a.stable() == b.stable());
+        CHECK(a.dof() == b.dof());
+        CHECK(a.redundant_constraints() == b.redundant_constraints());
         CHECK(a.ill_conditioned == b.ill_conditioned);
         CHECK(a.task.rank.rank == b.task.rank.rank);
         REQUIRE(a.velocity.semi_axes.size() == b.velocity.semi_axes.size());
@@ -202,15 +202,15 @@ TEST_CASE("a 1000-strut platform is analysed by the default fast method", "[edge
   REQUIRE(m.chains.size() == 1000);
   const Analysis a = Analyze(m, {});
   CHECK(a.method == "fast");
-  CHECK(a.stable);
-  CHECK(a.dof == 6);
-  CHECK(a.redundant_constraints == 994);
+  CHECK(a.stable());
+  CHECK(a.dof() == 6);
+  CHECK(a.redundant_constraints() == 994);
   CHECK(a.verdict.tolerated());
   const Analysis lost = Analyze(m, ParseFaultList(m, "strut17:lost"));
-  CHECK(lost.dof == 6);
-  CHECK(lost.redundant_constraints == 993);
+  CHECK(lost.dof() == 6);
+  CHECK(lost.redundant_constraints() == 993);
   // A stuck top joint makes that strut rigid with the payload: 4 DOF remain (as for the UW hexapod).
   const Analysis stuck = Analyze(m, ParseFaultList(m, "strut500-top"));
-  CHECK(stuck.dof == 4);
-  CHECK(stuck.redundant_constraints == 996);
+  CHECK(stuck.dof() == 4);
+  CHECK(stuck.redundant_constraints() == 996);
 }

@@ -110,7 +110,7 @@ TEST_CASE("rate slice: at the worst vertex of the rate box the boundary is at |x
           ParseFaultList(m, "strut3:lost,strut4:lost")}) {
       const Analysis a = Analyze(m, faults, Options{});
       REQUIRE(a.capacity);
-      REQUIRE(a.stable);
+      REQUIRE(a.stable());
       const double t = a.capacity->rate_utilization;
       REQUIRE(std::isfinite(t));
       const Eigen::Vector2d worst(a.capacity->worst_rate_vertex[0], a.capacity->worst_rate_vertex[1]);
@@ -147,7 +147,7 @@ TEST_CASE("rate slice: centred for symmetric limits, larger after a lost strut, 
   // Two struts of one hand lost: six in a singular arrangement, unstable (README "Capacity after faults").
   const FaultSet same_hand = ParseFaultList(m, "strut3:lost,strut5:lost");
   const Analysis unstable = Analyze(m, same_hand, Options{});
-  REQUIRE(!unstable.stable);
+  REQUIRE(!unstable.stable());
   for (double r : RateSliceRadii(m, same_hand, unstable.dimensionless, unstable.task.available, {0, 1}, d))
     CHECK(r == 0);
 }

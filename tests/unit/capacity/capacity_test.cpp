@@ -105,7 +105,7 @@ TEST_CASE("capacity: a lost strut of six leaves a load along the free motion unh
   const Mechanism m = Loaded();
   const Analysis a = Analyze(m, ParseFaultList(m, "strut3:lost"));
   REQUIRE(a.capacity);
-  CHECK_FALSE(a.stable);
+  CHECK_FALSE(a.stable());
   CHECK(a.capacity->load_along_unactuated_motion);
   CHECK_FALSE(a.capacity->load_holds);
   CHECK(std::isinf(a.capacity->load_utilization));

@@ -13,8 +13,8 @@ namespace {
 
 // T Tᵀ, J̄ Tᵀ and the command map do not depend on T's basis.
 void CheckSameMaps(const CycleMaps& c, const Analysis& a, const std::vector<int>& rows) {
-  REQUIRE(c.stable == a.stable);
-  REQUIRE(c.dof == a.dof);
+  REQUIRE(c.stable == a.stable());
+  REQUIRE(c.dof == a.dof());
   REQUIRE(c.T_file.rows() == a.T_file.rows());
   REQUIRE(c.T_file.cols() == a.T_file.cols());
   CHECK((c.T_file * c.T_file.transpose() - a.T_projector).norm() < 1e-9);

@@ -41,9 +41,9 @@ TEST_CASE("scan rows agree with Analyze on the same fault sets", "[scan]") {
       }
       const Analysis a = Analyze(m, faults);
       INFO(r.index);
-      CHECK(r.stable == a.stable);
-      CHECK(r.dof == a.dof);
-      CHECK(r.redundant_constraints == a.redundant_constraints);
+      CHECK(r.stable == a.stable());
+      CHECK(r.dof == a.dof());
+      CHECK(r.redundant_constraints == a.redundant_constraints());
       CHECK(r.task_rank == a.task.rank.rank);
       CHECK(r.manipulability_ratio == Approx(a.task.manipulability_ratio).margin(1e-12));
       CHECK(r.velocity_ratio == Approx(a.manipulability.velocity_ratio).epsilon(1e-9).margin(1e-12));

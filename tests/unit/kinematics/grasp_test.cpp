@@ -36,12 +36,12 @@ Mechanism Grasp(int fingers) {
 
 TEST_CASE("a 3-finger point-contact grasp has 3 redundant internal force directions", "[grasp]") {
   const Analysis a = Analyze(Grasp(3), {});
-  CHECK(a.stable);
-  CHECK(a.dof == 6);
-  CHECK(a.active == 9);
-  CHECK(a.redundant_constraints == 3);
-  CHECK(a.internal_redundant_dimension == 3);
-  CHECK(a.internal_force_resolvable);
+  CHECK(a.stable());
+  CHECK(a.dof() == 6);
+  CHECK(a.active() == 9);
+  CHECK(a.redundant_constraints() == 3);
+  CHECK(a.internal_redundant_dimension() == 3);
+  CHECK(a.internal_force_resolvable());
   CHECK(a.actuator_null_directions.cols() == 3);
   // τ_η directions are orthogonal to T: they move nothing and only squeeze.
   CHECK((a.T_file.transpose() * a.actuator_null_directions).norm() < 1e-10);
@@ -51,8 +51,8 @@ TEST_CASE("k-finger grasps have 3k − 6 internal force directions", "[grasp]") 
   for (int k : {3, 4, 5}) {
     const Analysis a = Analyze(Grasp(k), {});
     INFO(k << " fingers");
-    CHECK(a.dof == 6);
-    CHECK(a.internal_redundant_dimension == 3 * k - 6);
+    CHECK(a.dof() == 6);
+    CHECK(a.internal_redundant_dimension() == 3 * k - 6);
   }
 }
 
@@ -62,9 +62,9 @@ TEST_CASE("a stuck finger joint limits the object to that finger's remaining mob
   // actuator stays counted as active, so redundant = 12 − 5.
   const Mechanism m = Grasp(4);
   const Analysis a = Analyze(m, ParseFaultList(m, "finger2-flex1"));
-  CHECK(a.stable);
-  CHECK(a.dof == 5);
-  CHECK(a.internal_redundant_dimension == 7);
+  CHECK(a.stable());
+  CHECK(a.dof() == 5);
+  CHECK(a.internal_redundant_dimension() == 7);
   const MatrixXd J2 = ChainJacobian(m.chains[1], m.p_BO_B, m.characteristic_length);
   MatrixXd remaining(6, 5);
   remaining << J2.leftCols(1), J2.rightCols(4);
@@ -77,7 +77,7 @@ TEST_CASE("a lost finger leaves two point contacts: the object turns about the l
   const Mechanism m = Grasp(3);
   const Analysis a = Analyze(m, ParseFaultList(m, "finger1:lost"));
   CHECK(a.counting.stable);
-  CHECK_FALSE(a.stable);
+  CHECK_FALSE(a.stable());
   REQUIRE(a.dimensionless.unactuated_task_motion.cols() == 1);
   const Vector3d c2 = *m.chains[1].joints[3].p_BJ_B, c3 = *m.chains[2].joints[3].p_BJ_B;
   const Vector3d w = (c3 - c2).normalized();

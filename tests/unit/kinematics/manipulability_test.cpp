@@ -45,7 +45,7 @@ TEST_CASE("force_ratio of lost and free struts is sqrt(det(M_f^T M_f)/det(M^T M)
       const HexapodSpec spec = test::RandomPlatform(n, rng);
       const Mechanism m = BuildHexapod(spec, spec.home, "random");
       const Analysis nominal = Analyze(m, {});
-      REQUIRE(nominal.dof == 6);
+      REQUIRE(nominal.dof() == 6);
       const double det0 = GramDeterminant(m, {});
       for (int k = 1; k <= 3; ++k) {
         std::vector<int> gone(static_cast<size_t>(n));
@@ -62,12 +62,12 @@ TEST_CASE("force_ratio of lost and free struts is sqrt(det(M_f^T M_f)/det(M^T M)
             const Analysis a = Analyze(m, faults, o);
             INFO("n " << n << " k " << k << " kind " << static_cast<int>(kind) << " " << ToString(method));
             if (n - k < 6) {
-              CHECK_FALSE(a.stable);
+              CHECK_FALSE(a.stable());
               CHECK(a.manipulability.force_ratio == 0);
               CHECK(a.manipulability.velocity_ratio == 0);
               continue;
             }
-            REQUIRE(a.dof == 6);
+            REQUIRE(a.dof() == 6);
             CHECK(a.manipulability.force_ratio == Approx(r).epsilon(1e-9));
             CHECK(a.manipulability.velocity_ratio == Approx(1 / r).epsilon(1e-9));
             // The products of the reported semi-axes over the nominal ones.

@@ -58,12 +58,12 @@ TEST_CASE("cubic hexapod: M is decoupled and matches strut-length finite differe
 TEST_CASE("cubic hexapod nominal: 6 DOF, T = I, J̄ = M⁻¹ (eq. 30)", "[hexapod]") {
   const Mechanism m = test::CubicHexapod();
   const Analysis a = Analyze(m, {});
-  CHECK(a.joints == 42);
-  CHECK(a.active == 6);
-  CHECK(a.stable);
-  CHECK(a.dof == 6);
-  CHECK(a.redundant_constraints == 0);
-  CHECK(a.case_number == 1);
+  CHECK(a.joints() == 42);
+  CHECK(a.active() == 6);
+  CHECK(a.stable());
+  CHECK(a.dof() == 6);
+  CHECK(a.redundant_constraints() == 0);
+  CHECK(a.case_number() == 1);
   CHECK((a.T_projector - MatrixXd::Identity(6, 6)).norm() < test::kTight);
   REQUIRE(a.hexapod);
   CHECK(a.hexapod->residual_M_Jbar_minus_T < test::kTight);
@@ -77,10 +77,10 @@ TEST_CASE("cubic S-P-S hexapod with strut 4's top joint stuck (paper §4, Fig. 2
   m.task_required = {0, 1};  // rx, ry
   const Analysis nominal = Analyze(m, {});
   const Analysis a = Analyze(m, Faults(m, "strut4-top"));
-  CHECK(a.stable);
-  CHECK(a.dof == 4);
-  CHECK(a.redundant_constraints == 2);
-  CHECK(a.case_number == 2);
+  CHECK(a.stable());
+  CHECK(a.dof() == 4);
+  CHECK(a.redundant_constraints() == 2);
+  CHECK(a.case_number() == 2);
   REQUIRE(a.T_file.rows() == 6);
   REQUIRE(a.T_file.cols() == 4);
   CHECK((a.T_file.transpose() * a.T_file - MatrixXd::Identity(4, 4)).norm() < test::kTight);
@@ -110,12 +110,12 @@ TEST_CASE("cubic S-P-S hexapod with strut 4's top joint stuck (paper §4, Fig. 2
 TEST_CASE("with universal base joints the same fault leaves 3 DOF", "[hexapod]") {
   Mechanism m = test::CubicHexapod(JointType::kUniversal);
   const Analysis nominal = Analyze(m, {});
-  CHECK(nominal.dof == 6);
-  CHECK(nominal.joints == 36);
+  CHECK(nominal.dof() == 6);
+  CHECK(nominal.joints() == 36);
   const Analysis a = Analyze(m, Faults(m, "strut4-top"));
-  CHECK(a.stable);
-  CHECK(a.dof == 3);
-  CHECK(a.redundant_constraints == 3);
+  CHECK(a.stable());
+  CHECK(a.dof() == 3);
+  CHECK(a.redundant_constraints() == 3);
   CHECK(a.hexapod->residual_M_Jbar_minus_T < test::kTight);
   // Independent: turning about strut 4's two universal axes, sliding along strut 4.
   const Chain& c4 = m.chains[3];
@@ -138,8 +138,8 @@ TEST_CASE("stuck top axes: the strut's idle spin absorbs one, then DOF drop", "[
   for (const auto& [f, dof] : cases) {
     const Analysis a = Analyze(m, Faults(m, f));
     INFO(f);
-    CHECK(a.stable);
-    CHECK(a.dof == dof);
+    CHECK(a.stable());
+    CHECK(a.dof() == dof);
     CHECK(a.hexapod->residual_M_Jbar_minus_T < test::kTight);
   }
   // The stuck actuator's row of T is zero: it cannot move.
@@ -182,28 +182,28 @@ TEST_CASE("torque failure and lost strut: unstable on 6 struts, tolerated on 8",
   std::mt19937 rng(42);
   const HexapodSpec six = test::RandomPlatform(6, rng), eight = test::RandomPlatform(8, rng);
   const Mechanism m6 = BuildHexapod(six, six.home), m8 = BuildHexapod(eight, eight.home);
-  REQUIRE(Analyze(m6, {}).dof == 6);
+  REQUIRE(Analyze(m6, {}).dof() == 6);
   const Analysis n8 = Analyze(m8, {});
-  REQUIRE(n8.dof == 6);
-  CHECK(n8.redundant_constraints == 2);
+  REQUIRE(n8.dof() == 6);
+  CHECK(n8.redundant_constraints() == 2);
   CHECK(n8.hexapod->residual_M_Jbar_minus_T < test::kTight);
   for (const char* f : {"strut3-actuator:torque", "strut3:lost"}) {
     INFO(f);
     const Analysis a6 = Analyze(m6, Faults(m6, f));
-    CHECK_FALSE(a6.stable);
+    CHECK_FALSE(a6.stable());
     CHECK(a6.dimensionless.unactuated_task_motion.cols() == 1);
     CHECK_FALSE(a6.verdict.tolerated());
     CHECK_FALSE(a6.counting.stable);  // n = 0 < m1 + m2 = 1
     const Analysis a8 = Analyze(m8, Faults(m8, f));
-    CHECK(a8.stable);
-    CHECK(a8.dof == 6);
+    CHECK(a8.stable());
+    CHECK(a8.dof() == 6);
     CHECK(a8.verdict.tolerated());
     CHECK(a8.counting.stable);
-    CHECK(a8.redundant_constraints == 1);
+    CHECK(a8.redundant_constraints() == 1);
     CHECK(a8.hexapod->residual_M_Jbar_minus_T < test::kTight);
   }
   // Three lost struts leave five: unstable, and the counting estimate agrees.
   const Analysis a = Analyze(m8, Faults(m8, "strut1:lost,strut4:lost,strut6:lost"));
-  CHECK_FALSE(a.stable);
+  CHECK_FALSE(a.stable());
   CHECK_FALSE(a.counting.stable);
 }
