@@ -150,7 +150,7 @@ endforeach()
 
 # ocmb plot / track / --export-controller: the core math (track_test) and the
 # commands (plot_test); every SVG they write is parsed and rendered by
-# tests/svg_check.py (rsvg-convert), and so are the pictures committed in docs/.
+# tests/svg_check.py (rsvg-convert), and so are the pictures committed in docs/images/.
 # The progress line (src/cli/progress.cpp) and a scan on a terminal (script(1)).
 add_executable(progress_test progress_test.cpp ${PROJECT_SOURCE_DIR}/src/cli/progress.cpp $<TARGET_OBJECTS:ocmb_test_main>)
 target_link_libraries(progress_test PRIVATE Catch2::Catch2)
@@ -174,7 +174,7 @@ foreach(t plot_test draw_test map_test certify_cli_test)
   add_dependencies(${t} ocmb)
   catch_discover_tests(${t} EXTRA_ARGS --warn NoTests)
 endforeach()
-file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/*.svg)
+file(GLOB ocmb_doc_svgs ${PROJECT_SOURCE_DIR}/docs/images/*.svg)
 if(ocmb_doc_svgs)
   add_test(NAME svg_docs_render COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/svg_check.py ${ocmb_doc_svgs})
 endif()
