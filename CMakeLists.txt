@@ -196,7 +196,10 @@ add_executable(ocmb
   src/cli/track.cpp
   src/cli/track_args.cpp
   src/cli/optimize.cpp
-  src/cli/import.cpp)
+  src/cli/import.cpp
+  src/cli/command_tree.cpp
+  src/cli/cmd_completion.cpp
+  src/cli/cmd_man.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design CLI11::CLI11)
 # import: SDFormat and MJCF models (README "From a simulator's model"), its own
 # library, built when Debian's libsdformat-dev and libmujoco-dev are installed
@@ -270,6 +273,7 @@ install(FILES ${PROJECT_BINARY_DIR}/include/ocmb/version.hpp DESTINATION ${CMAKE
 if(OCMB_BUILD_CLI)
   install(TARGETS ocmb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+include(cmake/manual.cmake)  # the man page and shell completion, from the command line's definitions
 install(EXPORT ocmbTargets NAMESPACE ocmb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocmb)
 configure_package_config_file(cmake/ocmbConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/ocmbConfig.cmake

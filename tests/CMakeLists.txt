@@ -227,3 +227,4 @@ if(TARGET ocmb_python)
 endif()
 
 add_subdirectory(bench)
+add_subdirectory(docs)

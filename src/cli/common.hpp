@@ -76,6 +76,10 @@ void RegisterCertify(CLI::App& app, int& exit_code);
 void RegisterReport(CLI::App& app, int& exit_code);
 void RegisterOptimize(CLI::App& app, int& exit_code);
 void RegisterImport(CLI::App& app, int& exit_code);
+/// `ocmb completion SHELL` and the hidden `ocmb man`: shell completion and the man page
+/// from the command tree (command_tree.hpp). After every other command is registered.
+void RegisterCompletion(CLI::App& app, int& exit_code);
+void RegisterMan(CLI::App& app, int& exit_code);
 /// Lets every command's loader read .sdf and .xml (when the importer is built),
 /// and gives every command with a FILE the options of a model file (--model,
 /// --ground, --payload, --actuated, --task). After every command is registered.

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   cli::RegisterOptimize(app, exit_code);
   cli::RegisterImport(app, exit_code);
   cli::RegisterImporter(app);
+  cli::RegisterCompletion(app, exit_code);
+  cli::RegisterMan(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

@@ -1,0 +1,26 @@
+# The man page and shell completion, written at build time by the freshly built
+# ocmb from its own command line (ocmb man, ocmb completion SHELL: src/cli/cmd_man.cpp,
+# cmd_completion.cpp), and installed where man, bash, zsh and fish look. Part of
+# a full build (ALL), not of `--target ocmb`, which the first command builds.
+# The site of the manual (docs/, mkdocs.yml) is scripts/docs's, not the build's.
+if(NOT OCMB_BUILD_CLI)
+  return()
+endif()
+set(OCMB_MAN_PAGE ${PROJECT_BINARY_DIR}/ocmb.1)
+set(OCMB_COMPLETIONS ${PROJECT_BINARY_DIR}/completions)
+add_custom_command(OUTPUT ${OCMB_MAN_PAGE} ${OCMB_COMPLETIONS}/ocmb.bash ${OCMB_COMPLETIONS}/_ocmb
+                          ${OCMB_COMPLETIONS}/ocmb.fish
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${OCMB_COMPLETIONS}
+  COMMAND $<TARGET_FILE:ocmb> man -o ${OCMB_MAN_PAGE}
+  COMMAND $<TARGET_FILE:ocmb> completion bash > ${OCMB_COMPLETIONS}/ocmb.bash
+  COMMAND $<TARGET_FILE:ocmb> completion zsh > ${OCMB_COMPLETIONS}/_ocmb
+  COMMAND $<TARGET_FILE:ocmb> completion fish > ${OCMB_COMPLETIONS}/ocmb.fish
+  DEPENDS ocmb
+  COMMENT "Writing the man page and shell completion from ocmb's command line"
+  VERBATIM)
+add_custom_target(ocmb_manual ALL DEPENDS ${OCMB_MAN_PAGE} ${OCMB_COMPLETIONS}/ocmb.bash)
+install(FILES ${OCMB_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${OCMB_COMPLETIONS}/ocmb.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME ocmb)
+install(FILES ${OCMB_COMPLETIONS}/_ocmb DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+install(FILES ${OCMB_COMPLETIONS}/ocmb.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
