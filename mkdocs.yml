@@ -11,10 +11,13 @@ theme:
   font: false            # the system's fonts: no Google Fonts request
   features:
     - navigation.sections
+    - toc.integrate      # the page's headings in the left column: room for wide output
     - navigation.top
     - search.highlight
   palette:
     primary: blue grey
+extra_css:
+  - stylesheets/extra.css
 extra:
   generator: false       # no "Made with Material" link
 plugins:

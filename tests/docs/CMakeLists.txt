@@ -1,7 +1,18 @@
-# The manual's own tests (the man page, shell completion).
+# The manual's own tests (docs/, the man page, shell completion).
 # The samples of every page and the citations of pages are checked by
 # readme_samples_are_current and readme_sections_cited_exist (tests/CMakeLists.txt).
 set(OCMB_DOCS_TMP ${OCMB_TEST_TMP}/docs_tests)
+
+# Every key of the mechanism schema has an entry in docs/file-format.md, and every entry is a key.
+add_test(NAME file_reference_covers_schema
+  COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema_coverage.py ${PROJECT_SOURCE_DIR})
+
+# scripts/docs (mkdocs --strict, offline) and the site in headless Chromium over 127.0.0.1;
+# it runs no ocmb code, so not again in the sanitized build.
+if(NOT OCMB_SANITIZE)
+  add_test(NAME manual_site_builds_and_renders
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/site_check.py ${PROJECT_SOURCE_DIR} ${OCMB_DOCS_TMP}/site)
+endif()
 
 # The man page and the completion scripts the build wrote (cmake/manual.cmake).
 add_test(NAME man_page_renders
