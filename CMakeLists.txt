@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(ocmb VERSION 0.1.0 LANGUAGES CXX)
+project(ocmb VERSION 0.4.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_EXTENSIONS OFF)  # -std=c++17, not gnu++17; the standard itself is ocmb_core's (below)
 if(NOT CMAKE_BUILD_TYPE)

@@ -1,4 +1,4 @@
-# The manual's own tests (docs/, the man page, shell completion).
+# The manual's own tests (docs/, the man page, shell completion, CHANGELOG.md).
 # The samples of every page and the citations of pages are checked by
 # readme_samples_are_current and readme_sections_cited_exist (tests/CMakeLists.txt).
 set(OCMB_DOCS_TMP ${OCMB_TEST_TMP}/docs_tests)
@@ -25,3 +25,7 @@ if(NOT OCMB_SANITIZE)  # as install_find_package: an install of the plain build
   add_test(NAME manual_installs
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${PROJECT_BINARY_DIR} ${OCMB_DOCS_TMP}/install)
 endif()
+
+# CHANGELOG.md's form, and its newest release is what ocmb --version prints.
+add_test(NAME changelog_matches_version
+  COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/changelog_check.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
