@@ -8,14 +8,10 @@ Usage: changelog_check.py OCMB SOURCE_DIR"""
 import datetime
 import re
 import subprocess
-import sys
+
+from checks import fail, main_with_arguments
 
 KINDS = {"Added", "Changed", "Deprecated", "Removed", "Fixed", "Security"}
-
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
 
 
 def main(ocmb, source):
@@ -63,7 +59,4 @@ def main(ocmb, source):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(*sys.argv[1:]))
+    main_with_arguments(main, __doc__, 2)

@@ -16,12 +16,8 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
+from checks import fail, main_with_arguments
 
 
 def run(command, **kwargs):
@@ -157,7 +153,4 @@ def main(ocmb, scratch):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(*sys.argv[1:]))
+    main_with_arguments(main, __doc__, 2)

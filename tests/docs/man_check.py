@@ -6,12 +6,8 @@ Usage: man_check.py OCMB MAN_PAGE"""
 import os
 import re
 import subprocess
-import sys
 
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
+from checks import fail, main_with_arguments
 
 
 def main(ocmb, page):
@@ -48,7 +44,4 @@ def main(ocmb, page):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(*sys.argv[1:]))
+    main_with_arguments(main, __doc__, 2)

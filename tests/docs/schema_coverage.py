@@ -10,7 +10,8 @@ Usage: schema_coverage.py SOURCE_DIR"""
 import json
 import pathlib
 import re
-import sys
+
+from checks import main_with_arguments
 
 
 def resolve(schema, node):
@@ -83,7 +84,4 @@ def main(source):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(sys.argv[1]))
+    main_with_arguments(main, __doc__, 1)

@@ -23,7 +23,6 @@ import re
 import select
 import shutil
 import subprocess
-import sys
 import threading
 import time
 import urllib.parse
@@ -31,10 +30,7 @@ import urllib.parse
 import yaml
 from PIL import Image
 
-
-def fail(message):
-    print("FAIL: " + message)
-    sys.exit(1)
+from checks import fail, main_with_arguments
 
 
 def build(source, site):
@@ -301,7 +297,4 @@ def main(source, scratch):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__)
-        sys.exit(2)
-    sys.exit(main(*sys.argv[1:]))
+    main_with_arguments(main, __doc__, 2)
