@@ -192,7 +192,7 @@ class Browser:
             m = self.receive(1)
             if m is not None:
                 self.events.append(m)
-        self.drain(1.0)  # the search worker, late pictures
+        self.drain(0.5)  # the search worker, late pictures
 
     def screenshot(self, path):
         data = self.call("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": False}, self.session)
