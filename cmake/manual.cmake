@@ -2,7 +2,9 @@
 # ocmb from its own command line (ocmb man, ocmb completion SHELL: src/cli/cmd_man.cpp,
 # cmd_completion.cpp), and installed where man, bash, zsh and fish look. Part of
 # a full build (ALL), not of `--target ocmb`, which the first command builds.
-# The site of the manual (docs/, mkdocs.yml) is scripts/docs's, not the build's.
+# The manual's pages (docs/*.md, their pictures, README.md, CHANGELOG.md) are installed
+# as they are into share/doc/ocmb, where messages and the man page point (docs/PAGE.md);
+# the site of the manual (mkdocs.yml) is scripts/docs's, not the build's.
 if(NOT OCMB_BUILD_CLI)
   return()
 endif()
@@ -24,3 +26,5 @@ install(FILES ${OCMB_COMPLETIONS}/ocmb.bash DESTINATION ${CMAKE_INSTALL_DATADIR}
         RENAME ocmb)
 install(FILES ${OCMB_COMPLETIONS}/_ocmb DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
 install(FILES ${OCMB_COMPLETIONS}/ocmb.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} PATTERN make-pictures EXCLUDE)

@@ -77,7 +77,8 @@ void WriteManPage(const CommandTree& tree, std::ostream& out) {
       << ".B ocmb\n.I COMMAND\n.B \\-\\-help\n.br\n.B ocmb \\-\\-version\n"
       << ".SH DESCRIPTION\n" << Roff(Sentence(tree.description.substr(tree.description.find(": ") + 2))) << ".\n"
       << ".PP\nEach command has a section below, with every option its \\fB\\-\\-help\\fR lists. "
-         "The manual (the Markdown pages of docs/ in the source, or the site scripts/docs builds from them) "
+         "The manual (the Markdown pages of docs/, installed in share/doc/ocmb, or the site scripts/docs builds "
+         "from them) "
          "has a page per command, the concepts, the file format and the report keys.\n"
       << ".SH COMMANDS\n";
   for (const CommandInfo& c : tree.commands) out << ".TP\n.B " << c.name << "\n" << Roff(c.description) << "\n";
@@ -107,9 +108,9 @@ void WriteManPage(const CommandTree& tree, std::ostream& out) {
       << ".TP\n.B " << kInternal << "\ninternal error (a bug in ocmb)\n"
       << ".TP\n.B " << kInterrupted << "\nscan interrupted by Ctrl\\-C: the sets analysed so far, marked partial\n"
       << ".SH \"SEE ALSO\"\n"
-      << "The manual: docs/index.md in the source tree (docs/command\\-line.md, docs/file\\-format.md, "
-         "docs/report\\-keys.md, ...); \\fBocmb completion\\fR \\fIbash\\fR|\\fIzsh\\fR|\\fIfish\\fR for shell "
-         "completion.\n";
+      << "The manual: docs/index.md in the source tree, installed as share/doc/ocmb/docs/index.md "
+         "(docs/command\\-line.md, docs/file\\-format.md, docs/report\\-keys.md, ...; ocmb's messages name its "
+         "pages so); \\fBocmb completion\\fR \\fIbash\\fR|\\fIzsh\\fR|\\fIfish\\fR for shell completion.\n";
 }
 
 }  // namespace
