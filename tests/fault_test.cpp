@@ -7,7 +7,7 @@
 
 using namespace ocmb;
 
-TEST_CASE("the fault grammar (README Faults) round-trips", "[fault]") {
+TEST_CASE("the fault grammar (docs/faults.md) round-trips", "[fault]") {
   const Mechanism m = test::CubicHexapod();
   for (const char* text : {"strut4-top", "strut4-top.2", "strut4-actuator", "strut4-actuator:torque",
                            "strut4:lost", "strut1-base.3"}) {
