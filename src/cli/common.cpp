@@ -34,7 +34,8 @@ std::string UnknownOptionMessage(const CLI::App& app) {
   const CLI::App& cmd = used.empty() ? app : *used.back();
   if (used.empty()) {  // a misspelt command: 'ocmb analyse'
     std::vector<std::string> commands;
-    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+    for (const CLI::App* sub : app.get_subcommands({}))
+      if (!sub->get_group().empty()) commands.push_back(sub->get_name());  // hidden ones (ocmb man) left out
     for (const std::string& arg : app.remaining())
       if (!arg.empty() && arg[0] != '-')
         return "'ocmb' has no command '" + arg + "'" + Suggest(arg, NearestNames(arg, commands), "commands");
