@@ -82,8 +82,8 @@ if(TARGET ocmb_import)
             ${OCMB_TEST_TMP}/import_models)
 endif()
 
-# Every sample output in the README is what the tool prints (tests/readme_samples.py;
-# `tests/readme_samples.py build/ocmb . --update` rewrites them for review).
+# Every sample output in README.md and the manual's pages (docs/*.md) is what the tool prints
+# (tests/readme_samples.py; `tests/readme_samples.py build/ocmb . --update` rewrites them for review).
 add_test(NAME readme_samples_are_current
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
 
@@ -105,7 +105,7 @@ add_test(NAME public_headers_include_graph
 add_test(NAME library_only_build_configures
   COMMAND ${PROJECT_SOURCE_DIR}/tests/library_only.sh ${PROJECT_SOURCE_DIR} ${OCMB_TEST_TMP}/library_only)
 set_tests_properties(library_only_build_configures PROPERTIES PASS_REGULAR_EXPRESSION "library-only build configured")
-# Every README section a comment or message cites is a heading of README.md.
+# Every page of the manual (docs/PAGE.md "Heading") and README section a comment or message cites exists.
 add_test(NAME readme_sections_cited_exist
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_sections.py ${PROJECT_SOURCE_DIR})
 

@@ -54,7 +54,7 @@ std::vector<Mark> JointMarks(const std::string& svg) {
   return marks;
 }
 
-// The page axes of each view, as the README states them: isometric from
+// The page axes of each view, as docs/draw.md states them: isometric from
 // (1, −1, 1), front along +y, side along −x, top down −z.
 const std::map<std::string, std::array<Vec3, 2>>& Views() {
   static const double a = 1 / std::sqrt(2.0), b = 1 / std::sqrt(6.0);
