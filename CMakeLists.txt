@@ -101,7 +101,7 @@ target_link_libraries(ocmb_core PUBLIC Eigen3::Eigen Threads::Threads
 target_include_directories(ocmb_core SYSTEM PRIVATE ${OCMB_CLP_INCLUDE_DIR})
 target_compile_options(ocmb_core PRIVATE ${OCMB_WARNINGS})
 # One analysis with its report's figures, and the tracking of a path, run once a
-# command, not per fault set: -O1, as io (the first build's time, README "Set-up").
+# command, not per fault set: -O1, as io (the first build's time, docs/installation.md).
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_source_files_properties(src/core/analysis.cpp src/core/control/track.cpp PROPERTIES COMPILE_OPTIONS -O1)
 endif()
@@ -163,7 +163,7 @@ set_target_properties(ocmb_io PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6
 # --- design and the executable: not in a library-only build (OCMB_BUILD_CLI=OFF) ---
 if(OCMB_BUILD_CLI)
 find_package(CLI11 REQUIRED)
-# design: `ocmb optimize` (README "Designing for fault tolerance"), NLopt.
+# design: `ocmb optimize` (docs/optimize.md), NLopt.
 # Debian's libnlopt-cxx-dev ships the config of NLopt::nlopt_cxx (libnlopt-dev: NLopt::nlopt).
 find_package(NLopt CONFIG REQUIRED)
 add_library(ocmb_design STATIC src/design/design_problem.cpp src/design/optimize.cpp)
@@ -201,7 +201,7 @@ add_executable(ocmb
   src/cli/cmd_completion.cpp
   src/cli/cmd_man.cpp)
 target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design CLI11::CLI11)
-# import: SDFormat and MJCF models (README "From a simulator's model"), its own
+# import: SDFormat and MJCF models (docs/import.md), its own
 # library, built when Debian's libsdformat-dev and libmujoco-dev are installed
 # (OCMB_IMPORT=AUTO; ON requires them, OFF leaves it out). MuJoCo by
 # find_path/find_library: its CMake config wants OpenGL and libqhull's headers,
@@ -239,7 +239,7 @@ endif()
 set_target_properties(ocmb PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)  # as ocmb_io
 endif()  # OCMB_BUILD_CLI
 
-# --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
+# --- python: the module `ocmb` (python/, docs/python.md), when pybind11 is found ---
 option(OCMB_PYTHON "Build the Python module ocmb when pybind11 (Debian pybind11-dev, python3-dev) is found" ON)
 # The interpreter of the module and of the tests' scripts: by default Debian's, where
 # python3-numpy, python3-scipy and python3-pytest live (-DPython_EXECUTABLE=… for another).

@@ -1,4 +1,4 @@
-// A controller's loop after a fault, on the per-cycle API (README "The library"):
+// A controller's loop after a fault, on the per-cycle API (docs/library.md):
 // the UW hexapod with strut 4's top joint stuck points along a small circle in
 // rx, ry. Each cycle: move the model to the measured pose, evaluate, command
 // the actuators with θ̇_a = T (S J̄)⁺ ẋ; the payload then moves with V = J̄ Tᵀ θ̇_a.

@@ -1,5 +1,5 @@
 # An 8-strut platform carrying a telescope's 50 kg secondary mirror: the
-# designer's sign-off question of the README's "Capacity after faults".
+# designer's sign-off question of the manual's docs/capacity.md.
 #
 # Geometry: four crossing strut pairs, base points on a 0.55 m circle, payload
 # points on a 0.30 m circle, 0.45 m apart; universal joints at the base,

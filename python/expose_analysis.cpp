@@ -78,7 +78,7 @@ void BindHexapod(py::module_& m) {
 }
 
 void BindCapacity(py::module_& m) {
-  py::class_<CapacityResult> cap(m, "Capacity", "Capacity after faults (README 'Capacity after faults'), file "
+  py::class_<CapacityResult> cap(m, "Capacity", "Capacity after faults (docs/capacity.md), file "
                                                 "units; a utilization no finite multiple reaches is inf.");
   cap.def("__repr__", [](const CapacityResult& c) {
     std::string s = "<ocmb.Capacity";
@@ -164,7 +164,7 @@ void BindAnalysisMaps(py::class_<Analysis>& a) {
   a.def_readonly("velocity_ellipsoid", &Analysis::velocity, "Velocity ellipsoid {Jbar q : |q| = 1}, dimensionless.");
   a.def_readonly("force_ellipsoid", &Analysis::force, "Force ellipsoid, dimensionless.");
   a.def_readonly("manipulability", &Analysis::manipulability,
-                 "The whole ellipsoids over nominal (Manipulability; README \"Designing for fault tolerance\").");
+                 "The whole ellipsoids over nominal (Manipulability; see the manual, docs/optimize.md).");
   a.def_property_readonly(
       "unactuated_task_motion", [](const Analysis& x) -> const Eigen::MatrixXd& { return x.dimensionless.unactuated_task_motion; },
       py::return_value_policy::reference_internal,

@@ -1,4 +1,4 @@
-// The Python module `ocmb` (README "Python"): load a mechanism file, analyse a
+// The Python module `ocmb` (docs/python.md): load a mechanism file, analyse a
 // fault set (matrices as numpy arrays, `to_dict()` equal to the JSON report),
 // scan fault sets (the scan report as a dict) and a per-cycle Controller over
 // ocmb::Controller. Bad input raises ocmb.InputError with the CLI's

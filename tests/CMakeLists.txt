@@ -69,7 +69,7 @@ target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
 target_link_libraries(optimize_cli_test PRIVATE Eigen3::Eigen)
 target_link_libraries(edges_cli_test PRIVATE Eigen3::Eigen)
 
-# The importer (README "From a simulator's model"), when it is built: its bad
+# The importer (docs/import.md), when it is built: its bad
 # models, and the models of tests/data/import/ against the YAML mechanisms.
 if(TARGET ocmb_import)
   add_executable(import_cli_test import_cli_test.cpp $<TARGET_OBJECTS:ocmb_test_main>)
@@ -87,13 +87,13 @@ endif()
 add_test(NAME readme_samples_are_current
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/readme_samples.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR})
 
-# Ctrl-C during a scan: exit 130, the sets so far marked partial, merge refuses them (README "Fault scans").
+# Ctrl-C during a scan: exit 130, the sets so far marked partial, merge refuses them (docs/scan.md).
 add_test(NAME scan_interrupt_writes_partial_results
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scan_interrupt.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
           ${OCMB_TEST_TMP}/scan_interrupt)
 
 # ocmb reliability's open-psa export read by Debian's SCRAM: the same probability
-# and importance (README "Reliability").
+# and importance (docs/reliability.md).
 add_test(NAME reliability_matches_scram
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/reliability_scram.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
           ${OCMB_TEST_TMP}/reliability_scram)
@@ -114,7 +114,7 @@ add_test(NAME schema_validates_mechanisms
   COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/validate_schema.py
           ${PROJECT_SOURCE_DIR}/schema/ocmb-mechanism.schema.json ${PROJECT_SOURCE_DIR})
 
-# README "The library": an outside project can find_package(ocmb), link ocmb::core and ocmb::io, load a file.
+# docs/library.md: an outside project can find_package(ocmb), link ocmb::core and ocmb::io, load a file.
 # Not in the sanitized build: the outside project is not instrumented, and
 # mixing instrumented and plain Eigen code is not what this test is about.
 if(NOT OCMB_SANITIZE)

@@ -57,7 +57,7 @@ TEST_CASE("Evaluate does not allocate once the chain variants are cached", "[fas
     for (const FaultedState& s : states) dof += analyzer.Evaluate(s, ref).dof;
   CHECK(allocations.load() - before == 0);
   CHECK(dof > 0);
-  // With limits, a load box and rates (README "Capacity after faults") it allocates nothing either.
+  // With limits, a load box and rates (docs/capacity.md) it allocates nothing either.
   Mechanism loaded = m;
   for (Chain& c : loaded.chains) {
     c.joints[1].axes[0].force_limit = Range{-50, 60};

@@ -1,4 +1,4 @@
-// The capacity gauges by their two routes (README "Capacity after faults"):
+// The capacity gauges by their two routes (docs/capacity.md):
 // the zonotope's facets and the linear programme (COIN-OR CLP) agree, on
 // seeded random platforms of 6–24 struts with random limits, loads, rates and
 // fault sets, to 1e-6 relative in both utilizations; where the worst vertex

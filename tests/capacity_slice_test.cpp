@@ -144,7 +144,7 @@ TEST_CASE("rate slice: centred for symmetric limits, larger after a lost strut, 
     CHECK(before[i] == Approx(before[(i + 12) % 24]).epsilon(1e-9));
     CHECK(faulted[i] >= before[i] * (1 - 1e-9));
   }
-  // Two struts of one hand lost: six in a singular arrangement, unstable (README "Capacity after faults").
+  // Two struts of one hand lost: six in a singular arrangement, unstable (docs/capacity.md).
   const FaultSet same_hand = ParseFaultList(m, "strut3:lost,strut5:lost");
   const Analysis unstable = Analyze(m, same_hand, Options{});
   REQUIRE(!unstable.stable);

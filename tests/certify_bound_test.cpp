@@ -1,4 +1,4 @@
-// The bound of `ocmb certify` (README "Certified workspace"): the interval
+// The bound of `ocmb certify` (docs/certification.md): the interval
 // enclosures hold the strut lines computed in long double at random poses of
 // the box; Weyl's bound holds the singular values of matrices drawn in it; the
 // strut-line conditions agree with Analyze (dense path) at random poses of

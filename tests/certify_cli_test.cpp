@@ -1,4 +1,4 @@
-// `ocmb certify` run as a user would (README "Certified workspace"): the JSON
+// `ocmb certify` run as a user would (docs/certify.md): the JSON
 // report's schema and fractions, every witness re-checked by `ocmb analyze`
 // on a copy of the file moved to the witness's pose (another path through the
 // loader), the picture, the exit codes, and every bad command line.

@@ -1,4 +1,4 @@
-// `ocmb certify`'s search (README "Certified workspace"): random poses inside
+// `ocmb certify`'s search (docs/certify.md): random poses inside
 // certified boxes of the shipped hexapods and of random platforms are
 // tolerated for every fault set of the universe (the dense path, and the fast
 // path on larger universes); every witness fails on the dense path; the

@@ -1,5 +1,5 @@
 // Runs the ocmb executable on the shipped files, as a user would, and checks the
-// paper's figures, formats, options and exit codes (README "Commands", "Exit codes").
+// paper's figures, formats, options and exit codes (docs/command-line.md).
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -209,7 +209,7 @@ TEST_CASE("help, version and usage errors", "[cli]") {
   CHECK(Run("frobnicate").code == 2);
   CHECK(Run("analyze mechanisms/uw_hexapod.yaml --format pdf").code == 2);
   CHECK(Run("validate mechanisms/uw_hexapod.yaml mechanisms/planar_five_bar.yaml").code == 0);
-  // validate knows the capacity keys (README "Capacity after faults").
+  // validate knows the capacity keys (docs/capacity.md).
   const auto mirror = Run("validate mechanisms/mirror_octopod.yaml");
   CHECK(mirror.code == 0);
   CHECK_THAT(mirror.out, Catch::Contains("; limits on 8 of 8 actuators; load 50 kg; rates for rx ry"));

@@ -1,4 +1,4 @@
-// ocmb diff compares reports by what the mathematics fixes (README "Golden reports"): the
+// ocmb diff compares reports by what the mathematics fixes (docs/diff-merge.md "Golden reports"): the
 // same report with T and J̄ in another orthonormal basis and its directions
 // sign-flipped is "same"; a semi-axis 1e-6 off, a changed DOF or verdict, a
 // turned axis or range is "different". Reports come from the real executable.
@@ -396,7 +396,7 @@ TEST_CASE("diff: unreadable input exits 2 with file:line:column", "[diff]") {
 }
 
 TEST_CASE("diff: the fast and the dense method agree on everything but method and rank margins", "[diff]") {
-  // Two independent computations of the same analysis (README "Performance": the fast path
+  // Two independent computations of the same analysis (docs/performance.md: the fast path
   // must agree with the paper's dense form): with --strict-margins diff finds
   // only what names them and their matrices' margins.
   DiffOptions strict;

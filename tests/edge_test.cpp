@@ -1,4 +1,4 @@
-// Numerical edge cases (README "Conventions and choices"): singular poses are reported as singular,
+// Numerical edge cases (docs/conventions.md): singular poses are reported as singular,
 // near-singular rank decisions are flagged, no NaN or inf reaches a report,
 // the length unit does not change a verdict, and a 1000-strut platform is
 // analysed by the default fast method.

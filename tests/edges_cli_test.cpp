@@ -1,4 +1,4 @@
-// At the edges a safety tool must not mislead (README "Conventions and choices"):
+// At the edges a safety tool must not mislead (docs/conventions.md):
 // a load the structure holds, a rounded slide, an unstable set, a design that
 // fails with no fault, a map cell that fails, diffs of words, and the messages
 // for input that is wrong. Each case on a user's kind of mechanism:

@@ -1,5 +1,5 @@
 // The fast per-chain path against the paper's dense form on seeded random
-// mechanisms and fault sets, near-singular ones included (README "Conventions and choices": invariants
+// mechanisms and fault sets, near-singular ones included (docs/conventions.md: invariants
 // agree to 1e-9 relative).
 #include "ocmb/kinematics/fast.hpp"
 

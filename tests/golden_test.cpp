@@ -350,7 +350,7 @@ TEST_CASE("every golden is a valid report and a copy of itself", "[golden]") {
     INFO(name);
     const auto report = ocmb::io::ReadReportFile(kGoldenDir + "/" + name + ".json");
     CHECK(ocmb::io::DiffReports(report, report).empty());
-    // Deterministic: no paths, no times (README "Golden reports").
+    // Deterministic: no paths, no times (docs/diff-merge.md "Golden reports").
     const std::string text = report.dump();
     CHECK(text.find(kSource) == std::string::npos);
     CHECK(text.find("/tmp") == std::string::npos);
@@ -507,7 +507,7 @@ TEST_CASE("general_6_6_hexapod goldens: stroke at the pose, stuck leg, lost leg"
 
   // Leg 2's top stuck: leg 2 and the payload are one body on leg 2's universal
   // joint (first axis horizontal ⟂ the leg at home, second = first × leg at the
-  // pose, README "Mechanism files") and its prismatic actuator.
+  // pose, docs/file-format.md) and its prismatic actuator.
   const int i2 = s.index.at("leg2");
   const Vector3d home_top = Vector3d(0, 0, 400) + Vector3d(32.2, 201.2, 0);  // home pose: no rotation
   const Vector3d first = Vector3d::UnitZ().cross((home_top - s.base[i2]).normalized()).normalized();

@@ -1,5 +1,5 @@
-// mechanisms/invalid/import_*: every bad simulator model (README "From a
-// simulator's model") exits 2 with exactly the message in its .expected file,
+// mechanisms/invalid/import_*: every bad simulator model (
+// docs/import.md) exits 2 with exactly the message in its .expected file,
 // for every command that reads it. Each message was read by a person; its line
 // is checked here against the file: the element it names in quotes is on it.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""ocmb import (README "From a simulator's model") on the models written for it
+"""ocmb import (docs/import.md) on the models written for it
 in tests/data/import/, against mechanisms and rules checked independently.
 
 1. Stewart platforms (stewart.sdf; stewart.xml, the payload on a free joint;

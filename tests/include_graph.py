@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The public headers (include/ocmb/) include only public headers, and their
 include graph has no cycle; the core (src/core and include/ocmb outside io/)
-includes nothing of io, yaml-cpp or nlohmann-json (README "Development": the
+includes nothing of io, yaml-cpp or nlohmann-json (docs/development.md: the
 mathematics knows no file format). Prints the graph (each header and what it
 includes). Usage: include_graph.py SOURCE_DIR"""
 import pathlib

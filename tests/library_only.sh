@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A library-only build (README "The library"): configured with -DOCMB_BUILD_CLI=OFF while
+# A library-only build (docs/library.md): configured with -DOCMB_BUILD_CLI=OFF while
 # CLI11, NLopt, Catch2 and Google Benchmark are made unfindable, it still configures,
 # and its targets are the two libraries (no executable, no tests).
 set -euo pipefail

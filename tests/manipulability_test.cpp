@@ -1,4 +1,4 @@
-// The whole-ellipsoid indices (README "Designing for fault tolerance") against
+// The whole-ellipsoid indices (docs/optimize.md) against
 // independent computations: the ellipsoids' semi-axes, Ukidve, McInroy &
 // Jafari's determinant r = sqrt(det(M_fᵀM_f)/det(MᵀM)) from the inverse
 // Jacobian (paper eq. 29), and Cauchy–Binet's mean r² over all k-sets.

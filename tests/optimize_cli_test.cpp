@@ -1,4 +1,4 @@
-// ocmb optimize through the executable (README "Designing for fault tolerance"):
+// ocmb optimize through the executable (docs/optimize.md):
 // the random 8-strut platform made optimally fault tolerant for one lost strut,
 // checked by an independent computation on the design it writes; bad input exits 2.
 #include <Eigen/Dense>

@@ -68,7 +68,7 @@ TEST_CASE("plot: degenerate and unbounded ellipses are drawn and said, never NaN
                                "uw_lost.svg");
   CHECK(Has(lost, "NOT tolerated"));
   // An ill-conditioned set that no physical criterion rejects: its title says
-  // what analyze's verdict says (README "Capacity after faults").
+  // what analyze's verdict says (docs/capacity.md).
   const std::string unsure = Svg("plot mechanisms/uw_hexapod.yaml --fail strut4-top,strut5-top -o", "uw_unsure.svg");
   CHECK(Has(unsure, "With faults: 2 DOF, indeterminate"));
   CHECK_FALSE(Has(unsure, "tolerated"));

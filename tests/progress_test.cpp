@@ -1,5 +1,5 @@
-// The progress line of long commands (scan, map, report, certify; README
-// "Commands"): the bar, done/total, the rate and the time left, from the
+// The progress line of long commands (scan, map, report, certify;
+// docs/command-line.md): the bar, done/total, the rate and the time left, from the
 // counts and the elapsed time alone; and that a terminal gets it while a pipe
 // does not (scan under script(1), which gives it a terminal).
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// ocmb reliability through the executable (README "Reliability"): the JSON keys,
+// ocmb reliability through the executable (docs/reliability.md): the JSON keys,
 // bounds that agree with each other, threads that change no byte, the mission
 // time from the command line, the FMEA rows against analyze, bad options exit 2.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""ocmb reliability against Debian's SCRAM 0.16 (README "Reliability"): on
+"""ocmb reliability against Debian's SCRAM 0.16 (docs/reliability.md): on
 coherent single-mode cases (lost struts; free actuators, i.e. torque faults) of
 6-, 7- and 8-strut platforms with limits and a load, K = all, SCRAM's exact
 probability of `mission_lost` and its MIF, DIF and RAW of every basic event,

@@ -1,4 +1,4 @@
-// Reliability (README "Reliability") against a brute-force sum over every state
+// Reliability (docs/reliability-model.md) against a brute-force sum over every state
 // of small seeded random mechanisms: each state's fault set decided by Analyze,
 // not by the enumeration under test; lower ≤ exact ≤ upper for every K, equal at
 // K = all; the tail and the importance from the same brute force.

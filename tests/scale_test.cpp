@@ -1,4 +1,4 @@
-// Large platforms (README "Performance"): the chain route (fast_chains.cpp,
+// Large platforms (docs/performance.md): the chain route (fast_chains.cpp,
 // O(n) a fault set) gives the SVD route's decisions and figures on seeded
 // random platforms of 24–120 struts and grasps of 10–60 chains with random
 // fault sets, capacity included, and leaves the sets near a finger's

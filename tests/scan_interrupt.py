@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Ctrl-C during `ocmb scan` (README "Fault scans"): exit code 130 and the sets
+"""Ctrl-C during `ocmb scan` (docs/scan.md): exit code 130 and the sets
 analysed so far, marked partial; `ocmb merge` refuses a partial shard; rows
 streamed before the interrupt are whole lines; a second Ctrl-C ends the process.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Analyze(): everything the paper (eqs. 1-21) and README "Faults" ask of one mechanism and fault set:
+/// Analyze(): everything the paper (eqs. 1-21) and docs/faults.md ask of one mechanism and fault set:
 /// DOF, T, J̄, ellipsoids, internal force, task availability, the Stewart
 /// relation M J̄ = T, rank margins and the fault-tolerance verdict.
 #include <optional>
@@ -56,7 +56,7 @@ struct HexapodResult {
   std::vector<StrokeViolation> out_of_stroke;
 };
 
-/// Capacity after faults (README "Capacity after faults"), file units. A
+/// Capacity after faults (docs/capacity.md), file units. A
 /// utilization is +inf when no finite multiple of the limits reaches it.
 struct CapacityResult {
   bool load = false, rates = false;      ///< which criteria the file asks for
@@ -113,7 +113,7 @@ struct Analysis {
   MatrixXd T_file, Jbar_file;
   MatrixXd T_projector;                   ///< T_file T_fileᵀ: basis-free
   Ellipsoid velocity, force;              ///< dimensionless
-  ManipulabilityRatios manipulability;    ///< the whole ellipsoids over nominal (README "Designing for fault tolerance")
+  ManipulabilityRatios manipulability;    ///< the whole ellipsoids over nominal (docs/optimize.md)
   /// Orthonormal basis (dimensionless twists) of the nominal mobility range(J̄₀)
   /// orthogonal to the faulted range(J̄): the motions the faults took away.
   MatrixXd lost_motion;

@@ -1,5 +1,5 @@
 #pragma once
-/// Units (README "Conventions and choices"): π and degrees, and the scalings
+/// Units (docs/conventions.md): π and degrees, and the scalings
 /// between the dimensionless problem every rank decision is made on (lengths
 /// divided by the characteristic length L) and the file's units.
 ///

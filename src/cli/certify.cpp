@@ -1,7 +1,7 @@
 // ocmb certify FILE --box x=lo:hi,… [scan options] [--resolution R] [--time-limit S]
 // [--format text|json] [-o OUT] [--plot OUT.svg --axes x,y] [--require-certified]
 // A proof over a box of poses that every set of up to K faults is tolerated
-// (README "Certified workspace").
+// (docs/certify.md).
 #include <cmath>
 #include <iostream>
 

@@ -1,5 +1,5 @@
 // ocmb draw FILE [--fail F]… [--scenario NAME]… -o OUT.svg
-// The mechanism at its pose in four views, with the faults marked (README "ocmb draw").
+// The mechanism at its pose in four views, with the faults marked (docs/draw.md).
 #include "common.hpp"
 #include "ocmb/io/svg.hpp"
 

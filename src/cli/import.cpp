@@ -1,6 +1,6 @@
 // ocmb import MODEL.sdf|MODEL.xml [-o OUT.yaml] [--model NAME] [--ground LINK]
 //             [--payload LINK] [--actuated NAMES]… [--task COORDS]
-// (README "From a simulator's model"); and the importer every command's loader uses.
+// (docs/import.md); and the importer every command's loader uses.
 #include <iostream>
 
 #include "common.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Ctrl-C during a long scan (README "Fault scans"): while an InterruptGuard
+// Ctrl-C during a long scan (docs/scan.md): while an InterruptGuard
 // lives, SIGINT raises its flag instead of ending the process, so the scan can
 // stop between sets and write what it has (exit code 130). A second Ctrl-C
 // ends the process as usual.

@@ -1,5 +1,5 @@
 // ocmb: analysis of over-constrained rigid multibody systems. main() is the one
-// place that turns exceptions into exit codes (README "Exit codes").
+// place that turns exceptions into exit codes (docs/command-line.md "Exit codes").
 #include <iostream>
 #include <string>
 

@@ -1,6 +1,6 @@
 // ocmb map FILE --axes x,y [--span D] [--grid N] [scan options] [--format svg|json] -o OUT
 // A 2-D slice through the file's pose as a heat map of the per-pose fault
-// tolerance (README "ocmb map").
+// tolerance (docs/map.md).
 #include <cmath>
 #include <iostream>
 

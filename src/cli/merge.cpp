@@ -1,5 +1,5 @@
 // ocmb merge SHARD.json… [--format json|yaml|text|csv] [-o OUT]: shard outputs of one
-// scan (or one reliability run, README "Reliability") combined into exactly the
+// scan (or one reliability run, docs/reliability.md) combined into exactly the
 // report of the unsharded run.
 #include "common.hpp"
 #include "ocmb/error.hpp"

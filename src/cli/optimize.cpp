@@ -1,6 +1,6 @@
 // ocmb optimize FILE --vary points[:D]|symmetric --objective NAME [--kinds …] [--max-faults K]
 //               [--seed S] [--time-limit SEC] [--max-evaluations N] [--workspace N] [--report] -o OUT
-// (README "Designing for fault tolerance"): moves the strut points to minimise
+// (docs/optimize.md): moves the strut points to minimise
 // a fault-tolerance objective and writes the design as a mechanism file.
 #include <unistd.h>
 

@@ -46,7 +46,7 @@ io::CapacityPlot CapacitySets(const io::LoadedMechanism& loaded, const std::stri
   if (!what.wrench && !what.rates)
     throw InputError("no set to draw: the available wrench set needs a force limit on every active joint and the "
                      "reachable task rates a velocity limit and a task; add 'limits: {force: …, velocity: …}' "
-                     "(README \"Capacity after faults\")");
+                     "(see the manual, docs/capacity.md)");
   return what;
 }
 }  // namespace

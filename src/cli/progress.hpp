@@ -6,7 +6,7 @@
 
 namespace ocmb::cli {
 
-/// A progress line on stderr when it is a terminal (README "Commands"): the bar,
+/// A progress line on stderr when it is a terminal (docs/command-line.md): the bar,
 /// done/total, the rate and the time left, redrawn at most ten times a second.
 class Progress {
  public:

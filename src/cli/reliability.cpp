@@ -1,6 +1,6 @@
 // ocmb reliability FILE [--mission-time H] [--max-faults K|all] [--kinds …] [--only …]
 //                  [--time-steps N] [--threads N] [--shard I/N] [--method fast|dense] [--rank-tol X]
-//                  [--format text|json|yaml|csv|open-psa] [-o OUT] [--plot OUT.svg]   (README "Reliability")
+//                  [--format text|json|yaml|csv|open-psa] [-o OUT] [--plot OUT.svg]   (docs/reliability.md)
 #include <cstdio>
 #include <iostream>
 
@@ -78,7 +78,7 @@ void RegisterReliability(CLI::App& app, int& exit_code) {
     if (!a->plot.empty() && options.time_steps == 0) options.time_steps = kPlotSteps;
     if (!loaded.reliability)
       throw InputError("the file has no 'reliability' key: add reliability: {mission_time: HOURS, rates: {…}} "
-                       "(README \"Reliability\")", a->file == "-" ? "<stdin>" : a->file);
+                       "(see the manual, docs/reliability.md)", a->file == "-" ? "<stdin>" : a->file);
     const Mechanism& m = loaded.mechanism;
     const Reliability r = AnalyzeReliability(m, *loaded.reliability, options);
     Output out(a->output);

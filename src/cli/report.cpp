@@ -2,7 +2,7 @@
 //             [--map-axes x,y] [--map-grid N] -o report.html
 // One self-contained HTML page: the verdict, the tables, the drawing, the
 // ellipses, the capacity sets when the file gives limits, the scan, the
-// reliability when it gives failure rates, and a map (README "ocmb report").
+// reliability when it gives failure rates, and a map (docs/report.md).
 #include <sstream>
 
 #include "common.hpp"
@@ -90,7 +90,7 @@ void RegisterReport(CLI::App& app, int& exit_code) {
                                 {}, {});
     r.scan_text = ToString([&](std::ostream& s) { io::WriteScanText(r.scan, s); });
     r.scan_svg = ToString([&](std::ostream& s) { io::WriteScanSvg(r.scan, s); });
-    if (loaded.reliability) {  // README "Reliability": K = 3 and the curve, the scan's kinds and globs
+    if (loaded.reliability) {  // docs/reliability.md: K = 3 and the curve, the scan's kinds and globs
       ReliabilityOptions o;
       o.scan = scan_options;
       o.time_steps = kReportCurveSteps;
@@ -117,7 +117,7 @@ void RegisterReport(CLI::App& app, int& exit_code) {
         throw InputError(e.message(), "command line");
       }
     }
-    if (!a->certify_box.empty()) {  // README "Certified workspace", with the scan's options
+    if (!a->certify_box.empty()) {  // docs/certify.md, with the scan's options
       if (!loaded.hexapod_spec)
         throw InputError("--certify-box needs a hexapod file: the platform is rebuilt at each pose", "command line");
       CertifyOptions c;

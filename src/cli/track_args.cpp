@@ -1,5 +1,5 @@
 // Command-line syntax of plot and track: "--coords rx,ry" and
-// "--spiral turns=3,amplitude=0.002,samples=200" (README "Pictures and tracking").
+// "--spiral turns=3,amplitude=0.002,samples=200" (docs/plot.md and docs/track.md).
 #include "track_args.hpp"
 
 #include <algorithm>

@@ -30,7 +30,7 @@ std::string CapacitySummary(const Mechanism& m) {
   return out.str();
 }
 
-// "; reliability over 87600 h, 3 overrides" (README "Reliability"; empty without it).
+// "; reliability over 87600 h, 3 overrides" (docs/reliability.md; empty without it).
 std::string ReliabilitySummary(const io::LoadedMechanism& loaded) {
   if (!loaded.reliability) return "";
   return "; reliability over " + Significant(loaded.reliability->mission_time, 6) + " h, " +

@@ -374,7 +374,7 @@ Figures CheckStart(Problem& p, const std::string& file) {
   const Figures f = Evaluate(p, p.variables.ToSpec(p.variables.Start()));
   if (p.objective == Objective::kWorstLoadUtilization && !f.scan.load)
     throw InputError("--objective worst-load-utilization needs a load and actuator force limits in the file "
-                     "(load: {mass: …}, limits: {force: …}; README \"Capacity after faults\")",
+                     "(load: {mass: …}, limits: {force: …}; see the manual, docs/capacity.md)",
                      file);
   if (f.violation > 0) {
     std::string why;

@@ -1,5 +1,5 @@
 #pragma once
-// `ocmb optimize` (README "Designing for fault tolerance"): what a candidate
+// `ocmb optimize` (docs/optimize.md): what a candidate
 // geometry is worth. The variables (strut points), the constraints (strut
 // lengths, strokes, nominal stability and DOF) and the objectives, evaluated
 // with the same scans that `ocmb scan` reports.
@@ -80,7 +80,7 @@ struct Request {
   unsigned seed = 1;            ///< of the sampled poses
 };
 
-/// The design rules of README "Designing for fault tolerance": the variables
+/// The design rules of docs/optimize.md: the variables
 /// and their box (points ±D, default 0.2 L; or the symmetric parametrisation of
 /// an even number of struts, the box containing the start), struts no shorter
 /// than L/10, the workspace poses. Throws InputError (at `file` for what the

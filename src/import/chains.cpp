@@ -1,4 +1,4 @@
-// The importer's second step (README "From a simulator's model"): a model's
+// The importer's second step (docs/import.md): a model's
 // bodies and joints grouped into rigid bodies (fixed joints and welds merged),
 // the payload found where the chains from the ground meet, each chain walked
 // from the ground to the payload through links of its own, and the result

@@ -1,5 +1,5 @@
-// `ocmb import` and the loader's model files (README "From a simulator's
-// model"): the format from the file's extension, nothing fetched, then the
+// `ocmb import` and the loader's model files (
+// docs/import.md): the format from the file's extension, nothing fetched, then the
 // library's reader and the chains.
 #include "ocmb/import/import.hpp"
 

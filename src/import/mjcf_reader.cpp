@@ -1,4 +1,4 @@
-// MJCF through MuJoCo (README "From a simulator's model"): mj_loadXML compiles
+// MJCF through MuJoCo (docs/import.md): mj_loadXML compiles
 // the text, and the compiled model's kinematics at qpos0 give every joint's
 // anchor and axis in the world frame. Loops: <connect> a spherical joint at its
 // anchor, <weld> rigid; actuators name the active joints.

@@ -1,4 +1,4 @@
-// SDFormat through libsdformat (README "From a simulator's model"): every pose
+// SDFormat through libsdformat (docs/import.md): every pose
 // and axis resolved by the library's own frame semantics into the model frame.
 #include <sdf/sdf.hh>
 

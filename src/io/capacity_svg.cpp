@@ -1,7 +1,7 @@
 // `ocmb plot --capacity`: the slices of the available wrench set and of the
 // reachable task rates by the plane of two task rows, nominal and faulted, each
-// set on one scale (one per axis when the rows' units differ; README "Capacity
-// after faults"), with the load the
+// set on one scale (one per axis when the rows' units differ;
+// docs/capacity.md), with the load the
 // mechanism must apply and the required rates marked.
 #include <algorithm>
 #include <cmath>
@@ -228,7 +228,7 @@ std::string RowName(int c) { return kTaskCoordinateNames[c]; }
 // Each section returns the y of its last line.
 double WrenchSection(Svg& svg, const Mechanism& m, const FaultSet& faults, const Analysis& nominal,
                    const Analysis& faulted, const std::array<int, 2>& c, double top) {
-  // What the mechanism must apply, f = −w (README "Capacity after faults").
+  // What the mechanism must apply, f = −w (docs/capacity.md).
   std::optional<Vector2d> load;
   double off_plane = 0;
   if (m.load) {

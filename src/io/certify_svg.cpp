@@ -1,5 +1,5 @@
-// `ocmb certify --plot`: a 2-D slice of the certified boxes (README "Certified
-// workspace"), drawn from the report tree: every box that meets the slice by
+// `ocmb certify --plot`: a 2-D slice of the certified boxes (
+// docs/certify.md), drawn from the report tree: every box that meets the slice by
 // status, the file's pose ringed, the axes in the file's units.
 #include <algorithm>
 #include <cmath>

@@ -112,7 +112,7 @@ void ScanTable(std::ostream& out, const ordered_json& s) {
   out << "</table>\n";
 }
 
-// README "Reliability": p with its bounds, the curve, the dominant minimal
+// docs/reliability.md: p with its bounds, the curve, the dominant minimal
 // failing sets and the importance ranking (the first rows of each).
 void ReliabilitySection(std::ostream& out, const HtmlReport& r) {
   const ordered_json& t = r.reliability;

@@ -1,6 +1,6 @@
 #pragma once
 // The 1-based line and column of a byte offset in a text: where the loader and
-// `ocmb diff` point their messages (README "Exit codes": file:line:column).
+// `ocmb diff` point their messages (docs/command-line.md "Exit codes": file:line:column).
 #include <cstddef>
 #include <string>
 #include <utility>

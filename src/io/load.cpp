@@ -1,4 +1,4 @@
-// Mechanism files (README "Mechanism files"): the located tree of
+// Mechanism files (docs/file-format.md): the located tree of
 // load_source.cpp mapped onto a Mechanism, key by key (units, limits, the
 // hexapod or the chains, task, load, scenarios), and the public entry points.
 #include "ocmb/io/load.hpp"
@@ -178,7 +178,7 @@ void ReadTask(const Node& root, const Units& units, LoadedMechanism& out) {
   }
 }
 
-// The payload load (README "Capacity after faults"): mass in kg, gravity in m/s²,
+// The payload load (docs/capacity.md): mass in kg, gravity in m/s²,
 // the rest in file units.
 PayloadLoad ReadLoad(const Node& n, const Units& units) {
   n.ExpectMap({"mass", "com", "gravity", "wrench", "disturbance"});

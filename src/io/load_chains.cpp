@@ -1,4 +1,4 @@
-// Mechanism files: the `chains:` section (README "Mechanism files"), general
+// Mechanism files: the `chains:` section (docs/file-format.md), general
 // chains of one-axis and compound joints from ground to the payload, given at
 // the analysed configuration.
 #include <Eigen/Dense>

@@ -1,4 +1,4 @@
-// Mechanism files: the `hexapod:` section (README "Mechanism files"), a
+// Mechanism files: the `hexapod:` section (docs/file-format.md), a
 // Gough-Stewart platform of six or more struts, built at the file's pose.
 #include <array>
 #include <optional>

@@ -1,4 +1,4 @@
-// The `reliability:` key (README "Reliability"): the mission time and the
+// The `reliability:` key (docs/reliability.md): the mission time and the
 // failure rates per hour by role, with overrides by joint or chain name.
 #include <cmath>
 #include <string>

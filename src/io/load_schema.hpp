@@ -20,7 +20,7 @@ struct Units {
   double force_per_newton = 1;
 };
 
-/// Actuator limits (README "Capacity after faults"), as written: a ± value or [min, max].
+/// Actuator limits (docs/capacity.md), as written: a ± value or [min, max].
 struct Limits {
   std::optional<Range> force, velocity;
 };

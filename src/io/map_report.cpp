@@ -17,11 +17,11 @@ ordered_json Figure(double x) { return std::isfinite(x) ? ordered_json(RoundToRe
 std::string MapFigure(const WorkspaceMap& map, const std::string& requested) {
   if (requested == "order") return "fault_tolerance_order";
   if (requested == "load") {
-    if (!map.load) throw InputError("--figure load needs limits and a load in the file (README \"Capacity after faults\")");
+    if (!map.load) throw InputError("--figure load needs limits and a load in the file (see the manual, docs/capacity.md)");
     return "worst_load_utilization";
   }
   if (requested == "rate") {
-    if (!map.rates) throw InputError("--figure rate needs limits and task rates in the file (README \"Capacity after faults\")");
+    if (!map.rates) throw InputError("--figure rate needs limits and task rates in the file (see the manual, docs/capacity.md)");
     return "worst_rate_utilization";
   }
   OCMB_DEMAND(requested == "auto");

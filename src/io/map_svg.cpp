@@ -1,4 +1,4 @@
-// `ocmb map`: the heat map of a workspace slice (README "ocmb map"), drawn
+// `ocmb map`: the heat map of a workspace slice (docs/map.md), drawn
 // from the report tree: one square per pose, blank outside the stroke, the
 // file's pose ringed, the figure's colours explained in the legend.
 #include <algorithm>

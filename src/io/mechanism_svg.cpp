@@ -1,5 +1,5 @@
-// `ocmb draw`: the mechanism at its pose in four parallel projections (README
-// "Drawing the mechanism"): base and payload outlines, the chains through their
+// `ocmb draw`: the mechanism at its pose in four parallel projections (
+// docs/draw.md): base and payload outlines, the chains through their
 // joints, each joint type with its own mark and axes, the payload frame, and
 // the faults: a stuck joint in red with a cross, a free (torque-failed)
 // actuator dashed, a lost chain as a grey ghost.

@@ -1,4 +1,4 @@
-// Reliability reports (include/ocmb/io/reliability_report.hpp; README "Reliability").
+// Reliability reports (include/ocmb/io/reliability_report.hpp; docs/reliability.md).
 #include "ocmb/io/reliability_report.hpp"
 
 #include <cmath>
@@ -43,7 +43,7 @@ ordered_json Hex(const std::vector<ExactSum>& sums) {
   return out;
 }
 
-// What `ocmb merge` needs of a shard (README "Reliability", shards): the model
+// What `ocmb merge` needs of a shard (docs/reliability.md, shards): the model
 // with exact rates and the exact sums; the figures beside it are the shard's own.
 ordered_json ShardTree(const Reliability& r) {
   ordered_json modes = ordered_json::array();
@@ -135,7 +135,7 @@ void WriteReliabilityText(const ordered_json& t, std::ostream& out) {
   for (const auto& k : t["per_k"]) out << "  " << k["k"] << ": " << P(k["probability"].get<double>());
   out << "\n";
   const auto& sets = t["minimal_failing_sets"];
-  // The empty set fails: the design fails with no fault (README "Fault scans"), whatever the rates.
+  // The empty set fails: the design fails with no fault (docs/scan.md), whatever the rates.
   const bool nominal_fails = !sets.empty() && sets[0]["faults"].empty();
   if (nominal_fails)
     out << "\nThe nominal mechanism is not tolerated: the mission is lost with no fault at all "
@@ -229,7 +229,7 @@ std::string OpenPsaName(const ComponentMode& cm) {
 
 void WriteOpenPsa(const Reliability& r, std::ostream& out) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<!-- ocmb reliability (README \"Reliability\"): " << CommentText(r.mechanism) << "; the mission time is "
+      << "<!-- ocmb reliability (see the manual, docs/reliability.md): " << CommentText(r.mechanism) << "; the mission time is "
       << Significant(r.mission_time, 12) << " h: give it to SCRAM as its mission time -->\n"
       << "<opsa-mef>\n  <define-fault-tree name=\"ocmb\">\n";
   auto event = [&](int i) { return "<basic-event name=\"" + OpenPsaName(r.modes[i]) + "\"/>"; };

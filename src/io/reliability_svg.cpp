@@ -1,4 +1,4 @@
-// `ocmb reliability --plot` (README "Reliability"): R(t) = 1 − p(t) with both
+// `ocmb reliability --plot` (docs/reliability.md): R(t) = 1 − p(t) with both
 // bounds over the mission. R stays near 1, so the vertical axis is 1 − R(t),
 // the probability that the mission is lost, in decades (log scale), labelled
 // with R alongside; time in hours, with years under it.

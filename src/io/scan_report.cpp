@@ -70,7 +70,7 @@ ordered_json R2Stats(const FigureStats& f, const ordered_json& expected) {
 
 ordered_json ScanSummaryTree(const ScanSummary& s) {
   ordered_json t;
-  if (s.partial) t["partial"] = true;  // interrupted (README "Fault scans"); absent when complete
+  if (s.partial) t["partial"] = true;  // interrupted (docs/scan.md); absent when complete
   t["nominal_tolerated"] = s.nominal_tolerated;
   t["fault_tolerance_order"] = Order(s.fault_tolerance_order);
   if (s.load || s.rates) {
@@ -204,7 +204,7 @@ std::string FigureText(const ordered_json& x, bool unbounded = false) {
   return x.is_null() ? (unbounded ? "inf" : "-") : Significant(x.get<double>(), 4);
 }
 
-// README "Designing for fault tolerance": the whole ellipsoids per k, and r² against Cauchy–Binet.
+// docs/optimize.md: the whole ellipsoids per k, and r² against Cauchy–Binet.
 void RelativeManipulability(const ordered_json& r, std::ostream& out) {
   out << "\n  Whole ellipsoids over nominal, per k (unstable sets and lost DOF count 0; r2 = force ratio squared):\n"
          "  k  velocity min / mean / max      force min / mean / max         r2 mean   expected     spread\n";

@@ -1,4 +1,4 @@
-// ocmb benchmarks (README "Performance"): prints one `name: value` line per figure.
+// ocmb benchmarks (docs/performance.md): prints one `name: value` line per figure.
 // Run through scripts/bench; never a timed test.
 #include <benchmark/benchmark.h>
 #include <spawn.h>
@@ -58,7 +58,7 @@ void BM_AnalysisFast(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analyzer.Evaluate(faulted, ref));
 }
 
-// Large platforms (README "Performance"): one fault set's figures, strut 4's
+// Large platforms (docs/performance.md): one fault set's figures, strut 4's
 // actuator stuck, per-chain work cached, as in a scan.
 void BM_AnalysisLarge(benchmark::State& state) {
   const Mechanism m = Platform(static_cast<int>(state.range(0)));
@@ -232,7 +232,7 @@ int AnalyseDensePlatform() {
   return k.dof == 5 && k.redundant_constraints == 195 ? 0 : 1;
 }
 
-// README "Reliability": the UW (cubic) hexapod, every kind at joint granularity,
+// docs/reliability.md: the UW (cubic) hexapod, every kind at joint granularity,
 // states of up to K failed components, the curve at `steps` times.
 double ReliabilitySeconds(const Mechanism& m, int k, int steps, int threads, std::uint64_t& states) {
   FailureRates rates;
@@ -252,7 +252,7 @@ double ReliabilitySeconds(const Mechanism& m, int k, int steps, int threads, std
   return seconds;
 }
 
-// README "Certified workspace": the cube (Platform(6), edge 100, struts ±0.5
+// docs/certify.md: the cube (Platform(6), edge 100, struts ±0.5
 // of stroke, as the UW hexapod's ±0.025 in of 5 in) over a 6-D box, every set of
 // up to two stuck actuators, one thread, boxes down to 1/8 of each side.
 double CertifySeconds(const Certification*& out) {
@@ -302,10 +302,10 @@ int main(int argc, char** argv) {
     std::printf("capacity_us_%d_struts: %.3f\n", n, us("BM_Capacity/" + std::to_string(n) + "/0"));
   for (int n : {6, 8})
     std::printf("capacity_with_rates_us_%d_struts: %.3f\n", n, us("BM_Capacity/" + std::to_string(n) + "/1"));
-  // Beyond the facets' reach: the route by linear programme (README "Capacity after faults").
+  // Beyond the facets' reach: the route by linear programme (docs/capacity.md).
   std::printf("capacity_us_50_actuators: %.3f\n", us("BM_Capacity/50/0"));
   std::printf("capacity_with_rates_us_50_actuators: %.3f\n", us("BM_Capacity/50/1"));
-  // Large platforms: the chain route, O(n) a set (README "Performance").
+  // Large platforms: the chain route, O(n) a set (docs/performance.md).
   // The cost per set against the struts: the least-squares exponent of t ∝ nᵖ, and
   // the spread of t/n (1 = exactly linear).
   double sx = 0, sy = 0, sxx = 0, sxy = 0, per_strut_min = 1e300, per_strut_max = 0;
@@ -321,7 +321,7 @@ int main(int argc, char** argv) {
   std::printf("analysis_cost_exponent_6_to_2000_struts: %.2f\n", (count * sxy - sx * sy) / (count * sxx - sx * sx));
   std::printf("analysis_us_per_strut_max_over_min: %.2f\n", per_strut_max / per_strut_min);
   std::printf("analysis_rss_mb_2000_struts: %.1f\n", rss_fast_mb);
-  // The dense reference path at scale (README "Large mechanisms").
+  // The dense reference path at scale (docs/performance.md "Large mechanisms").
   std::printf("analysis_dense_s_200_struts: %.3f\n", us("BM_AnalysisDense/200") * 1e-6);
   std::printf("analysis_dense_rss_mb_200_struts: %.1f\n", rss_dense_mb);
   double gx = 0, gy = 0, gxx = 0, gxy = 0, per_chain_min = 1e300, per_chain_max = 0;

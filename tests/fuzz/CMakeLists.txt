@@ -1,4 +1,4 @@
-# libFuzzer targets (README "Development"): the YAML loader, the JSON loader and the fault
+# libFuzzer targets (docs/development.md): the YAML loader, the JSON loader and the fault
 # grammar. Built only with -DOCMB_FUZZ=ON and CMAKE_CXX_COMPILER=clang++;
 # scripts/fuzz configures, builds and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,4 +1,4 @@
-// libFuzzer target: the SDFormat importer (README "From a simulator's model") and
+// libFuzzer target: the SDFormat importer (docs/import.md) and
 // the loader of what it writes. Bad input must end in an ocmb::InputError
 // (the library's own errors located); any other exception escaping, a crash,
 // a hang or a sanitizer report is a finding.

@@ -128,7 +128,7 @@ def test_dense_and_fast_methods_agree(ocmb, uw):
 
 
 def test_lost_strut_force_ratio_is_the_determinant_ratio(ocmb):
-    # README "Designing for fault tolerance": r = sqrt(det(Mf^T Mf) / det(M^T M)), M from the nominal analysis.
+    # docs/optimize.md: r = sqrt(det(Mf^T Mf) / det(M^T M)), M from the nominal analysis.
     m = ocmb.load("mechanisms/random_octopod.yaml")
     M = ocmb.analyze(m).hexapod.M
     a = ocmb.analyze(m, faults=["s3:lost"])

@@ -118,7 +118,7 @@ def test_loader_warnings_are_user_warnings_and_kept(ocmb):
 
 
 def test_a_simulator_model_says_how_to_read_it(ocmb):
-    # The module has no importer (README "From a simulator's model"): it says so, and what to load instead.
+    # The module has no importer (docs/import.md): it says so, and what to load instead.
     with pytest.raises(ocmb.InputError, match=r"^tests/data/import/stewart\.sdf: error: reading SDFormat .* needs the "
                                               r"importer, .* or load the YAML that 'ocmb import' writes$"):
         ocmb.load("tests/data/import/stewart.sdf")

@@ -1,5 +1,5 @@
 #pragma once
-/// Capacity after faults (README "Capacity after faults"): do the remaining
+/// Capacity after faults (docs/capacity.md): do the remaining
 /// actuators hold the load and reach the required task rates within their
 /// limits, with the redundancy used at its best?
 ///
@@ -52,7 +52,7 @@ struct ActuatorSlot {
 /// Empty ranges where the mechanism gives no limit.
 void ActuatorSlots(const Mechanism& mechanism, const FaultedState& state, std::vector<ActuatorSlot>& slots);
 
-/// Held by the structure (README "Capacity after faults"): a load f whose part
+/// Held by the structure (docs/capacity.md): a load f whose part
 /// that reaches the actuators, J̄ᵀ f (eq. 19), is within the ill-conditioned band
 /// of zero relative to the most a load of its size could put there, ‖J̄‖ |f|
 /// (kResolvable, kinematics.hpp). The structure then holds it: no actuator
@@ -82,7 +82,7 @@ enum class GaugeRoute { kAuto, kFacets, kLinearProgramme };
 /// dimension − 1) candidates at kFacetMicros each, is at most the programme's,
 /// `vertices` solves (the box's 2^m corners) at kVertexMicros + generators ·
 /// kVertexMicrosPerGenerator each, and generators ≤ 48; the programme beyond.
-/// The constants are measured (README "Capacity after faults"; random
+/// The constants are measured (docs/capacity.md; random
 /// platforms of 6–48 struts, bench capacity_us_*).
 inline constexpr double kFacetMicros = 0.6, kVertexMicros = 50, kVertexMicrosPerGenerator = 8;
 GaugeRoute ChooseGaugeRoute(Eigen::Index generators, Eigen::Index dimension, int vertices);

@@ -37,7 +37,7 @@ struct CycleMaps {
   /// the rates (the rates when the controller's task rows are the file's task).
   VerdictStatus status = VerdictStatus::kNotTolerated;
   std::optional<bool> within_stroke;        ///< hexapods with a stroke: every strut within it
-  double load_utilization = 0, rate_utilization = 0;  ///< when judged (README "Capacity after faults")
+  double load_utilization = 0, rate_utilization = 0;  ///< when judged (docs/capacity.md)
   MatrixXd T_file, Jbar_file, SJbar_file, command_map, M;
 };
 

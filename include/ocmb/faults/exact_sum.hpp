@@ -1,6 +1,6 @@
 #pragma once
 /// An order-independent sum of non-negative figures, so that a scan's shards
-/// merge into exactly the unsharded means (README "Fault scans", threads and shards): each value
+/// merge into exactly the unsharded means (docs/scan.md, threads and shards): each value
 /// is truncated to a multiple of 2^-128 and added as a 256-bit integer, which
 /// is associative. Values from 2^100 up (and +inf, NaN) make the sum +inf.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-/// Faults (README "Faults"): stuck joints or axes (position failures), torque failures
+/// Faults (docs/faults.md): stuck joints or axes (position failures), torque failures
 /// (active → passive) and lost chains (hard failures, paper §3).
 #include <string>
 #include <vector>
@@ -26,7 +26,7 @@ using FaultSet = std::vector<Fault>;
 /// Canonical spelling: `strut4-top`, `strut4-top.2`, `strut4-actuator:torque`, `strut4:lost`.
 std::string FaultName(const Mechanism& mechanism, const Fault& fault);
 
-/// Parses one fault of the grammar in README "Faults". Throws InputError (without a
+/// Parses one fault of the grammar in docs/faults.md. Throws InputError (without a
 /// location: the caller knows it) naming the valid chains or joints, nearest first.
 Fault ParseFault(const Mechanism& mechanism, const std::string& text);
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Reliability (README "Reliability"): the probability that the mission is lost
+/// Reliability (docs/reliability-model.md): the probability that the mission is lost
 /// by its end, from constant failure rates of the components (chains and
 /// joints), with competing modes per component and independent components.
 /// The mission is lost in a state whose fault set the scan's verdict does not
@@ -79,7 +79,7 @@ struct CurvePoint {
   double time = 0, lower = 0, upper = 0;  ///< hours; p(mission lost by time) bounds
 };
 
-/// What shards add up (README "Reliability"): exact sums over the failing states
+/// What shards add up (docs/reliability-model.md): exact sums over the failing states
 /// a shard owns, and the minimal failing sets it found (any order, repeats allowed).
 struct ReliabilitySums {
   ExactSum lost;
@@ -122,7 +122,7 @@ std::vector<int> ImportanceRanking(const Reliability& reliability);
 void FinishReliability(Reliability& r);
 
 /// Enumerates every state with at most K failed components and sums P over the
-/// failing ones (README "Reliability"). Throws InputError when no component can
+/// failing ones (docs/reliability-model.md). Throws InputError when no component can
 /// fail or the options are out of range. Results do not depend on `threads`.
 Reliability AnalyzeReliability(const Mechanism& mechanism, const FailureRates& rates,
                                const ReliabilityOptions& options);

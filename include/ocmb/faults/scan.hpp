@@ -29,7 +29,7 @@ struct ScanOptions {
   int threads = 1;                ///< worker threads, 0: every core (ThreadCount)
   int shard_index = 0, shard_count = 1;  ///< this shard owns set i iff i mod count = index
   /// When it becomes true (Ctrl-C), the scan finishes the sets in progress and
-  /// returns what it has, marked partial (README "Fault scans").
+  /// returns what it has, marked partial (docs/scan.md).
   const std::atomic<bool>* interrupt = nullptr;
   Options analysis;
   /// False, with the reason and the fix in `error`, when an option is out of range.
@@ -101,7 +101,7 @@ struct SizeSummary {
   double worst_manipulability_ratio() const { return worst.found() ? worst.value : 1; }
   Extreme worst_tolerated;                 ///< the smallest ratio over the tolerated sets only
   Extreme worst_load, worst_rate;          ///< the largest load and rate utilization (capacity only)
-  /// README "Designing for fault tolerance": r2 = force_ratio², unstable sets counting 0.
+  /// docs/optimize.md: r2 = force_ratio², unstable sets counting 0.
   FigureStats velocity_ratio, force_ratio, r2;
 };
 

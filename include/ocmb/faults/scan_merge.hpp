@@ -1,6 +1,6 @@
 #pragma once
-/// Shards of one scan merged into the unsharded scan's summary (README "Fault
-/// scans": --shard I/N and `ocmb merge`): counts and exact sums add, the worst
+/// Shards of one scan merged into the unsharded scan's summary (
+/// docs/scan.md: --shard I/N and `ocmb merge`): counts and exact sums add, the worst
 /// cases by the scan's own rule (Extreme::Merge), the minimal failing sets in
 /// enumeration order, the order recomputed. Merged = unsharded, to the bit.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-/// The task reference and the verdict's inputs (README "Faults"): what a fault
+/// The task reference and the verdict's inputs (docs/faults.md): what a fault
 /// set is measured against, the task figures of one fault state, and the
 /// criteria that DecideVerdict (verdict.hpp) judges, built the same way by
 /// Analyze, FastAnalyzer::Evaluate and the scans.

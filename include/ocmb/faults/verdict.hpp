@@ -1,5 +1,5 @@
 #pragma once
-/// The fault-tolerance verdict (README "Faults" and "Capacity after faults"):
+/// The fault-tolerance verdict (docs/faults.md and docs/capacity.md):
 /// one rule, applied by Analyze, FastAnalyzer::Evaluate and the scans alike.
 /// The core returns a status and reason codes; the report writers make words.
 #include <optional>

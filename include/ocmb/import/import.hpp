@@ -1,6 +1,6 @@
 #pragma once
-/// Importing closed chains from a simulator's model (README "From a simulator's
-/// model"): SDFormat (.sdf, through libsdformat) and MJCF (.xml, through
+/// Importing closed chains from a simulator's model (
+/// docs/import.md): SDFormat (.sdf, through libsdformat) and MJCF (.xml, through
 /// MuJoCo), written as an ocmb mechanism file in the general-chains format.
 /// Every error is an InputError naming the element, at the file's line where
 /// the library gives one.

@@ -1,6 +1,6 @@
 #pragma once
-/// Certified-workspace reports (schema `ocmb-certify`, version 1; README
-/// "Certified workspace"): the box, every sub-box with its status, the
+/// Certified-workspace reports (schema `ocmb-certify`, version 1;
+/// docs/certify.md): the box, every sub-box with its status, the
 /// witnesses, the volume fractions; the text summary and the 2-D slice
 /// picture are drawn from that tree.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb diff` (README "Golden reports": reports are basis-independent): compares two
+/// `ocmb diff` (docs/diff-merge.md "Golden reports": reports are basis-independent): compares two
 /// analysis reports (JSON, schema `ocmb-report` v1) by what the mathematics
 /// fixes. T and J̄ are unique only up to T → T·Q, J̄ → J̄·Q with Q orthogonal,
 /// and a direction only up to its sign, so the comparison uses

@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb report` (README "ocmb report"): one self-contained HTML page —
+/// `ocmb report` (docs/report.md): one self-contained HTML page —
 /// inline SVG and CSS, no script, nothing fetched — with the verdict, the
 /// tables, the pictures, the scan and, when the file has failure rates, the reliability.
 #include <nlohmann/json.hpp>
@@ -18,11 +18,11 @@ struct HtmlReport {
   std::string drawing_svg, ellipse_svg, scan_svg, map_svg, map_note;
   /// WriteCapacitySvg of the sets the file's limits give (CapacitySetsFor); empty: none.
   std::string capacity_svg, capacity_note;
-  /// ReliabilityReportTree with a curve when the file has `reliability` (README
-  /// "Reliability"), else null; its R(t) picture and text report.
+  /// ReliabilityReportTree with a curve when the file has `reliability` (
+  /// docs/reliability.md), else null; its R(t) picture and text report.
   nlohmann::ordered_json reliability;
   std::string reliability_svg, reliability_text;
-  /// `--certify-box` (README "Certified workspace"): its slice and text report; empty: not asked.
+  /// `--certify-box` (docs/certify.md): its slice and text report; empty: not asked.
   std::string certify_svg, certify_text;
 };
 

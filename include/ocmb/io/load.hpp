@@ -1,5 +1,5 @@
 #pragma once
-/// Mechanism files (README "Mechanism files"): YAML or JSON, one schema. Every error is an
+/// Mechanism files (docs/file-format.md): YAML or JSON, one schema. Every error is an
 /// InputError with `file:line:column`, naming the key and the fix.
 #include <string>
 #include <utility>
@@ -21,7 +21,7 @@ struct LoadedMechanism {
   bool is_hexapod = false;
   std::optional<HexapodSpec> hexapod_spec;  ///< to rebuild the platform at other poses
   Pose pose;                                ///< the analysed pose (hexapods)
-  std::optional<FailureRates> reliability;  ///< README "Reliability", when the file gives it
+  std::optional<FailureRates> reliability;  ///< docs/reliability.md, when the file gives it
 };
 
 /// Loads `path` ("-" reads standard input). JSON when the name ends in .json
@@ -29,8 +29,8 @@ struct LoadedMechanism {
 /// .xml) goes through the importer set by SetModelImporter.
 LoadedMechanism LoadMechanismFile(const std::string& path);
 
-/// A simulator's model file to ocmb YAML text (README "From a simulator's
-/// model"), with notes for stderr; throws InputError.
+/// A simulator's model file to ocmb YAML text (
+/// docs/import.md), with notes for stderr; throws InputError.
 using ModelImporter = std::string (*)(const std::string& path, std::vector<std::string>* notes);
 /// The importer that LoadMechanismFile uses for .sdf and .xml files: the
 /// executable links it in (library ocmb_import); the io library does not
@@ -49,8 +49,8 @@ const FaultSet& FindScenario(const LoadedMechanism& loaded, const std::string& n
 
 /// The one rule that assembles a fault set from what a user names (the command
 /// line's --scenario and --fail, Python's scenarios= and faults=): the named
-/// scenarios' faults, then the fault items' (each comma-separated, README
-/// "Faults"), duplicates dropped. An unknown scenario or fault, or a set that
+/// scenarios' faults, then the fault items' (each comma-separated,
+/// docs/faults.md), duplicates dropped. An unknown scenario or fault, or a set that
 /// contradicts itself, throws InputError at `where`; the message starts with
 /// `scenario_option NAME: ` or `fault_option ITEM: ` when that is not empty.
 FaultSet AssembleFaultSet(const LoadedMechanism& loaded, const std::vector<std::string>& scenarios,

@@ -1,6 +1,6 @@
 #pragma once
-/// Workspace map reports (schema `ocmb-map`, version 1; README "Workspace
-/// maps"): every cell's pose in the file's units and its figures, and the
+/// Workspace map reports (schema `ocmb-map`, version 1;
+/// docs/map.md): every cell's pose in the file's units and its figures, and the
 /// heat map drawn from that tree.
 #include <nlohmann/json.hpp>
 #include <ostream>

@@ -1,5 +1,5 @@
 #pragma once
-/// Reading input files with located errors (README "Exit codes"): one rule for
+/// Reading input files with located errors (docs/command-line.md "Exit codes"): one rule for
 /// the mechanism loader, `ocmb diff` and `ocmb merge`.
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Reliability reports (README "Reliability"; schema `ocmb-reliability`, version 1):
+/// Reliability reports (docs/reliability.md; schema `ocmb-reliability`, version 1):
 /// JSON (and YAML from it), text, the FMEA table (CSV) and the Open-PSA Model
 /// Exchange Format fault tree that SCRAM 0.16 reads.
 #include <nlohmann/json.hpp>

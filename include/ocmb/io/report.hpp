@@ -1,5 +1,5 @@
 #pragma once
-/// Report writers (README "Report keys"): one Analysis, three formats. JSON and YAML share
+/// Report writers (docs/report-keys.md): one Analysis, three formats. JSON and YAML share
 /// one key tree (schema `ocmb-report`, version 1); text is for people.
 #include <nlohmann/json.hpp>
 #include <ostream>

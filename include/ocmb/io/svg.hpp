@@ -1,5 +1,5 @@
 #pragma once
-/// SVG pictures (README "Pictures and tracking": `ocmb plot`, `ocmb track`): the paper's Fig. 2 (task
+/// SVG pictures (docs/plot.md and docs/track.md: `ocmb plot`, `ocmb track`): the paper's Fig. 2 (task
 /// ellipses, nominal vs faulted) and Fig. 3 (tracking a spiral with and
 /// without the corrected Jacobian). Self-contained SVG 1.1, deterministic,
 /// every number finite (degenerate and unbounded cases are drawn and labelled).
@@ -69,7 +69,7 @@ struct DrawingView {
 /// The four views, in drawing order: iso, front, side, top.
 const std::array<DrawingView, 4>& DrawingViews();
 
-/// The mechanism at its pose (README "ocmb draw"): the four views on
+/// The mechanism at its pose (docs/draw.md): the four views on
 /// one scale, base and payload outlines, chains with their names, joints by
 /// type with their axes, the payload frame, and `faults` marked (stuck: red
 /// cross, free actuator: dashed, lost chain: grey ghost), with a legend. Every

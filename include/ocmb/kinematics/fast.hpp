@@ -34,7 +34,7 @@ class FastAnalyzer {
     bool stable = false;
     int dof = 0, redundant_constraints = 0, task_rank = 0;
     double manipulability_ratio = 0;
-    /// When the reference asks for them (README "Capacity after faults"); +inf: unbounded.
+    /// When the reference asks for them (docs/capacity.md); +inf: unbounded.
     double load_utilization = 0, rate_utilization = 0;
     VerdictStatus status = VerdictStatus::kNotTolerated;  ///< DecideVerdict of the reference's criteria
     bool tolerated() const { return status == VerdictStatus::kTolerated; }

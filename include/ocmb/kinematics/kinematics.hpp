@@ -18,7 +18,7 @@ enum class Method { kFast, kDense };
 std::string ToString(Method method);
 bool StringToMethod(const std::string& text, Method* method);
 
-/// rank_tol's default and range (README "Conventions and choices").
+/// rank_tol's default and range (docs/conventions.md).
 inline constexpr double kDefaultRankTol = 1e-9, kMinRankTol = 1e-15, kMaxRankTol = 1e-2;
 /// The ill-conditioned band's upper edge at the default tolerance, 1e-6: a part
 /// smaller than this, relative to the whole, is within what coordinates given to
@@ -50,7 +50,7 @@ struct Kinematics {
   std::vector<std::string> joint_names;  ///< θ: one-axis joints of the present chains
   std::vector<int> active_ids, passive_ids;  ///< indices into θ
   std::vector<bool> active_is_prismatic;
-  /// eq. (1)–(2): 6×n and m×n, sparse (README "Conventions and choices": a block
+  /// eq. (1)–(2): 6×n and m×n, sparse (docs/conventions.md: a block
   /// row couples chain 1 and chain i only); empty on the fast path.
   SparseMatrixXd J_T, J_C;
   RankDecision rank_J_Cp, rank_unactuated, rank_constrained, rank_Jbar, rank_J_C;

@@ -1,6 +1,6 @@
 #pragma once
 /// Linear algebra of the paper's notation: annihilators with orthonormal bases,
-/// pseudo-inverse, numeric rank with margins (README "Conventions and choices").
+/// pseudo-inverse, numeric rank with margins (docs/conventions.md).
 #include <Eigen/Dense>
 #include <string>
 
@@ -43,7 +43,7 @@ AppliedSvd ApplySvd(MatrixXd&& A, const MatrixXd& C, const MatrixXd& D);
 VectorXd SingularValues(const MatrixXd& A);
 VectorXd SingularValues(MatrixXd&& A);
 
-/// The ill-conditioned band (README "Conventions and choices"): a rank decision
+/// The ill-conditioned band (docs/conventions.md): a rank decision
 /// is fragile when a singular value lies within this factor of its threshold,
 /// rank_tol/kIllConditionedBand < σ/scale < rank_tol·kIllConditionedBand; a
 /// verdict resting on one is indeterminate.
@@ -53,7 +53,7 @@ inline constexpr double kIllConditionedBand = 1e3;
 inline constexpr double kClearOfBand = 2 * kIllConditionedBand;
 
 /// One rank decision and its margin. Singular values are divided by `scale`
-/// (the product of the norms of the factors, README "Conventions and choices"), so both margins are
+/// (the product of the norms of the factors, docs/conventions.md), so both margins are
 /// relative: `smallest_kept` (+inf when nothing is kept) and
 /// `largest_dropped` (0 when nothing is dropped).
 struct RankDecision {

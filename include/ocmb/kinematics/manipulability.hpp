@@ -1,6 +1,6 @@
 #pragma once
-/// Relative manipulability of the whole ellipsoids (README "Designing for fault
-/// tolerance"; Ukidve, McInroy & Jafari 2008; Roberts, Yu & Maciejewski 2008):
+/// Relative manipulability of the whole ellipsoids (
+/// docs/optimize.md; Ukidve, McInroy & Jafari 2008; Roberts, Yu & Maciejewski 2008):
 /// the product of the velocity ellipsoid's semi-axes {J̄ q : |q| = 1} over the
 /// nominal mechanism's, and of the force ellipsoid's, whose semi-axes are their
 /// inverses (paper §2.3), on the dimensionless problem.

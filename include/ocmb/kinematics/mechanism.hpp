@@ -1,6 +1,6 @@
 #pragma once
 /// The immutable model: a ground, one payload body and k serial chains from
-/// ground to payload, at the analysed configuration (paper Sec. 2; README "Mechanism files"). Points and
+/// ground to payload, at the analysed configuration (paper Sec. 2; docs/file-format.md). Points and
 /// axes are in base coordinates {B}, lengths in the model's length unit.
 ///
 /// Names of points, vectors and rotations follow Drake's monogram notation:
@@ -95,8 +95,8 @@ struct HexapodGeometry {
   std::vector<StrutGeometry> struts;
 };
 
-/// What gravity and the environment apply to the payload (README "Capacity
-/// after faults"); the mechanism must hold it at every vertex of the box.
+/// What gravity and the environment apply to the payload (
+/// docs/capacity.md); the mechanism must hold it at every vertex of the box.
 struct PayloadLoad {
   double mass = 0;                     ///< kg
   Vector3d p_PC_P = Vector3d::Zero();  ///< centre of mass, payload frame, length unit

@@ -1,5 +1,5 @@
 #pragma once
-/// The certified fault-tolerant workspace (README "Certified workspace"): a
+/// The certified fault-tolerant workspace (docs/certification.md): a
 /// box of hexapod poses split until every sub-box is proven tolerant for every
 /// fault set of the universe, holds a failing pose, or is too small to decide.
 #include <array>
@@ -42,7 +42,7 @@ std::string UnboundedCriterion(const Mechanism& mechanism);
 /// σ_max over the box. rank_tol × kIllConditionedBand × kCertifyBridge: the
 /// ill-conditioned band's edge, times a factor for the dense path's own
 /// matrices (their scales are products of strut-line and chain norms; see
-/// README "Certified workspace" for what is proven and what is tested).
+/// docs/certification.md for what is proven and what is tested).
 inline constexpr double kCertifyBridge = 1e3;
 double CertifyMargin(double rank_tol);
 

@@ -1,6 +1,6 @@
 #pragma once
 /// Interval arithmetic with outward rounding, for the certified workspace
-/// (README "Certified workspace"): every operation rounds its lower end down
+/// (docs/certification.md): every operation rounds its lower end down
 /// and its upper end up by at least one ulp, so that an Interval
 /// computed from enclosing intervals encloses the exact real result.
 #include <algorithm>

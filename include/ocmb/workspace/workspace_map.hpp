@@ -1,5 +1,5 @@
 #pragma once
-/// Workspace maps (README "ocmb map"): a fault scan at every pose of an
+/// Workspace maps (docs/map.md): a fault scan at every pose of an
 /// N×N grid on a 2-D slice through a hexapod's pose, for `ocmb map`.
 #include <array>
 #include <functional>
@@ -47,7 +47,7 @@ struct WorkspaceMap {
 inline constexpr int kMaxWorkspacePoses = 100000;
 
 /// A scan at the mechanism's own pose and one at each of `poses`, the platform
-/// rebuilt from `spec` at each (README "Fault scans": --poses, --workspace).
+/// rebuilt from `spec` at each (docs/scan.md: --poses, --workspace).
 struct PoseScans {
   ScanSummary at_pose;
   std::vector<ScanSummary> per_pose;

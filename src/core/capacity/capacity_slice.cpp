@@ -1,5 +1,5 @@
 // The slices of the available wrench set and of the reachable task rates by a
-// plane of two task rows (README "Capacity after faults", `ocmb plot
+// plane of two task rows (docs/capacity.md, `ocmb plot
 // --capacity`): the gauges of EvaluateCapacity along each direction of the
 // plane, the boundary at 1 / t*.
 #include <algorithm>
@@ -33,7 +33,7 @@ std::vector<double> WrenchSliceRadii(const Mechanism& m, const FaultSet& faults,
   const std::vector<ActuatorSlot> slots =
       LimitedSlots(m, faults, k, &ActuatorSlot::force,
                    "the available wrench set needs a force limit on every active joint: add 'limits: {force: …}' "
-                   "(README \"Capacity after faults\")");
+                   "(see the manual, docs/capacity.md)");
   const double L = m.characteristic_length;
   CapacityProblem p;
   p.load = true;
@@ -55,7 +55,7 @@ std::vector<double> RateSliceRadii(const Mechanism& m, const FaultSet& faults, c
   const std::vector<int>& task = m.task_required;
   if (task.empty())
     throw InputError("the reachable task rates are defined on the task's rows, and the file gives no task: add "
-                     "'task: {required: [rx, ry]}' (README \"Capacity after faults\")");
+                     "'task: {required: [rx, ry]}' (see the manual, docs/capacity.md)");
   std::array<Eigen::Index, 2> at{};
   for (int i = 0; i < 2; ++i) {
     const auto found = std::find(task.begin(), task.end(), rows[i]);
@@ -73,7 +73,7 @@ std::vector<double> RateSliceRadii(const Mechanism& m, const FaultSet& faults, c
   const std::vector<ActuatorSlot> slots =
       LimitedSlots(m, faults, k, &ActuatorSlot::velocity,
                    "the reachable task rates need a velocity limit on every active joint: add "
-                   "'limits: {velocity: …}' (README \"Capacity after faults\")");
+                   "'limits: {velocity: …}' (see the manual, docs/capacity.md)");
   const double L = m.characteristic_length;
   CapacityProblem p;
   p.rates = true;

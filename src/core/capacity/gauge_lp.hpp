@@ -1,5 +1,5 @@
 #pragma once
-// The capacity gauges as linear programmes (README "Capacity after faults"),
+// The capacity gauges as linear programmes (docs/capacity.md),
 // for mechanisms whose facet enumeration would be too long: many actuators.
 //
 //   t*(y) = min t  s.t.  E z = y,  lo_i t ≤ (B z)_i ≤ hi_i t   (lo_i < 0 < hi_i)

@@ -1,4 +1,4 @@
-// Reliability (README "Reliability"): states of independent components with
+// Reliability (docs/reliability-model.md): states of independent components with
 // competing failure modes, each state's fault set judged once by the scan's
 // verdict, probabilities summed exactly (ExactSum) in enumeration order.
 #include "ocmb/faults/reliability.hpp"
@@ -298,7 +298,7 @@ void FinishReliability(Reliability& r) {
   r.per_k.clear();
   for (const ExactSum& e : sums.per_k) r.per_k.push_back(e.Value());
 
-  // Importance per component-mode (README "Reliability").
+  // Importance per component-mode (docs/reliability-model.md).
   const double p = r.p_lower;
   for (size_t i = 0; i < r.modes.size(); ++i) {
     ComponentMode& cm = r.modes[i];
@@ -360,7 +360,7 @@ Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, co
 
   // Pass 1: each state's fault set, the distinct ones numbered. A shard decides
   // the sets of its own states and every set smaller than K, which every
-  // minimality and coherence test looks inside (README "Reliability", shards).
+  // minimality and coherence test looks inside (docs/reliability-model.md, shards).
   std::unordered_map<std::vector<int>, std::uint32_t, SetKey> ids;
   std::vector<std::vector<int>> sets;
   std::vector<std::uint32_t> state_set;

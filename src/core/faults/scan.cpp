@@ -280,7 +280,7 @@ void Extreme::Merge(const Extreme& o, bool largest) {
 namespace {
 
 // The summary's header and what every set is judged against: the nominal
-// mechanism's task reference and verdict (README "Fault scans").
+// mechanism's task reference and verdict (docs/scan.md).
 struct Setup {
   std::vector<Fault> universe;
   TaskReference reference;
@@ -441,7 +441,7 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   for (int k = 1; k <= K; ++k) total += Binomial(n, k);
   SetOfSets minimal;  // minimal failing sets of sizes < k (all shards compute them)
   // A design that fails with no fault: its one minimal failing set is the empty
-  // set (README "Fault scans"), listed once, by shard 0.
+  // set (docs/scan.md), listed once, by shard 0.
   if (!summary.nominal_tolerated && o.shard_index == 0) summary.minimal_failing_sets.push_back({});
   for (int k = 1; k <= K; ++k) {
     SizeSummary size;

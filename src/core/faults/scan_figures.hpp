@@ -1,6 +1,6 @@
 #pragma once
 // Internal to the core's fault scans (scan.cpp, reliability.cpp): the one way a
-// fault set is judged (README "Fault scans"): against the nominal mechanism's
+// fault set is judged (docs/scan.md): against the nominal mechanism's
 // task reference, by the fast path or, with --method dense, SolveDense.
 #include "ocmb/kinematics/fast.hpp"
 

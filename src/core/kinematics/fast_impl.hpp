@@ -126,7 +126,7 @@ class FastAnalyzer::Impl {
   bool passive_ill_ = false;
   static constexpr int kMaxStack = 48;  ///< rows and columns of the fixed-capacity matrices
   /// From this many present chains the chain route is tried first: measured, it costs
-  /// less than the stack from about 20 struts on (README "Performance").
+  /// less than the stack from about 20 struts on (docs/performance.md).
   static constexpr int kChainRouteFrom = 20;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStack, kMaxStack> WB_;
   int rows_ = 0, actives_ = 0;  ///< WB_ is rows_ × (6 + actives_)

@@ -18,8 +18,8 @@ namespace {
 // dgesvd (Golub–Kahan bidiagonalization and implicit QR), never Eigen 3.4.0's
 // divide and conquer: it returns a U that is not orthogonal, or reads outside
 // its index array and may crash, on the rank-deficient J_Cp of platforms of
-// about 30 struts or more (tests/dense_large_test.cpp; README "Conventions
-// and choices"). JacobiSVD alone also compiles in a fraction of BDCSVD's time.
+// about 30 struts or more (tests/dense_large_test.cpp;
+// docs/conventions.md). JacobiSVD alone also compiles in a fraction of BDCSVD's time.
 constexpr Eigen::Index kDivideAndConquerFrom = 16;  // BDCSVD's own switch size
 // The Jacobi SVD is small_svd.cpp's one instantiation, on the stack matrices.
 bool ByJacobi(const MatrixXd& A) { return A.cols() < kDivideAndConquerFrom && A.rows() <= small::kMax; }
