@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(ocmb VERSION 0.1.0 LANGUAGES CXX)
+project(ocmb VERSION 0.4.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_EXTENSIONS OFF)  # -std=c++17, not gnu++17; the standard itself is ocmb_core's (below)
 if(NOT CMAKE_BUILD_TYPE)
@@ -70,7 +70,7 @@ if(OCMB_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()
 
-# --- python: the module `ocmb` (python/, README "Python"), when pybind11 is found ---
+# --- python: the module `ocmb` (python/, docs/python.md), when pybind11 is found ---
 option(OCMB_PYTHON "Build the Python module ocmb when pybind11 (Debian pybind11-dev, python3-dev) is found" ON)
 # The interpreter of the module and of the tests' scripts: by default Debian's, where
 # python3-numpy, python3-scipy and python3-pytest live (-DPython_EXECUTABLE=… for another).
@@ -83,6 +83,7 @@ endif()
 
 # --- install: the libraries, their headers and the exported CMake config ------
 include(cmake/install.cmake)
+include(cmake/manual.cmake)  # the man page and shell completion, from the command line's definitions
 
 if(OCMB_BUILD_TESTS)
   # Test-only packages: scripts/ocmb configures with the tests off and does not install them.

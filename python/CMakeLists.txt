@@ -1,4 +1,4 @@
-# The Python module `ocmb` (README "Python"), when pybind11 and the Python headers
+# The Python module `ocmb` (docs/python.md), when pybind11 and the Python headers
 # are found: one native module, built into <build>/python so that scripts/python
 # (PYTHONPATH=<build>/python) imports it without installing. One file per
 # concept (module.cpp, expose_*.cpp; bindings.hpp declares them).

@@ -53,7 +53,7 @@ add_subdirectory(layout)
 add_subdirectory(python)
 add_subdirectory(bench)
 
-# README "The library": an outside project (tests/install, a project of its own) can
+# docs/library.md: an outside project (tests/install, a project of its own) can
 # find_package(ocmb), link ocmb::core and ocmb::io, load a file. Not in the
 # sanitized build: the outside project is not instrumented, and mixing
 # instrumented and plain Eigen code is not what this test is about.

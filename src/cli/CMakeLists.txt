@@ -20,7 +20,10 @@ add_executable(ocmb
   cmd_report.cpp
   cmd_scan.cpp
   cmd_track.cpp
-  cmd_validate.cpp)
+  cmd_validate.cpp
+  command_tree.cpp
+  cmd_completion.cpp
+  cmd_man.cpp)
 target_include_directories(ocmb PRIVATE ${PROJECT_SOURCE_DIR}/src)  # "cli/commands.hpp", "common/names.hpp"
 target_link_libraries(ocmb PRIVATE ocmb_io ocmb_design ocmb_common CLI11::CLI11)
 if(TARGET ocmb_import)

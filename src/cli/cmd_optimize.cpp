@@ -1,6 +1,6 @@
 // ocmb optimize FILE --vary points[:D]|symmetric --objective NAME [--kinds …] [--max-faults K]
 //               [--seed S] [--time-limit SEC] [--max-evaluations N] [--workspace N] [--report] -o OUT
-// (README "Designing for fault tolerance"): moves the strut points to minimise
+// (docs/optimize.md): moves the strut points to minimise
 // a fault-tolerance objective and writes the design as a mechanism file.
 #include <unistd.h>
 
@@ -56,7 +56,7 @@ void Comparison(const design::Figures& before, const design::Figures& after, std
   out << "\n  k  design   r2 min / mean / max            spread   least force   least velocity   tolerated\n";
   for (size_t z = 0; z < before.scan.by_size.size(); ++z) {
     for (const auto* f : {&before, &after}) {
-      const SizeSummary& s = f->scan.by_size[z];
+      const SizeResult& s = f->scan.by_size[z];
       char line[200];
       const std::string r2 = Figure(s.r2.min) + " / " + Figure(s.r2.Mean()) + " / " + Figure(s.r2.max);
       std::snprintf(line, sizeof line, "  %d  %-7s  %-30s %8s %13s %16s %6llu/%llu\n", s.k,
@@ -151,7 +151,7 @@ void RegisterOptimize(CLI::App& app, int& exit_code) {
     // A min-max objective can trade the other sets away: say what it did to them.
     std::cout << "tolerated sets per k, before → after:";
     for (size_t z = 0; z < result.before.scan.by_size.size(); ++z) {
-      const SizeSummary &b = result.before.scan.by_size[z], &c = result.after.scan.by_size[z];
+      const SizeResult &b = result.before.scan.by_size[z], &c = result.after.scan.by_size[z];
       std::cout << "  k=" << b.k << " " << b.tolerated << "/" << b.sets - b.skipped << " → " << c.tolerated << "/"
                 << c.sets - c.skipped;
     }

@@ -19,7 +19,7 @@ namespace {
 
 // A case whose struts leave their stroke: the simulation goes on (it is
 // kinematic), the real platform would not.
-void WarnAboutStroke(const TrackResult& r) {
+void WarnAboutStroke(const Tracking& r) {
   double worst = 0;
   for (const TrackCase& c : r.cases) {
     if (!(c.stroke_use > 1)) continue;  // NaN: no strokes in the file
@@ -80,7 +80,7 @@ void RegisterTrack(CLI::App& app, int& exit_code) {
     } catch (const InputError& e) {
       throw InputError("--spiral " + args->spiral + ": " + e.message(), "command line");
     }
-    TrackResult result;
+    Tracking result;
     try {
       result = Track(loaded.mechanism, faults, options);
     } catch (const InputError& e) {

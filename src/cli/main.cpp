@@ -1,5 +1,5 @@
 // ocmb: analysis of over-constrained rigid multibody systems. main() is the one
-// place that turns exceptions into exit codes (README "Exit codes").
+// place that turns exceptions into exit codes (docs/command-line.md "Exit codes").
 #include <iostream>
 #include <string>
 
@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   cli::RegisterOptimize(app, exit_code);
   cli::RegisterImport(app, exit_code);
   cli::RegisterImporter(app);
+  cli::RegisterCompletion(app, exit_code);
+  cli::RegisterMan(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

@@ -43,7 +43,7 @@ set_source_files_properties(error.cpp numerics/exact_sum.cpp model/mechanism.cpp
   PROPERTIES UNITY_GROUP core_small)
 set_target_properties(ocmb_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 # One analysis with its report's figures, and the tracking of a path, run once a
-# command, not per fault set: -O1, as io (the first build's time, README "Set-up").
+# command, not per fault set: -O1, as io (the first build's time, docs/installation.md).
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_source_files_properties(analysis/analysis.cpp control/track.cpp PROPERTIES COMPILE_OPTIONS -O1)
 endif()

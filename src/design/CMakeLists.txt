@@ -1,4 +1,4 @@
-# ocmb optimize's problem and solver (README "Designing for fault tolerance"), NLopt;
+# ocmb optimize's problem and solver (docs/optimize.md), NLopt;
 # only the executable needs it (not installed).
 add_library(ocmb_design STATIC design_problem.cpp optimize.cpp)
 target_include_directories(ocmb_design PUBLIC ${PROJECT_SOURCE_DIR}/src)  # "design/optimize.hpp"

@@ -207,10 +207,10 @@ std::vector<double> R2Variation(const std::vector<std::vector<double>>& r2_by_k)
 }
 
 double ObjectiveValue(const Problem& problem, const Figures& f) {
-  const std::vector<SizeSummary>& sizes = f.scan.by_size;
+  const std::vector<SizeResult>& sizes = f.scan.by_size;
   double least_force = std::numeric_limits<double>::infinity(), least_velocity = least_force,
          worst_load = 0;
-  for (const SizeSummary& z : sizes) {
+  for (const SizeResult& z : sizes) {
     if (z.force_ratio.count > 0) least_force = std::min(least_force, z.force_ratio.min);
     if (z.velocity_ratio.count > 0) least_velocity = std::min(least_velocity, z.velocity_ratio.min);
     if (z.worst_load.found()) worst_load = std::max(worst_load, z.worst_load.value);
@@ -374,7 +374,7 @@ Figures CheckStart(Problem& p, const std::string& file) {
   const Figures f = Evaluate(p, p.variables.ToSpec(p.variables.Start()));
   if (p.objective == Objective::kWorstLoadUtilization && !f.scan.load)
     throw InputError("--objective worst-load-utilization needs a load and actuator force limits in the file "
-                     "(load: {mass: …}, limits: {force: …}; README \"Capacity after faults\")",
+                     "(load: {mass: …}, limits: {force: …}; see the manual, docs/capacity.md)",
                      file);
   if (f.violation > 0) {
     std::string why;

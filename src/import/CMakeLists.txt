@@ -1,4 +1,4 @@
-# import: SDFormat and MJCF models (README "From a simulator's model"), its own
+# import: SDFormat and MJCF models (docs/import.md), its own
 # library, built when Debian's libsdformat-dev and libmujoco-dev are installed
 # (OCMB_IMPORT=AUTO; ON requires them, OFF leaves it out; the root CMakeLists
 # finds them). MuJoCo by find_path/find_library: its CMake config wants OpenGL

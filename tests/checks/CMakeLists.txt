@@ -12,7 +12,7 @@ ocmb_script_test(capacity_rate_picture_matches_linear_programmes checks
   ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/capacity_picture_lp.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
   ${OCMB_TEST_TMP})
 # ocmb reliability's open-psa export read by Debian's SCRAM: the same probability
-# and importance (README "Reliability").
+# and importance (docs/reliability.md).
 ocmb_script_test(reliability_matches_scram checks
   ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reliability_scram.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
   ${OCMB_TEST_TMP}/reliability_scram)

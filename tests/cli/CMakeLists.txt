@@ -7,12 +7,12 @@ endforeach()
 target_link_libraries(report_cli_test PRIVATE Eigen3::Eigen)
 target_link_libraries(optimize_cli_test PRIVATE Eigen3::Eigen)
 target_link_libraries(edges_cli_test PRIVATE Eigen3::Eigen)
-# The importer (README "From a simulator's model"), when it is built: its bad models.
+# The importer (docs/import.md), when it is built: its bad models.
 if(TARGET ocmb_import)
   ocmb_catch_test(import_cli_test cli nlohmann_json::nlohmann_json)
   add_dependencies(import_cli_test ocmb)
 endif()
-# Ctrl-C during a scan: exit 130, the sets so far marked partial, merge refuses them (README "Fault scans").
+# Ctrl-C during a scan: exit 130, the sets so far marked partial, merge refuses them (docs/scan.md).
 ocmb_script_test(scan_interrupt_writes_partial_results cli
   ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scan_interrupt.py $<TARGET_FILE:ocmb> ${PROJECT_SOURCE_DIR}
   ${OCMB_TEST_TMP}/scan_interrupt)

@@ -107,7 +107,7 @@ enum class TrackCaseKind { kNominal, kUncorrected, kCorrected };
 std::string ToString(TrackCaseKind kind);
 
 /// One simulated case. Errors and the path are in the task units of
-/// TrackResult::unit; rates per normalised time unit.
+/// Tracking::unit; rates per normalised time unit.
 struct TrackCase {
   TrackCaseKind kind = TrackCaseKind::kNominal;
   std::vector<Eigen::Vector2d> path;   ///< ∫ S V dt at each sample
@@ -121,7 +121,7 @@ struct TrackCase {
   bool within_stroke = true;
 };
 
-struct TrackResult {
+struct Tracking {
   std::array<int, 2> coordinates{0, 1};
   std::string unit;        ///< task unit: "rad", the length unit, or "rad, length/L" when mixed
   double length_scale = 1; ///< translations are divided by this (L when mixed, else 1)
@@ -144,6 +144,6 @@ struct TrackResult {
 /// integrated angular velocity about the base axes, the rotation angles to
 /// second order). Throws InputError when the mechanism is not a hexapod, the
 /// options are out of range, or the mechanism is unstable along the way.
-TrackResult Track(const Mechanism& mechanism, const FaultSet& faults, const TrackOptions& options = {});
+Tracking Track(const Mechanism& mechanism, const FaultSet& faults, const TrackOptions& options = {});
 
 }  // namespace ocmb

@@ -30,7 +30,7 @@ struct ScanOptions {
   int threads = 1;                ///< worker threads, 0: every core (ThreadCount)
   int shard_index = 0, shard_count = 1;  ///< this shard owns set i iff i mod count = index
   /// When it becomes true (Ctrl-C), the scan finishes the sets in progress and
-  /// returns what it has, marked partial (README "Fault scans").
+  /// returns what it has, marked partial (docs/scan.md).
   const std::atomic<bool>* interrupt = nullptr;
   Options analysis;
   /// False, with the reason and the fix in `error`, when an option is out of range.
@@ -92,7 +92,7 @@ struct FigureStats {
   double Mean() const;
 };
 
-struct SizeSummary {
+struct SizeResult {
   int k = 0;
   bool complete = true;  ///< false: interrupted before every set of size k was analysed
   /// sets = tolerated + indeterminate + failing (not tolerated) + skipped.
@@ -102,14 +102,14 @@ struct SizeSummary {
   double worst_manipulability_ratio() const { return worst.found() ? worst.value : 1; }
   Extreme worst_tolerated;                 ///< the smallest ratio over the tolerated sets only
   Extreme worst_load, worst_rate;          ///< the largest load and rate utilization (capacity only)
-  /// README "Designing for fault tolerance": r2 = force_ratio², unstable sets counting 0.
+  /// docs/optimize.md: r2 = force_ratio², unstable sets counting 0.
   FigureStats velocity_ratio, force_ratio, r2;
 };
 
-struct ScanSummary {
+struct FaultScan {
   std::string mechanism;
   std::vector<std::string> universe;       ///< fault names
-  std::vector<SizeSummary> by_size;        ///< k = 1..K
+  std::vector<SizeResult> by_size;        ///< k = 1..K
   int fault_tolerance_order = 0;           ///< largest k with every set of size ≤ k tolerated
   std::vector<std::vector<int>> minimal_failing_sets;  ///< not tolerated (or indeterminate), owned by this shard
   int shard_index = 0, shard_count = 1;
@@ -132,18 +132,18 @@ using ProgressSink = std::function<void(std::uint64_t, std::uint64_t)>;
 /// Scans `mechanism` at its pose. Results do not depend on `threads`. Memory is
 /// flat in the number of sets: rows are streamed, only the minimal failing sets
 /// are kept. Throws InputError when the universe is empty.
-ScanSummary Scan(const Mechanism& mechanism, const ScanOptions& options, const RowSink& rows = nullptr,
+FaultScan Scan(const Mechanism& mechanism, const ScanOptions& options, const RowSink& rows = nullptr,
                  const ProgressSink& progress = nullptr);
 
 /// The order from the per-size counts (used by merge): the largest k such that
 /// every size ≤ k is complete and no set of it fails or is indeterminate; −1 when
 /// the nominal set is not tolerated.
-int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated);
+int FaultToleranceOrder(const std::vector<SizeResult>& by_size, bool nominal_tolerated);
 
 /// The verdict over the nominal set and every set scanned: not tolerated when one
 /// fails, else indeterminate when one is (or a size is incomplete), else tolerated.
 /// Tolerated exactly when the order reaches the largest size scanned.
-VerdictStatus ScanStatus(const ScanSummary& summary);
+VerdictStatus ScanStatus(const FaultScan& summary);
 
 /// `x` rounded to the 12 significant digits that reports carry. The scan ranks
 /// worst cases on this value (ties: first in enumeration order), so that merged

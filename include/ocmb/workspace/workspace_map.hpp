@@ -1,5 +1,5 @@
 #pragma once
-/// Workspace maps (README "ocmb map"): a fault scan at every pose of an
+/// Workspace maps (docs/map.md): a fault scan at every pose of an
 /// N×N grid on a 2-D slice through a hexapod's pose, for `ocmb map`.
 #include <array>
 #include <functional>
@@ -26,7 +26,7 @@ struct MapCell {
   std::array<double, 2> offset{};   ///< from the file's pose, along axes[0] and axes[1]
   Pose pose;
   bool within_stroke = true;        ///< false: not scanned (the cell is blank)
-  int fault_tolerance_order = -1;   ///< ScanSummary::fault_tolerance_order (−1: nominal not tolerated)
+  int fault_tolerance_order = -1;   ///< FaultScan::fault_tolerance_order (−1: nominal not tolerated)
   /// ScanStatus of the cell's scan: the nominal set and every set of size ≤ K
   /// judged (the verdict, capacity included); what every figure's picture shows first.
   VerdictStatus status = VerdictStatus::kNotTolerated;
@@ -48,10 +48,10 @@ struct WorkspaceMap {
 inline constexpr int kMaxWorkspacePoses = 100000;
 
 /// A scan at the mechanism's own pose and one at each of `poses`, the platform
-/// rebuilt from `spec` at each (README "Fault scans": --poses, --workspace).
+/// rebuilt from `spec` at each (docs/scan.md: --poses, --workspace).
 struct PoseScans {
-  ScanSummary at_pose;
-  std::vector<ScanSummary> per_pose;
+  FaultScan at_pose;
+  std::vector<FaultScan> per_pose;
   bool partial = false;  ///< interrupted (ScanOptions::interrupt): a summary partial or poses left out
 };
 /// `rows` get the sets at the mechanism's own pose; `progress` every scan's.

@@ -349,11 +349,11 @@ double DefaultAmplitude(const Mechanism& m, const Analysis& nominal, const Analy
 
 }  // namespace
 
-TrackResult Track(const Mechanism& mechanism, const FaultSet& faults, const TrackOptions& options) {
+Tracking Track(const Mechanism& mechanism, const FaultSet& faults, const TrackOptions& options) {
   CheckOptions(options);
   HexapodSpecOf(mechanism);  // throws for another mechanism: tracking moves a hexapod's payload
   Problem p{mechanism, faults, options, Eigen::Vector2d::Ones()};
-  TrackResult result;
+  Tracking result;
   result.coordinates = options.coordinates;
   for (const Fault& f : faults) result.faults.push_back(FaultName(mechanism, f));
 

@@ -249,20 +249,20 @@ double FigureStats::Mean() const {
   return count == 0 ? std::nan("") : RoundToReported(sum.Value() / static_cast<double>(count));
 }
 
-int FaultToleranceOrder(const std::vector<SizeSummary>& by_size, bool nominal_tolerated) {
+int FaultToleranceOrder(const std::vector<SizeResult>& by_size, bool nominal_tolerated) {
   if (!nominal_tolerated) return -1;
   int order = 0;
-  for (const SizeSummary& s : by_size) {
+  for (const SizeResult& s : by_size) {
     if (!s.complete || s.failing + s.indeterminate > 0) break;
     order = s.k;
   }
   return order;
 }
 
-VerdictStatus ScanStatus(const ScanSummary& summary) {
+VerdictStatus ScanStatus(const FaultScan& summary) {
   if (!summary.nominal_tolerated) return VerdictStatus::kNotTolerated;
   bool indeterminate = false;
-  for (const SizeSummary& z : summary.by_size) {
+  for (const SizeResult& z : summary.by_size) {
     if (z.failing > 0) return VerdictStatus::kNotTolerated;
     indeterminate = indeterminate || z.indeterminate > 0 || !z.complete;
   }
@@ -292,14 +292,14 @@ void Extreme::Merge(const Extreme& o, bool largest) {
 namespace {
 
 // The summary's header and what every set is judged against: the nominal
-// mechanism's task reference and verdict (README "Fault scans").
+// mechanism's task reference and verdict (docs/scan.md).
 struct Setup {
   std::vector<Fault> universe;
   TaskReference reference;
   double nominal_volume = 1;
   int nominal_dof = 0;
 };
-Setup Prepare(const Mechanism& m, const ScanOptions& o, ScanSummary& summary) {
+Setup Prepare(const Mechanism& m, const ScanOptions& o, FaultScan& summary) {
   Setup s;
   s.universe = FaultUniverse(m, o);
   if (s.universe.empty()) throw InputError("the fault universe is empty: no fault matches --kinds and --only");
@@ -393,7 +393,7 @@ std::vector<Chunk> EvaluateRound(std::vector<Worker>& workers, const Round& roun
 }
 
 // One analysed set into its size's counts and extremes.
-void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size) {
+void Count(const SetResult& r, const FaultScan& summary, SizeResult& size) {
   ++size.sets;
   if (r.skipped) {
     ++size.skipped;
@@ -415,8 +415,8 @@ void Count(const SetResult& r, const ScanSummary& summary, SizeSummary& size) {
 }
 
 // A round's sets in enumeration order: rows streamed, minimal failing sets kept.
-void MergeRound(const std::vector<Chunk>& results, int k, const RowSink& rows, ScanSummary& summary,
-                SizeSummary& size, std::vector<std::vector<int>>& found) {
+void MergeRound(const std::vector<Chunk>& results, int k, const RowSink& rows, FaultScan& summary,
+                SizeResult& size, std::vector<std::vector<int>>& found) {
   SetResult r;  // one row at a time, its faults copied back from the chunk
   for (const Chunk& chunk : results) {
     for (size_t j = 0; j < chunk.sets.size(); ++j) {
@@ -436,9 +436,9 @@ void MergeRound(const std::vector<Chunk>& results, int k, const RowSink& rows, S
 
 }  // namespace
 
-ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, const ProgressSink& progress) {
+FaultScan Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, const ProgressSink& progress) {
   RequireValid(o);
-  ScanSummary summary;
+  FaultScan summary;
   const Setup setup = Prepare(m, o, summary);
   const int n = static_cast<int>(setup.universe.size());
   const int K = std::min(o.max_faults, n);
@@ -453,10 +453,10 @@ ScanSummary Scan(const Mechanism& m, const ScanOptions& o, const RowSink& rows, 
   for (int k = 1; k <= K; ++k) total += Binomial(n, k);
   SetOfSets minimal;  // minimal failing sets of sizes < k (all shards compute them)
   // A design that fails with no fault: its one minimal failing set is the empty
-  // set (README "Fault scans"), listed once, by shard 0.
+  // set (docs/scan.md), listed once, by shard 0.
   if (!summary.nominal_tolerated && o.shard_index == 0) summary.minimal_failing_sets.push_back({});
   for (int k = 1; k <= K; ++k) {
-    SizeSummary size;
+    SizeResult size;
     size.k = k;
     std::vector<std::vector<int>> found;  // this size's minimal failing sets, in order
     const std::uint64_t count = Binomial(n, k);

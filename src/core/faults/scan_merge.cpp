@@ -10,12 +10,12 @@ namespace ocmb {
 namespace {
 
 // The shards in index order; throws when one is missing, repeated or foreign.
-std::vector<const ScanSummary*> ByIndex(const std::vector<ScanSummary>& shards) {
+std::vector<const FaultScan*> ByIndex(const std::vector<FaultScan>& shards) {
   if (shards.empty()) throw InputError("merge needs the reports of every shard");
-  const ScanSummary& first = shards[0];
+  const FaultScan& first = shards[0];
   const int count = first.shard_count;
-  std::vector<const ScanSummary*> out(static_cast<size_t>(std::max(count, 0)), nullptr);
-  for (const ScanSummary& s : shards) {
+  std::vector<const FaultScan*> out(static_cast<size_t>(std::max(count, 0)), nullptr);
+  for (const FaultScan& s : shards) {
     if (s.shard_count != count || s.mechanism != first.mechanism || s.universe != first.universe)
       throw InputError("the shards belong to different scans (mechanism, universe or shard count differ)");
     if (s.shard_index < 0 || s.shard_index >= count || out[static_cast<size_t>(s.shard_index)])
@@ -29,7 +29,7 @@ std::vector<const ScanSummary*> ByIndex(const std::vector<ScanSummary>& shards) 
   return out;
 }
 
-void Add(SizeSummary& out, const SizeSummary& in, bool load, bool rates) {
+void Add(SizeResult& out, const SizeResult& in, bool load, bool rates) {
   out.sets += in.sets;
   out.tolerated += in.tolerated;
   out.indeterminate += in.indeterminate;
@@ -47,13 +47,13 @@ void Add(SizeSummary& out, const SizeSummary& in, bool load, bool rates) {
 
 }  // namespace
 
-ScanSummary MergeShards(const std::vector<ScanSummary>& shards) {
-  const std::vector<const ScanSummary*> parts = ByIndex(shards);
-  ScanSummary merged = *parts[0];
+FaultScan MergeShards(const std::vector<FaultScan>& shards) {
+  const std::vector<const FaultScan*> parts = ByIndex(shards);
+  FaultScan merged = *parts[0];
   merged.shard_index = 0;
   merged.shard_count = 1;
   for (size_t i = 1; i < parts.size(); ++i) {
-    const ScanSummary& s = *parts[i];
+    const FaultScan& s = *parts[i];
     if (s.by_size.size() != merged.by_size.size())
       throw InputError("the shards belong to different scans (their largest fault set sizes differ)");
     for (size_t z = 0; z < merged.by_size.size(); ++z) Add(merged.by_size[z], s.by_size[z], merged.load, merged.rates);

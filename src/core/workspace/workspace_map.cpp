@@ -73,12 +73,12 @@ std::array<bool, 2> ScanCell(const Mechanism& mechanism, const HexapodSpec& spec
   const Analysis nominal = Analyze(at, {}, options.analysis);
   cell.within_stroke = !nominal.hexapod || nominal.hexapod->within_stroke;
   if (!cell.within_stroke) return {false, false};
-  const ScanSummary s = Scan(at, options);
+  const FaultScan s = Scan(at, options);
   cell.fault_tolerance_order = s.fault_tolerance_order;
   cell.status = ScanStatus(s);
   cell.worst_load_utilization = s.nominal_load_utilization;
   cell.worst_rate_utilization = s.nominal_rate_utilization;
-  for (const SizeSummary& z : s.by_size) {
+  for (const SizeResult& z : s.by_size) {
     cell.worst_manipulability_ratio = std::min(cell.worst_manipulability_ratio, z.worst_manipulability_ratio());
     if (z.worst_load.found()) cell.worst_load_utilization = Largest(cell.worst_load_utilization, z.worst_load.value);
     if (z.worst_rate.found()) cell.worst_rate_utilization = Largest(cell.worst_rate_utilization, z.worst_rate.value);

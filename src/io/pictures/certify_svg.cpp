@@ -1,5 +1,5 @@
-// `ocmb certify --plot`: a 2-D slice of the certified boxes (README "Certified
-// workspace"): every box that meets the slice by status, the file's pose
+// `ocmb certify --plot`: a 2-D slice of the certified boxes (
+// docs/certify.md): every box that meets the slice by status, the file's pose
 // ringed, the axes in the file's units (the report's conversions).
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// `ocmb map`: the heat map of a workspace slice (README "ocmb map"): one square
+// `ocmb map`: the heat map of a workspace slice (docs/map.md): one square
 // per pose, blank outside the stroke, the file's pose ringed, the figure's
 // colours explained in the legend; offsets and values as the report gives them.
 #include <algorithm>

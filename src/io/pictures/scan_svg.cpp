@@ -52,13 +52,13 @@ void BarPanel(std::ostream& out, double x0, double y0, double w, double h, const
 
 }  // namespace
 
-void WriteScanSvg(const ScanSummary& summary, const ScanOptions& options, std::ostream& out) {
+void WriteScanSvg(const FaultScan& summary, const ScanOptions& options, std::ostream& out) {
   // The worst ratio over the tolerated sets: a failing set's 0 says nothing
   // about how much a tolerable fault costs.
   std::vector<double> fraction, worst;
   std::vector<bool> analysed, has_worst;
   double top_worst = 1;
-  for (const SizeSummary& z : summary.by_size) {
+  for (const SizeResult& z : summary.by_size) {
     const double n = static_cast<double>(z.sets - z.skipped);
     analysed.push_back(n > 0);
     fraction.push_back(n > 0 ? static_cast<double>(z.tolerated) / n : 0);

@@ -12,7 +12,7 @@ namespace ocmb::io {
 
 using namespace svg;
 
-void WriteTrackSvg(const TrackResult& r, const Mechanism& mechanism, std::ostream& out) {
+void WriteTrackSvg(const Tracking& r, const Mechanism& mechanism, std::ostream& out) {
   const std::string& mechanism_name = mechanism.name;
   double extent = 0;
   for (const Vector2d& d : r.desired) extent = std::max(extent, d.cwiseAbs().maxCoeff());
@@ -39,7 +39,7 @@ void WriteTrackSvg(const TrackResult& r, const Mechanism& mechanism, std::ostrea
   svg.Text(width / 2, 66, "faults: " + Clip(faults, 100), 12, "middle");
 
   // Each axis in its own unit: with a rotation and a translation, the
-  // translation is shown divided by L (TrackResult::length_scale).
+  // translation is shown divided by L (Tracking::length_scale).
   auto axis_label = [&](int c) {
     const std::string name = kTaskCoordinateNames[c];
     if (c < 3) return name + " [" + scale.prefix + "rad]";

@@ -68,9 +68,9 @@ ordered_json R2Stats(const FigureStats& f, const ordered_json& expected) {
 
 }  // namespace
 
-ordered_json ScanSummaryTree(const ScanSummary& s) {
+ordered_json FaultScanTree(const FaultScan& s) {
   ordered_json t;
-  if (s.partial) t["partial"] = true;  // interrupted (README "Fault scans"); absent when complete
+  if (s.partial) t["partial"] = true;  // interrupted (docs/scan.md); absent when complete
   t["nominal_tolerated"] = s.nominal_tolerated;
   t["fault_tolerance_order"] = Order(s.fault_tolerance_order);
   if (s.load || s.rates) {
@@ -82,7 +82,7 @@ ordered_json ScanSummaryTree(const ScanSummary& s) {
     t["capacity"] = c;
   }
   ordered_json sizes = ordered_json::array();
-  for (const SizeSummary& z : s.by_size) {
+  for (const SizeResult& z : s.by_size) {
     ordered_json size = {{"k", z.k}, {"sets", z.sets}, {"tolerated", z.tolerated},
                          {"indeterminate", z.indeterminate}, {"failing", z.failing},
                          {"skipped", z.skipped}, {"ill_conditioned", z.ill_conditioned},
@@ -176,8 +176,8 @@ ordered_json PoseTree(const Pose& pose, const ReportUnits& units) {
           {"rpy", {PoseCoordinate(pose, 0, units), PoseCoordinate(pose, 1, units), PoseCoordinate(pose, 2, units)}}};
 }
 
-ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, const ReportUnits& units,
-                            const std::vector<Pose>& poses, const std::vector<ScanSummary>& per_pose) {
+ordered_json ScanReportTree(const FaultScan& at_pose, const ScanOptions& o, const ReportUnits& units,
+                            const std::vector<Pose>& poses, const std::vector<FaultScan>& per_pose) {
   ordered_json r;
   r["format"] = "ocmb-scan";
   r["version"] = 1;
@@ -186,13 +186,13 @@ ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& o, co
   r["options"] = ScanOptionsTree(o);
   if (o.shard_count > 1) r["shard"] = {{"index", o.shard_index}, {"count", o.shard_count}};
   r["universe"] = at_pose.universe;
-  const ordered_json summary = ScanSummaryTree(at_pose);
+  const ordered_json summary = FaultScanTree(at_pose);
   for (const auto& [key, value] : summary.items()) r[key] = value;
   if (!poses.empty()) {
     ordered_json list = ordered_json::array();
     for (size_t i = 0; i < poses.size(); ++i) {
       ordered_json p = PoseTree(poses[i], units);
-      const ordered_json pose_summary = ScanSummaryTree(per_pose[i]);
+      const ordered_json pose_summary = FaultScanTree(per_pose[i]);
       for (const auto& [key, value] : pose_summary.items()) p[key] = value;
       list.push_back(p);
     }
@@ -233,7 +233,7 @@ std::string FigureText(const ordered_json& x, bool unbounded = false) {
   return x.is_null() ? (unbounded ? "inf" : "-") : Significant(x.get<double>(), 4);
 }
 
-// README "Designing for fault tolerance": the whole ellipsoids per k, and r² against Cauchy–Binet.
+// docs/optimize.md: the whole ellipsoids per k, and r² against Cauchy–Binet.
 void RelativeManipulability(const ordered_json& r, std::ostream& out) {
   out << "\n  Whole ellipsoids over nominal, per k (unstable sets and lost DOF count 0; r2 = force ratio squared):\n"
          "  k  velocity min / mean / max      force min / mean / max         r2 mean   expected     spread\n";

@@ -1,5 +1,5 @@
-// `ocmb merge`: the JSON reports of a scan's shards read back as ScanSummary
-// (the inverse of ScanSummaryTree) and merged by the core's MergeShards, so the
+// `ocmb merge`: the JSON reports of a scan's shards read back as FaultScan
+// (the inverse of FaultScanTree) and merged by the core's MergeShards, so the
 // merged report is the unsharded one, byte for byte.
 #include <cmath>
 #include <limits>
@@ -58,8 +58,8 @@ class ShardReader {
     return f;
   }
 
-  SizeSummary Size(const ordered_json& z) const {
-    SizeSummary s;
+  SizeResult Size(const ordered_json& z) const {
+    SizeResult s;
     s.k = z["k"].get<int>();
     s.sets = z["sets"].get<std::uint64_t>();
     s.tolerated = z["tolerated"].get<std::uint64_t>();
@@ -79,9 +79,9 @@ class ShardReader {
     return s;
   }
 
-  // One pose's summary keys (ScanSummaryTree's), with the report's header.
-  ScanSummary Summary(const ordered_json& t, const ordered_json& report) const {
-    ScanSummary s;
+  // One pose's summary keys (FaultScanTree's), with the report's header.
+  FaultScan Summary(const ordered_json& t, const ordered_json& report) const {
+    FaultScan s;
     s.mechanism = report["mechanism"].get<std::string>();
     s.universe = report["universe"].get<std::vector<std::string>>();
     s.shard_index = report["shard"]["index"].get<int>();
@@ -124,8 +124,8 @@ class ShardReader {
 };
 
 // Copies the summary keys of `summary` into `out`.
-void SetSummary(ordered_json& out, const ScanSummary& summary) {
-  const ordered_json tree = ScanSummaryTree(summary);
+void SetSummary(ordered_json& out, const FaultScan& summary) {
+  const ordered_json tree = FaultScanTree(summary);
   for (const auto& [key, value] : tree.items()) out[key] = value;
 }
 
@@ -150,9 +150,9 @@ ordered_json MergeScanReports(const std::vector<ordered_json>& shards, const std
                        "' (mechanism, options, universe, poses or shard count differ)");
   }
   const ShardReader read(shards[0]["universe"].get<std::vector<std::string>>());
-  std::vector<ScanSummary> at_pose;
+  std::vector<FaultScan> at_pose;
   for (const ordered_json& s : shards) at_pose.push_back(read.Summary(s, s));
-  const ScanSummary merged_at_pose = MergeShards(at_pose);
+  const FaultScan merged_at_pose = MergeShards(at_pose);
   // The unsharded report: shard 0's header (the shards share it) with the merged summaries.
   const ordered_json* first = &shards[0];
   for (const ordered_json& s : shards)
@@ -163,7 +163,7 @@ ordered_json MergeScanReports(const std::vector<ordered_json>& shards, const std
   if (merged.contains("workspace")) {
     ordered_json& poses = merged["workspace"]["poses"];
     for (size_t p = 0; p < poses.size(); ++p) {
-      std::vector<ScanSummary> parts;
+      std::vector<FaultScan> parts;
       for (const ordered_json& s : shards) parts.push_back(read.Summary(s["workspace"]["poses"][p], s));
       SetSummary(poses[p], MergeShards(parts));
     }

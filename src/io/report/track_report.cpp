@@ -28,7 +28,7 @@ std::string CoordinateNames(const std::array<int, 2>& c) {
   return std::string(kTaskCoordinateNames[c[0]]) + ", " + kTaskCoordinateNames[c[1]];
 }
 
-double Relative(const TrackResult& r, double error) {
+double Relative(const Tracking& r, double error) {
   return r.spiral.amplitude > 0 ? error / r.spiral.amplitude : std::nan("");
 }
 
@@ -36,7 +36,7 @@ double Relative(const TrackResult& r, double error) {
 
 // --- ocmb track -------------------------------------------------------------------
 
-ordered_json TrackTree(const TrackResult& r, const Mechanism& m) {
+ordered_json TrackTree(const Tracking& r, const Mechanism& m) {
   ordered_json t;
   t["format"] = "ocmb-track";
   t["version"] = 1;
@@ -78,11 +78,11 @@ ordered_json TrackTree(const TrackResult& r, const Mechanism& m) {
   return t;
 }
 
-void WriteTrackJson(const TrackResult& r, const Mechanism& m, std::ostream& out) {
+void WriteTrackJson(const Tracking& r, const Mechanism& m, std::ostream& out) {
   out << TrackTree(r, m).dump(2) << "\n";
 }
 
-void WriteTrackCsv(const TrackResult& r, std::ostream& out) {
+void WriteTrackCsv(const Tracking& r, std::ostream& out) {
   out << "case,rms_error,max_error,relative_rms_error,internal_fight,internal_fight_max,"
          "internal_fight_relative,max_strut_displacement,stroke_use,within_stroke\n";
   for (const TrackCase& c : r.cases)
@@ -92,7 +92,7 @@ void WriteTrackCsv(const TrackResult& r, std::ostream& out) {
         << "," << (std::isfinite(c.stroke_use) ? (c.within_stroke ? "true" : "false") : "") << "\n";
 }
 
-void WriteTrackText(const TrackResult& r, const Mechanism& m, std::ostream& out) {
+void WriteTrackText(const Tracking& r, const Mechanism& m, std::ostream& out) {
   std::string faults;
   for (size_t i = 0; i < r.faults.size(); ++i) faults += (i ? ", " : "") + r.faults[i];
   out << "ocmb track: " << m.name << "\n"

@@ -183,7 +183,7 @@ TEST_CASE("controller maps: T (S J̄)⁺ realises the task, T·N(S J̄) is feasi
 TEST_CASE("uw_hexapod strut4-top: corrected tracking matches nominal, uncorrected is far worse", "[track]") {
   const io::LoadedMechanism uw = Uw();
   const FaultSet faults = ParseFaultList(uw.mechanism, "strut4-top");
-  const TrackResult r = Track(uw.mechanism, faults, Quick());
+  const Tracking r = Track(uw.mechanism, faults, Quick());
   const TrackCase& nominal = r.cases[0];
   const TrackCase& uncorrected = r.cases[1];
   const TrackCase& corrected = r.cases[2];
@@ -240,7 +240,7 @@ TEST_CASE("track: RKMK4 converges at fourth order, mixed coordinates are scaled 
 
   o.coordinates = {0, 3};  // rx and x
   o.spiral.samples = 16;
-  const TrackResult mixed = Track(uw.mechanism, faults, o);
+  const Tracking mixed = Track(uw.mechanism, faults, o);
   CHECK(mixed.length_scale == Approx(uw.mechanism.characteristic_length));
   CHECK(mixed.unit == "rad (a translation: × L = 4.062 in)");
   CHECK(mixed.cases[2].rms_error < 1e-4 * mixed.spiral.amplitude);
@@ -255,7 +255,7 @@ TEST_CASE("track: an unstable fault set is refused", "[track]") {
 TEST_CASE("track: the default amplitude keeps every case of the 8-strut octopod within stroke", "[track]") {
   const io::LoadedMechanism octopod = io::LoadMechanismFile(std::string(ocmb::test::kSourceDir) + "/mechanisms/redundant_octopod.yaml");
   const FaultSet faults = io::FindScenario(octopod, "s2-stuck-s5-torque");
-  const TrackResult r = Track(octopod.mechanism, faults, Quick(16, 1));
+  const Tracking r = Track(octopod.mechanism, faults, Quick(16, 1));
   for (const TrackCase& c : r.cases) {
     INFO(ToString(c.kind) << " stroke use " << c.stroke_use);
     CHECK(c.within_stroke);

@@ -63,9 +63,9 @@ TEST_CASE("one and two threads, dense and fast, give identical summaries", "[sca
   o.only = {"strut1-*", "strut4-*", "strut5-*"};
   std::vector<SetResult> rows1, rows2;
   o.threads = 1;
-  const ScanSummary a = Scan(m, o, [&](const SetResult& r) { rows1.push_back(r); });
+  const FaultScan a = Scan(m, o, [&](const SetResult& r) { rows1.push_back(r); });
   o.threads = 2;
-  const ScanSummary b = Scan(m, o, [&](const SetResult& r) { rows2.push_back(r); });
+  const FaultScan b = Scan(m, o, [&](const SetResult& r) { rows2.push_back(r); });
   REQUIRE(rows1.size() == rows2.size());
   for (size_t i = 0; i < rows1.size(); ++i) {
     CHECK(rows1[i].index == rows2[i].index);
@@ -76,9 +76,9 @@ TEST_CASE("one and two threads, dense and fast, give identical summaries", "[sca
   CHECK(a.fault_tolerance_order == b.fault_tolerance_order);
   o.analysis.method = Method::kDense;
   o.max_faults = 2;
-  const ScanSummary dense = Scan(m, o);
+  const FaultScan dense = Scan(m, o);
   o.analysis.method = Method::kFast;
-  const ScanSummary fast = Scan(m, o);
+  const FaultScan fast = Scan(m, o);
   CHECK(dense.minimal_failing_sets == fast.minimal_failing_sets);
   for (size_t k = 0; k < dense.by_size.size(); ++k) {
     CHECK(dense.by_size[k].tolerated == fast.by_size[k].tolerated);
@@ -90,13 +90,13 @@ TEST_CASE("shards together count every set once and find the same minimal failin
   const Mechanism m = PointingCube();
   ScanOptions o;
   o.max_faults = 3;
-  const ScanSummary whole = Scan(m, o);
+  const FaultScan whole = Scan(m, o);
   std::vector<std::vector<int>> minimal;
   std::vector<std::uint64_t> sets(3, 0), failing(3, 0);
   for (int s = 0; s < 3; ++s) {
     o.shard_index = s;
     o.shard_count = 3;
-    const ScanSummary part = Scan(m, o);
+    const FaultScan part = Scan(m, o);
     for (size_t k = 0; k < 3; ++k) {
       sets[k] += part.by_size[k].sets;
       failing[k] += part.by_size[k].failing;
@@ -124,22 +124,22 @@ TEST_CASE("MergeShards of any shard count and order is the unsharded summary, to
   m.load = load;
   ScanOptions o;
   o.max_faults = 3;
-  const ScanSummary whole = Scan(m, o);
+  const FaultScan whole = Scan(m, o);
   REQUIRE(whole.by_size[0].worst_load.found());
   for (int count : {2, 3, 7}) {
-    std::vector<ScanSummary> parts;
+    std::vector<FaultScan> parts;
     for (int s = count - 1; s >= 0; --s) {  // in reverse: the order of the shards does not matter
       o.shard_index = s;
       o.shard_count = count;
       parts.push_back(Scan(m, o));
     }
-    const ScanSummary merged = MergeShards(parts);
+    const FaultScan merged = MergeShards(parts);
     INFO(count);
     CHECK(merged.shard_count == 1);
     CHECK(merged.minimal_failing_sets == whole.minimal_failing_sets);
     CHECK(merged.fault_tolerance_order == whole.fault_tolerance_order);
     for (size_t k = 0; k < whole.by_size.size(); ++k) {
-      const SizeSummary &a = merged.by_size[k], &b = whole.by_size[k];
+      const SizeResult &a = merged.by_size[k], &b = whole.by_size[k];
       CHECK(a.sets == b.sets);
       CHECK(a.tolerated == b.tolerated);
       CHECK(a.failing == b.failing);
@@ -174,7 +174,7 @@ TEST_CASE("cubic hexapod, stuck actuators, task rx ry: order 3, failing sets lea
   o.stuck = true;
   o.torque = o.lost = false;
   o.only = {"*-actuator"};
-  const ScanSummary s = Scan(m, o);
+  const FaultScan s = Scan(m, o);
   REQUIRE(s.universe.size() == 6);
   CHECK(s.fault_tolerance_order == 3);
   CHECK(s.by_size[3].failing == 3);
@@ -207,7 +207,7 @@ TEST_CASE("torque failures and lost struts: order 0 on 6 struts, 2 on a generic 
       o.stuck = false;
       o.torque = kind == 0;
       o.lost = kind == 1;
-      const ScanSummary s = Scan(m, o);
+      const FaultScan s = Scan(m, o);
       INFO(spec.struts.size() << " struts, kind " << kind);
       CHECK(s.fault_tolerance_order == order);
     }
@@ -228,12 +228,12 @@ TEST_CASE("a design that fails with no fault has one minimal failing set, the em
   m.min_manipulability_ratio = 2;  // the nominal ratio is 1 by definition: the empty set fails
   ScanOptions o;
   o.max_faults = 2;
-  const ScanSummary whole = Scan(m, o);
+  const FaultScan whole = Scan(m, o);
   CHECK_FALSE(whole.nominal_tolerated);
   CHECK(whole.fault_tolerance_order == -1);
   CHECK(whole.minimal_failing_sets == std::vector<std::vector<int>>{{}});
-  for (const SizeSummary& z : whole.by_size) CHECK(z.failing + z.indeterminate + z.skipped == z.sets);
-  std::vector<ScanSummary> parts;
+  for (const SizeResult& z : whole.by_size) CHECK(z.failing + z.indeterminate + z.skipped == z.sets);
+  std::vector<FaultScan> parts;
   for (int s = 0; s < 3; ++s) {
     o.shard_index = s;
     o.shard_count = 3;
@@ -249,14 +249,14 @@ TEST_CASE("an interrupted scan returns the sizes it finished, marked partial", "
   o.granularity = Granularity::kAxis;
   o.only = {"strut1-*", "strut4-*", "strut5-*"};
   o.max_faults = 2;
-  const ScanSummary two = Scan(m, o);
+  const FaultScan two = Scan(m, o);
   REQUIRE_FALSE(two.partial);
   // Ctrl-C while the sets of size 2 are merged (one round): size 2 completes, size 3 never starts.
   std::atomic<bool> interrupt{false};
   o.interrupt = &interrupt;
   o.max_faults = 3;
   std::uint64_t rows = 0;
-  const ScanSummary a = Scan(m, o, [&](const SetResult& r) {
+  const FaultScan a = Scan(m, o, [&](const SetResult& r) {
     ++rows;
     if (r.faults.size() == 2) interrupt = true;
   });
@@ -271,7 +271,7 @@ TEST_CASE("an interrupted scan returns the sizes it finished, marked partial", "
   CHECK(a.minimal_failing_sets == two.minimal_failing_sets);
   CHECK(a.fault_tolerance_order == two.fault_tolerance_order);
   // Interrupted before the first set: size 1 incomplete, nothing analysed, order 0 (not yet known to be 1).
-  const ScanSummary none = Scan(m, o);
+  const FaultScan none = Scan(m, o);
   CHECK(none.partial);
   REQUIRE(none.by_size.size() == 1);
   CHECK_FALSE(none.by_size[0].complete);
@@ -279,7 +279,7 @@ TEST_CASE("an interrupted scan returns the sizes it finished, marked partial", "
   CHECK(none.fault_tolerance_order == 0);
   CHECK(FaultToleranceOrder(none.by_size, true) == 0);
   // The order counts complete sizes only.
-  std::vector<SizeSummary> sizes = two.by_size;
+  std::vector<SizeResult> sizes = two.by_size;
   sizes[1].failing = sizes[1].indeterminate = 0;
   sizes[1].complete = false;
   CHECK(FaultToleranceOrder(sizes, true) == (sizes[0].failing + sizes[0].indeterminate == 0 ? 1 : 0));

@@ -65,7 +65,7 @@ TEST_CASE("scan chart: the title says the kinds, the globs and K", "[scan_svg]")
 TEST_CASE("scan chart: the worst ratio of the tolerated sets, not a failing set's 0", "[scan_svg]") {
   // Checked against the scan's rows in scan_cli_test: k = 4 has 12 tolerated
   // sets, the worst at 0.2887; k = 5 none, and failing sets (ratio 0) at k = 4 and 5.
-  const ScanSummary s = Scan(UwHexapod(), ActuatorScan());
+  const FaultScan s = Scan(UwHexapod(), ActuatorScan());
   REQUIRE(s.by_size[3].worst_tolerated.value == Approx(0.288675).epsilon(1e-5));
   REQUIRE(s.by_size[3].worst.value == 0);
   REQUIRE_FALSE(s.by_size[4].worst_tolerated.found());

@@ -1,4 +1,4 @@
-// The whole-ellipsoid indices (README "Designing for fault tolerance") against
+// The whole-ellipsoid indices (docs/optimize.md) against
 // independent computations: the ellipsoids' semi-axes, Ukidve, McInroy &
 // Jafari's determinant r = sqrt(det(M_fᵀM_f)/det(MᵀM)) from the inverse
 // Jacobian (paper eq. 29), and Cauchy–Binet's mean r² over all k-sets.
@@ -96,7 +96,7 @@ TEST_CASE("mean r2 over every k-set of lost (or free) struts is C(n-k,6)/C(n,6) 
       o.max_faults = n == 12 ? 3 : n - 5;
       SelectKinds(o, {kind}, "--kinds", "");
       double worst_row = 0;
-      const ScanSummary s = Scan(m, o, [&](const SetResult& row) {
+      const FaultScan s = Scan(m, o, [&](const SetResult& row) {
         std::vector<int> gone;
         for (int i : row.faults) gone.push_back(i);  // the universe is one fault per strut, in order
         const double r2 = GramDeterminant(m, gone) / det0;
@@ -105,7 +105,7 @@ TEST_CASE("mean r2 over every k-set of lost (or free) struts is C(n-k,6)/C(n,6) 
       INFO("n " << n << " kind " << kind);
       CHECK(worst_row < 1e-9);
       REQUIRE(s.cauchy_binet_struts == n);
-      for (const SizeSummary& z : s.by_size) {
+      for (const SizeResult& z : s.by_size) {
         INFO("k " << z.k);
         const double expected = Binomial(n - z.k, 6) / Binomial(n, 6);
         CHECK(ExpectedMeanR2(n, z.k) == Approx(expected).epsilon(1e-14));

@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb plot --capacity` (README "Capacity after faults"): slices of the
+/// `ocmb plot --capacity` (docs/capacity.md): slices of the
 /// available wrench set and of the reachable task rates, nominal and faulted.
 #include <array>
 #include <ostream>

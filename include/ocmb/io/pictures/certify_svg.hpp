@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb certify --plot` (README "Certified workspace"): a 2-D slice of the certified boxes.
+/// `ocmb certify --plot` (docs/certify.md): a 2-D slice of the certified boxes.
 #include <array>
 #include <ostream>
 #include <string>

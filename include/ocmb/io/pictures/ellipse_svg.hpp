@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb plot` (README "Pictures and tracking"): the paper's Fig. 2, task
+/// `ocmb plot` (docs/plot.md and docs/track.md): the paper's Fig. 2, task
 /// ellipses nominal against faulted. Self-contained SVG 1.1, deterministic,
 /// every number finite (degenerate and unbounded cases are drawn and labelled).
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb map` (README "ocmb map"): the heat map of a workspace slice.
+/// `ocmb map` (docs/map.md): the heat map of a workspace slice.
 #include <ostream>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb draw` (README "ocmb draw"): the mechanism at its pose in four
+/// `ocmb draw` (docs/draw.md): the mechanism at its pose in four
 /// parallel projections, its faults marked.
 #include <array>
 #include <ostream>
@@ -23,7 +23,7 @@ struct DrawingView {
 /// The four views, in drawing order: iso, front, side, top.
 const std::array<DrawingView, 4>& DrawingViews();
 
-/// The mechanism at its pose (README "ocmb draw"): the four views on
+/// The mechanism at its pose (docs/draw.md): the four views on
 /// one scale, base and payload outlines, chains with their names, joints by
 /// type with their axes, the payload frame, and `faults` marked (stuck: red
 /// cross, free actuator: dashed, lost chain: grey ghost), with a legend. Every

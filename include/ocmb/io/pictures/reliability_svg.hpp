@@ -1,5 +1,5 @@
 #pragma once
-/// `ocmb reliability --plot` (README "Reliability"): R(t) = 1 − p(mission lost by t)
+/// `ocmb reliability --plot` (docs/reliability.md): R(t) = 1 − p(mission lost by t)
 /// with both bounds over the mission.
 #include <ostream>
 

@@ -1,6 +1,6 @@
 #pragma once
-/// Certified-workspace reports (schema `ocmb-certify`, version 1; README
-/// "Certified workspace"): the box, every sub-box with its status, the
+/// Certified-workspace reports (schema `ocmb-certify`, version 1;
+/// docs/certify.md): the box, every sub-box with its status, the
 /// witnesses, the volume fractions; the text summary is written from that tree.
 #include <array>
 #include <nlohmann/json.hpp>

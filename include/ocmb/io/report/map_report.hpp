@@ -1,6 +1,6 @@
 #pragma once
-/// Workspace map reports (schema `ocmb-map`, version 1; README "Workspace
-/// maps"): every cell's pose in the file's units and its figures.
+/// Workspace map reports (schema `ocmb-map`, version 1;
+/// docs/map.md): every cell's pose in the file's units and its figures.
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>

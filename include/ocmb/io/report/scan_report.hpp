@@ -11,7 +11,7 @@
 namespace ocmb::io {
 
 /// One pose's summary as a key tree (fault names, not indices).
-nlohmann::ordered_json ScanSummaryTree(const ScanSummary& summary);
+nlohmann::ordered_json FaultScanTree(const FaultScan& summary);
 
 /// The file's units, for the report: poses are written in them (degrees in, degrees out).
 struct ReportUnits {
@@ -38,8 +38,8 @@ std::string DescribeScan(const ScanOptions& options);
 
 /// The whole report: options, the summary at the file's pose and, when given,
 /// the workspace poses with the failure-tolerant fraction per k.
-nlohmann::ordered_json ScanReportTree(const ScanSummary& at_pose, const ScanOptions& options, const ReportUnits& units,
-                                      const std::vector<Pose>& poses, const std::vector<ScanSummary>& per_pose);
+nlohmann::ordered_json ScanReportTree(const FaultScan& at_pose, const ScanOptions& options, const ReportUnits& units,
+                                      const std::vector<Pose>& poses, const std::vector<FaultScan>& per_pose);
 
 void WriteScanText(const nlohmann::ordered_json& report, std::ostream& out);
 /// The per-size table as CSV.

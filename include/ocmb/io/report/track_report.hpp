@@ -18,13 +18,13 @@ namespace ocmb::io {
 /// relative_rms_error, internal_fight, internal_fight_max,
 /// internal_fight_relative, max_strut_displacement, stroke_use, within_stroke,
 /// final_pose {position, rpy}, path[[x, y]…]}}, time[], desired[[x, y]…].
-nlohmann::ordered_json TrackTree(const TrackResult& result, const Mechanism& mechanism);
-void WriteTrackJson(const TrackResult& result, const Mechanism& mechanism, std::ostream& out);
+nlohmann::ordered_json TrackTree(const Tracking& result, const Mechanism& mechanism);
+void WriteTrackJson(const Tracking& result, const Mechanism& mechanism, std::ostream& out);
 /// One row per case: case, rms_error, max_error, relative_rms_error,
 /// internal_fight, internal_fight_max, internal_fight_relative,
 /// max_strut_displacement, stroke_use, within_stroke.
-void WriteTrackCsv(const TrackResult& result, std::ostream& out);
-void WriteTrackText(const TrackResult& result, const Mechanism& mechanism, std::ostream& out);
+void WriteTrackCsv(const Tracking& result, std::ostream& out);
+void WriteTrackText(const Tracking& result, const Mechanism& mechanism, std::ostream& out);
 
 /// What a controller needs after the analysed faults (see ControllerFor): T,
 /// T Tᵀ, J̄, the task selection S, S J̄, the command map T (S J̄)⁺ and a basis
