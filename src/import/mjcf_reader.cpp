@@ -45,12 +45,14 @@ std::string Name(const mjModel* m, int address) { return address >= 0 ? std::str
 
 Vector3d At(const mjtNum* v, int i) { return {v[3 * i], v[3 * i + 1], v[3 * i + 2]}; }
 
-}  // namespace
-
-ModelGraph ReadMjcf(const std::string& text, const std::string& file, const ImportOptions& options) {
-  if (!options.model.empty()) Fail(file, 0, "--model is for SDFormat worlds; an MJCF file holds one model");
-  std::unique_ptr<mjModel, void (*)(mjModel*)> m(nullptr, mj_deleteModel);
-  std::unique_ptr<mjData, void (*)(mjData*)> d(nullptr, mj_deleteData);
+// The model compiled by MuJoCo from the text (through a virtual file: nothing
+// else is read), and its kinematics at the file's configuration.
+struct Compiled {
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m{nullptr, mj_deleteModel};
+  std::unique_ptr<mjData, void (*)(mjData*)> d{nullptr, mj_deleteData};
+};
+Compiled Compile(const std::string& text, const std::string& file) {
+  Compiled c;
   char error[1000] = "";
   {
     std::lock_guard<std::mutex> lock(mujoco_mutex);
@@ -63,11 +65,11 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
       if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(text.size())) != 0)
         throw MujocoFatal{"the model text could not be held in memory"};
       std::memcpy(vfs->filedata[0], text.data(), text.size());
-      m.reset(mj_loadXML(name, vfs.get(), error, sizeof error));
-      if (m) {
-        d.reset(mj_makeData(m.get()));
-        if (!d) throw MujocoFatal{"could not allocate the model's data"};
-        mj_kinematics(m.get(), d.get());
+      c.m.reset(mj_loadXML(name, vfs.get(), error, sizeof error));
+      if (c.m) {
+        c.d.reset(mj_makeData(c.m.get()));
+        if (!c.d) throw MujocoFatal{"could not allocate the model's data"};
+        mj_kinematics(c.m.get(), c.d.get());
       }
     } catch (const MujocoFatal& fatal) {
       mj_deleteVFS(vfs.get());
@@ -77,15 +79,15 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
     mj_deleteVFS(vfs.get());
     mju_user_error = nullptr;
   }
-  if (!m) LibraryError(error[0] ? error : "the model did not compile", file);
+  if (!c.m) LibraryError(error[0] ? error : "the model did not compile", file);
+  return c;
+}
 
-  ModelGraph g;
-  g.format = "MJCF";
-  g.model = Name(m.get(), 0);  // the <mujoco model="…"> name comes first in names
-  if (g.model.empty()) g.model = file;
+// The bodies, named (an unnamed one bodyN), with their lines and origins; returns the names by index.
+std::vector<std::string> ReadBodies(const mjModel* m, const mjData* d, const std::string& text, ModelGraph& g) {
   std::vector<std::string> body(static_cast<size_t>(m->nbody));
   for (int b = 0; b < m->nbody; ++b) {
-    body[b] = b == 0 ? "world" : Name(m.get(), m->name_bodyadr[b]);
+    body[b] = b == 0 ? "world" : Name(m, m->name_bodyadr[b]);
     if (body[b].empty()) {
       body[b] = "body" + std::to_string(b);
       g.line[body[b]] = 0;
@@ -95,7 +97,12 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
     g.bodies.push_back(body[b]);
     g.origin[body[b]] = At(d->xpos, b);
   }
-  // The tree: a body's joints in series from its parent; none: welded to it.
+  return body;
+}
+
+// The tree: a body's joints in series from its parent; none: welded to it.
+void ReadTree(const mjModel* m, const mjData* d, const std::string& text, const std::string& file,
+              const std::vector<std::string>& body, ModelGraph& g) {
   for (int b = 1; b < m->nbody; ++b) {
     Edge e;
     e.parent = body[m->body_parentid[b]];
@@ -105,7 +112,7 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
     if (m->body_jntnum[b] == 0) e.kind = EdgeKind::kFixed;
     for (int k = 0; k < m->body_jntnum[b]; ++k) {
       const int j = m->body_jntadr[b] + k;
-      const std::string name = Name(m.get(), m->name_jntadr[j]);
+      const std::string name = Name(m, m->name_jntadr[j]);
       int line = name.empty() ? g.line[body[b]] : LineOfName(text, "joint", name);
       if (line == 0 && !name.empty()) line = LineOfName(text, "freejoint", name);
       if (name.empty()) Fail(file, line, "joint " + std::to_string(k + 1) + " of body '" + body[b] + "' has no name; name it (name=\"…\")");
@@ -133,9 +140,13 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
     }
     g.edges.push_back(std::move(e));
   }
-  // The loops.
+}
+
+// The loops: <connect> a spherical joint, <weld> a rigid join; other equalities refused.
+void ReadLoops(const mjModel* m, const mjData* d, const std::string& text, const std::string& file,
+               const std::vector<std::string>& body, ModelGraph& g) {
   for (int i = 0; i < m->neq; ++i) {
-    const std::string name = Name(m.get(), m->name_eqadr[i]);
+    const std::string name = Name(m, m->name_eqadr[i]);
     const int b1 = m->eq_obj1id[i], b2 = m->eq_obj2id[i];
     const std::string element = "equality " + (name.empty() ? "#" + std::to_string(i + 1) : "'" + name + "'");
     const char* const tags[] = {"connect", "weld", "joint", "tendon", "distance"};
@@ -161,19 +172,37 @@ ModelGraph ReadMjcf(const std::string& text, const std::string& file, const Impo
     }
     g.edges.push_back(std::move(e));
   }
-  // Actuators name the active joints.
+}
+
+// Actuators name the active joints.
+std::set<std::string> ReadActuated(const mjModel* m, const std::string& text, const std::string& file) {
   std::set<std::string> actuated;
   for (int a = 0; a < m->nu; ++a) {
-    const std::string name = Name(m.get(), m->name_actuatoradr[a]);
+    const std::string name = Name(m, m->name_actuatoradr[a]);
     const int type = m->actuator_trntype[a];
     if (type != mjTRN_JOINT && type != mjTRN_JOINTINPARENT)
       Fail(file, LineOfName(text, "", name), "actuator '" + name + "' drives a " +
                                                  (type == mjTRN_TENDON ? "tendon" : type == mjTRN_SITE ? "site" : "transmission") +
                                                  "; ocmb takes actuators on joints (joint=\"…\")");
     const int j = m->actuator_trnid[2 * a];
-    actuated.insert(Name(m.get(), m->name_jntadr[j]));
+    actuated.insert(Name(m, m->name_jntadr[j]));
   }
-  g.actuated = actuated;
+  return actuated;
+}
+
+}  // namespace
+
+ModelGraph ReadMjcf(const std::string& text, const std::string& file, const ImportOptions& options) {
+  if (!options.model.empty()) Fail(file, 0, "--model is for SDFormat worlds; an MJCF file holds one model");
+  const Compiled c = Compile(text, file);
+  ModelGraph g;
+  g.format = "MJCF";
+  g.model = Name(c.m.get(), 0);  // the <mujoco model="…"> name comes first in names
+  if (g.model.empty()) g.model = file;
+  const std::vector<std::string> body = ReadBodies(c.m.get(), c.d.get(), text, g);
+  ReadTree(c.m.get(), c.d.get(), text, file, body, g);
+  ReadLoops(c.m.get(), c.d.get(), text, file, body, g);
+  g.actuated = ReadActuated(c.m.get(), text, file);
   return g;
 }
 

@@ -335,85 +335,80 @@ void FinishReliability(Reliability& r) {
   }
 }
 
-Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o) {
-  RequireValid(o);
-  Reliability r;
-  r.mechanism = m.name;
-  r.mission_time = o.mission_time > 0 ? o.mission_time : rates.mission_time;
-  if (!(r.mission_time > 0)) throw InputError("the mission time must be positive: give --mission-time H (hours)");
-  const double T = r.mission_time;
-  r.modes = BuildModes(m, rates, o);
-  const std::vector<Component> components = ComponentsOf(r.modes);
-  for (const ComponentMode& cm : r.modes)
-    if (r.components.empty() || r.components.back() != cm.component) r.components.push_back(cm.component);
-  const int n = static_cast<int>(components.size());
-  const int K = std::min(o.max_faults, n);
-  r.max_faults = K;
-  r.time_steps = o.time_steps;
-  r.shard_index = o.shard_index;
-  r.shard_count = o.shard_count;
-  if (const double count = StateCount(components, K); count > kMaxStates)
-    throw InputError("K = " + std::to_string(K) + " failed components enumerate " + Significant(count, 3) +
-                     " states, more than " + Significant(kMaxStates, 3) +
-                     "; lower --max-faults (the upper bound covers the states left out)");
-  const auto N = static_cast<std::uint64_t>(o.shard_count), I = static_cast<std::uint64_t>(o.shard_index);
+namespace {
 
-  // Pass 1: each state's fault set, the distinct ones numbered. A shard decides
-  // the sets of its own states and every set smaller than K, which every
-  // minimality and coherence test looks inside (docs/reliability-model.md, shards).
+// Every state's fault set, the distinct ones numbered, and which of them this
+// shard decides: the sets of its own states and every set smaller than K,
+// which every minimality and coherence test looks inside (docs/reliability-model.md, shards).
+struct StateSets {
+  std::vector<std::vector<int>> sets;    // distinct fault sets (mode indices)
+  std::vector<std::uint32_t> state_set;  // per state, in enumeration order: its set
+  std::vector<char> needed;              // per set: decided by this shard
+};
+StateSets NumberFaultSets(const std::vector<Component>& components, int K, const std::vector<ComponentMode>& modes,
+                          std::uint64_t N, std::uint64_t I) {
+  StateSets out;
   std::unordered_map<std::vector<int>, std::uint32_t, SetKey> ids;
-  std::vector<std::vector<int>> sets;
-  std::vector<std::uint32_t> state_set;
-  std::vector<char> needed;
   std::vector<int> set;
   ForEachState(components, K, [&](const std::vector<int>& state) {
-    FaultSetOf(state, r.modes, set);
-    auto [it, added] = ids.emplace(set, static_cast<std::uint32_t>(sets.size()));
+    FaultSetOf(state, modes, set);
+    auto [it, added] = ids.emplace(set, static_cast<std::uint32_t>(out.sets.size()));
     if (added) {
-      sets.push_back(set);
-      needed.push_back(0);
+      out.sets.push_back(set);
+      out.needed.push_back(0);
     }
-    if (state_set.size() % N == I || static_cast<int>(set.size()) < K) needed[it->second] = 1;
-    state_set.push_back(it->second);
+    if (out.state_set.size() % N == I || static_cast<int>(set.size()) < K) out.needed[it->second] = 1;
+    out.state_set.push_back(it->second);
   });
-  ids.clear();
-  r.fault_sets = sets.size();
-  r.verdicts = static_cast<std::uint64_t>(std::count(needed.begin(), needed.end(), 1));
-  const std::vector<VerdictStatus> status = Decide(m, sets, needed, r.modes, o);
+  return out;
+}
 
-  // Minimal failing sets (sizes ascending: a set is minimal when no smaller
-  // failing set is inside it) and the tolerated sets that contain one.
+// The minimal failing sets (sizes ascending: a set is minimal when no smaller
+// failing set is inside it) into `sums`; returns, per set, whether it is a
+// tolerated set that contains one (non-coherent).
+std::vector<char> MinimalFailingSets(const StateSets& s, const std::vector<VerdictStatus>& status,
+                                     ReliabilitySums& sums) {
   std::vector<std::uint32_t> order;
-  for (std::uint32_t id = 0; id < sets.size(); ++id)
-    if (needed[id]) order.push_back(id);
+  for (std::uint32_t id = 0; id < s.sets.size(); ++id)
+    if (s.needed[id]) order.push_back(id);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return sets[a].size() != sets[b].size() ? sets[a].size() < sets[b].size() : sets[a] < sets[b];
+    return s.sets[a].size() != s.sets[b].size() ? s.sets[a].size() < s.sets[b].size() : s.sets[a] < s.sets[b];
   });
   std::vector<std::uint32_t> minimal;
-  std::vector<char> non_coherent(sets.size(), 0);
+  std::vector<char> non_coherent(s.sets.size(), 0);
   for (std::uint32_t id : order) {
-    const std::vector<int>& x = sets[id];
+    const std::vector<int>& x = s.sets[id];
     const bool inside = std::any_of(minimal.begin(), minimal.end(), [&](std::uint32_t mid) {
-      return sets[mid].size() < x.size() && std::includes(x.begin(), x.end(), sets[mid].begin(), sets[mid].end());
+      return s.sets[mid].size() < x.size() && std::includes(x.begin(), x.end(), s.sets[mid].begin(), s.sets[mid].end());
     });
     if (Failing(status[id]) && !inside) minimal.push_back(id);
     if (!Failing(status[id]) && inside) non_coherent[id] = 1;
   }
-  ReliabilitySums& sums = r.sums;
-  for (std::uint32_t id : minimal) sums.minimal.push_back(MinimalFailingSet{sets[id], 0, 0, status[id]});
+  for (std::uint32_t id : minimal) sums.minimal.push_back(MinimalFailingSet{s.sets[id], 0, 0, status[id]});
+  return non_coherent;
+}
 
-  // Pass 2: the sums over this shard's states at the mission time.
+// The failing states of this shard, for the curve: their modes, flat, and their sizes.
+struct FailingStates {
+  std::vector<int> modes;
+  std::vector<int> sizes;
+};
+
+// Pass 2: the sums over this shard's states at the mission time T.
+FailingStates SumAtMissionTime(const std::vector<Component>& components, int K, const Reliability& r, double T,
+                               const StateSets& s, const std::vector<VerdictStatus>& status,
+                               const std::vector<char>& non_coherent, bool keep_failing, std::uint64_t N,
+                               std::uint64_t I, ReliabilitySums& sums) {
+  const int n = static_cast<int>(components.size());
   const Weights w = WeightsAt(components, r.modes, T);
   sums.per_k.resize(static_cast<size_t>(K) + 1);
   sums.with_mode.resize(r.modes.size());
   sums.without.resize(components.size());
-  std::vector<int> failing_modes;  // the failing states' modes, flat, for the curve
-  std::vector<int> failing_sizes;
-  std::uint64_t s = 0;
+  FailingStates failing;
+  std::uint64_t index = 0;
   ForEachState(components, K, [&](const std::vector<int>& state) {
-    const std::uint64_t index = s++;
-    if (index % N != I) return;
-    const std::uint32_t id = state_set[index];
+    if (index++ % N != I) return;
+    const std::uint32_t id = s.state_set[index - 1];
     ++sums.states;
     if (non_coherent[id]) ++sums.non_coherent_states;
     if (!Failing(status[id])) return;
@@ -431,25 +426,64 @@ Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, co
       }
       sums.without[c].Add(p);
     }
-    if (o.time_steps > 0) {
-      failing_modes.insert(failing_modes.end(), state.begin(), state.end());
-      failing_sizes.push_back(static_cast<int>(state.size()));
+    if (keep_failing) {
+      failing.modes.insert(failing.modes.end(), state.begin(), state.end());
+      failing.sizes.push_back(static_cast<int>(state.size()));
     }
   });
+  return failing;
+}
 
-  // The curve: the same failing states re-weighted at each time.
-  for (int step = 1; step <= o.time_steps; ++step) {
-    const Weights wt = WeightsAt(components, r.modes, T * step / o.time_steps);
+// The curve: the same failing states re-weighted at each of `steps` times up to T.
+void SumCurve(const std::vector<Component>& components, const Reliability& r, double T, int steps,
+              const FailingStates& failing, ReliabilitySums& sums) {
+  for (int step = 1; step <= steps; ++step) {
+    const Weights wt = WeightsAt(components, r.modes, T * step / steps);
     ExactSum at;
     size_t offset = 0;
-    for (int size : failing_sizes) {
+    for (int size : failing.sizes) {
       double log_p = wt.log_all_work;
-      for (int i = 0; i < size; ++i) log_p += wt.log_odds[failing_modes[offset + static_cast<size_t>(i)]];
+      for (int i = 0; i < size; ++i) log_p += wt.log_odds[failing.modes[offset + static_cast<size_t>(i)]];
       offset += static_cast<size_t>(size);
       at.Add(std::exp(log_p));
     }
     sums.curve.push_back(at);
   }
+}
+
+}  // namespace
+
+Reliability AnalyzeReliability(const Mechanism& m, const FailureRates& rates, const ReliabilityOptions& o) {
+  RequireValid(o);
+  Reliability r;
+  r.mechanism = m.name;
+  r.mission_time = o.mission_time > 0 ? o.mission_time : rates.mission_time;
+  if (!(r.mission_time > 0)) throw InputError("the mission time must be positive: give --mission-time H (hours)");
+  r.modes = BuildModes(m, rates, o);
+  const std::vector<Component> components = ComponentsOf(r.modes);
+  for (const ComponentMode& cm : r.modes)
+    if (r.components.empty() || r.components.back() != cm.component) r.components.push_back(cm.component);
+  const int K = std::min(o.max_faults, static_cast<int>(components.size()));
+  r.max_faults = K;
+  r.time_steps = o.time_steps;
+  r.shard_index = o.shard_index;
+  r.shard_count = o.shard_count;
+  if (const double count = StateCount(components, K); count > kMaxStates)
+    throw InputError("K = " + std::to_string(K) + " failed components enumerate " + Significant(count, 3) +
+                     " states, more than " + Significant(kMaxStates, 3) +
+                     "; lower --max-faults (the upper bound covers the states left out)");
+  const auto N = static_cast<std::uint64_t>(o.shard_count), I = static_cast<std::uint64_t>(o.shard_index);
+
+  // Pass 1: the distinct fault sets, and the verdicts this shard needs.
+  const StateSets s = NumberFaultSets(components, K, r.modes, N, I);
+  r.fault_sets = s.sets.size();
+  r.verdicts = static_cast<std::uint64_t>(std::count(s.needed.begin(), s.needed.end(), 1));
+  const std::vector<VerdictStatus> status = Decide(m, s.sets, s.needed, r.modes, o);
+  const std::vector<char> non_coherent = MinimalFailingSets(s, status, r.sums);
+  // Pass 2: the sums at the mission time, then the curve.
+  const FailingStates failing =
+      SumAtMissionTime(components, K, r, r.mission_time, s, status, non_coherent, o.time_steps > 0, N, I, r.sums);
+  SumCurve(components, r, r.mission_time, o.time_steps, failing, r.sums);
   FinishReliability(r);
   return r;
 }

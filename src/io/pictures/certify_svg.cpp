@@ -75,32 +75,19 @@ void WriteCertifySvg(const Certification& c, const std::string& mechanism, const
     svg.Circle(X(0), Y(0), 6, "class=\"pose\" " + Stroke("#000000", 2.2));
     svg.Circle(X(0), Y(0), 8, Stroke("#ffffff", 1.2));
   }
-  // Ticks: absolute coordinates in the file's units.
-  const double tx = NiceStep((x1 - x0) / 1.6), ty = NiceStep((y1 - y0) / 1.6);
-  for (double v = std::ceil((cx + x0) / tx) * tx; v <= cx + x1 + 1e-9 * tx; v += tx) {
-    svg.Line(X(v - cx), kY0 + kSize, X(v - cx), kY0 + kSize + 5, Stroke("#333333", 1));
-    svg.Text(X(v - cx), kY0 + kSize + 18, TickLabel(v, tx), 11, "middle");
-  }
-  for (double v = std::ceil((cy + y0) / ty) * ty; v <= cy + y1 + 1e-9 * ty; v += ty) {
-    svg.Line(kX0 - 5, Y(v - cy), kX0, Y(v - cy), Stroke("#333333", 1));
-    svg.Text(kX0 - 8, Y(v - cy) + 4, TickLabel(v, ty), 11, "end");
-  }
-  svg.Text(kX0 + kSize / 2, kY0 + kSize + 40, PoseAxisLabel(ax, units), 13, "middle");
-  const double yx = kX0 - 66, yy = kY0 + kSize / 2;
-  svg.Text(yx, yy, PoseAxisLabel(ay, units), 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
+  DrawSliceAxes(svg, kX0, kY0, kSize, {cx + x0, cy + y0}, {cx + x1, cy + y1}, {x1 - x0, y1 - y0},
+                [&](double v) { return X(v - cx); }, [&](double v) { return Y(v - cy); }, PoseAxisLabel(ax, units),
+                PoseAxisLabel(ay, units));
   // Legend.
   const double lx = kX0 + kSize + 28;
   double ly = kY0 + 10;
   svg.Text(lx, ly, "status of each box", 13, "start", "font-weight=\"bold\"");
   ly += 22;
-  const auto swatch = [&](const char* colour, const std::string& text) {
-    svg.Rect(lx, ly - 12, 18, 14, std::string("fill=\"") + colour + "\" stroke=\"none\"");
-    svg.Text(lx + 26, ly, text, 12);
-    ly += 22;
-  };
-  swatch(kCertified, "certified, proven (" + Short(100 * RoundedToReported(c.certified), 4) + " %)");
-  swatch(kFailing, "failing, a witness (" + Short(100 * RoundedToReported(c.failing), 4) + " %)");
-  swatch(kUndecided, "undecided (" + Short(100 * RoundedToReported(c.undecided), 4) + " %)");
+  SwatchLegend legend{svg, lx, ly};
+  legend.Swatch(kCertified, "certified, proven (" + Short(100 * RoundedToReported(c.certified), 4) + " %)");
+  legend.Swatch(kFailing, "failing, a witness (" + Short(100 * RoundedToReported(c.failing), 4) + " %)");
+  legend.Swatch(kUndecided, "undecided (" + Short(100 * RoundedToReported(c.undecided), 4) + " %)");
+  ly = legend.y;
   ly += 6;
   svg.Circle(lx + 9, ly - 5, 6, Stroke("#000000", 2.2));
   svg.Text(lx + 26, ly, "the file's pose", 12);

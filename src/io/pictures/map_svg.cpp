@@ -3,6 +3,7 @@
 // colours explained in the legend; offsets and values as the report gives them.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "io/pictures/svg_builder.hpp"
@@ -57,6 +58,56 @@ std::string FigureTitle(const std::string& figure, int K) {
 // A figure as the report writes it: rounded to the reported digits; NaN for null (unbounded).
 double Reported(double x) { return std::isfinite(x) ? RoundedToReported(x) : std::nan(""); }
 
+// A scanned cell's colour: its order, or its figure after the verdict.
+std::string CellColour(const MapCell& c, const std::string& figure, int K, double value) {
+  if (figure == "fault_tolerance_order") return c.fault_tolerance_order < 0 ? kNominalFails : OrderColour(c.fault_tolerance_order, K);
+  if (!c.tolerated() || !(value <= 1)) return kNotHeld;  // the verdict first, whatever the figure
+  return UtilizationColour(value);
+}
+
+// The legend: the colours, the stroke's blank cells, the pose's ring, what was scanned.
+void DrawMapLegend(Svg& svg, double x, double y, const WorkspaceMap& map, const std::string& figure, int K,
+                   const std::function<double(const MapCell&)>& value, const std::string& slice) {
+  svg.Text(x, y, figure == "fault_tolerance_order" ? "order" : "utilization (1 = at a limit)", 13, "start",
+           "font-weight=\"bold\"");
+  SwatchLegend legend{svg, x, y + 22};
+  if (figure == "fault_tolerance_order") {
+    for (int k = 0; k <= K; ++k) {
+      const std::string what = K == 0   ? "0: the nominal mechanism tolerated (no faults scanned)"
+                               : k == 0 ? "0: some single fault fails"
+                               : k == K ? std::to_string(k) + ": every set scanned (≤ K) tolerated"
+                               : k == 1 ? std::string("1: every single fault tolerated")
+                                        : std::to_string(k) + ": every set of ≤ " + std::to_string(k) + " faults tolerated";
+      legend.Swatch(OrderColour(k, K), what);
+    }
+    legend.Swatch(kNominalFails, "not tolerated even without faults");
+  } else {
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) legend.Swatch(UtilizationColour(t), Short(t));
+    legend.Swatch(kNotHeld, "not tolerated: > 1, unbounded, or a set of ≤ K faults fails");
+  }
+  legend.Swatch("#ffffff", "outside a strut's stroke (not scanned)", "#bbbbbb");
+  double ly = legend.y + 6;
+  svg.Circle(x + 9, ly - 5, 6, Stroke("#000000", 2.2));
+  svg.Text(x + 26, ly, "the file's pose", 12);
+  ly += 30;
+  int scanned = 0;
+  for (const MapCell& c : map.cells) scanned += c.within_stroke;
+  svg.Text(x, ly, std::to_string(scanned) + " of " + std::to_string(map.cells.size()) + " poses within the stroke", 12);
+  if (figure != "fault_tolerance_order") {
+    double lo = 1e300, hi = -1e300;
+    for (const MapCell& c : map.cells)
+      if (c.within_stroke && std::isfinite(value(c))) {
+        lo = std::min(lo, value(c));
+        hi = std::max(hi, value(c));
+      }
+    if (lo <= hi) {
+      ly += 18;
+      svg.Text(x, ly, "bounded values " + Short(lo, 3) + " to " + Short(hi, 3), 12);
+    }
+  }
+  svg.Text(x, ly + 18, slice, 12);
+}
+
 }  // namespace
 
 void WriteMapSvg(const WorkspaceMap& map, const std::string& mechanism, const ReportUnits& units,
@@ -70,7 +121,7 @@ void WriteMapSvg(const WorkspaceMap& map, const std::string& mechanism, const Re
   const double span_y = RoundedToReported(o.span[1] * ToFile(o.axes[1], units));
   const double cx = PoseCoordinate(map.centre, o.axes[0], units), cy = PoseCoordinate(map.centre, o.axes[1], units);
   // The cell's figure, NaN when unbounded.
-  const auto value = [&](const MapCell& c) {
+  const std::function<double(const MapCell&)> value = [&](const MapCell& c) {
     return Reported(figure == "worst_load_utilization" ? c.worst_load_utilization : c.worst_rate_utilization);
   };
   constexpr double kWidth = 900, kX0 = 96, kY0 = 96, kSize = 480;
@@ -99,86 +150,19 @@ void WriteMapSvg(const WorkspaceMap& map, const std::string& mechanism, const Re
       svg.Rect(x, y, cell, cell, "class=\"cell blank\"" + where + " fill=\"#ffffff\" stroke=\"#e4e4e4\" stroke-width=\"0.6\"");
       continue;
     }
-    std::string colour;
-    if (figure == "fault_tolerance_order") {
-      colour = c.fault_tolerance_order < 0 ? kNominalFails : OrderColour(c.fault_tolerance_order, K);
-    } else if (!c.tolerated() || !(value(c) <= 1)) {  // the verdict first, whatever the figure
-      colour = kNotHeld;
-    } else {
-      colour = UtilizationColour(value(c));
-    }
-    svg.Rect(x, y, cell, cell, "class=\"cell\"" + where + " fill=\"" + colour + "\" stroke=\"#ffffff\" stroke-width=\"0.4\"");
+    svg.Rect(x, y, cell, cell, "class=\"cell\"" + where + " fill=\"" + CellColour(c, figure, K, value(c)) +
+                                   "\" stroke=\"#ffffff\" stroke-width=\"0.4\"");
   }
   svg.Rect(kX0, kY0, kSize, kSize, Stroke("#333333", 1));
   // The file's pose.
   svg.Circle(X(cx), Y(cy), std::max(5.0, cell * 0.45), "class=\"pose\" " + Stroke("#000000", 2.2));
   svg.Circle(X(cx), Y(cy), std::max(5.0, cell * 0.45) + 2, Stroke("#ffffff", 1.2));
-
-  // Ticks in the file's units, absolute coordinates.
-  const double tx = NiceStep(2 * span_x / 1.6), ty = NiceStep(2 * span_y / 1.6);
-  for (double v = std::ceil((cx - span_x) / tx) * tx; v <= cx + span_x + 1e-9 * tx; v += tx) {
-    svg.Line(X(v), kY0 + kSize, X(v), kY0 + kSize + 5, Stroke("#333333", 1));
-    svg.Text(X(v), kY0 + kSize + 18, TickLabel(v, tx), 11, "middle");
-  }
-  for (double v = std::ceil((cy - span_y) / ty) * ty; v <= cy + span_y + 1e-9 * ty; v += ty) {
-    svg.Line(kX0 - 5, Y(v), kX0, Y(v), Stroke("#333333", 1));
-    svg.Text(kX0 - 8, Y(v) + 4, TickLabel(v, ty), 11, "end");
-  }
-  svg.Text(kX0 + kSize / 2, kY0 + kSize + 40, PoseAxisLabel(ax, units), 13, "middle");
-  const double yx = kX0 - 66, yy = kY0 + kSize / 2;
-  svg.Text(yx, yy, PoseAxisLabel(ay, units), 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
-
-  // Legend.
-  const double lx = kX0 + kSize + 28;
-  double ly = kY0 + 10;
-  svg.Text(lx, ly, figure == "fault_tolerance_order" ? "order" : "utilization (1 = at a limit)", 13, "start",
-           "font-weight=\"bold\"");
-  ly += 22;
-  const auto swatch = [&](const std::string& colour, const std::string& text, const std::string& stroke = "none") {
-    svg.Rect(lx, ly - 12, 18, 14, "fill=\"" + colour + "\" stroke=\"" + stroke + "\"");
-    svg.Text(lx + 26, ly, text, 12);
-    ly += 22;
-  };
-  if (figure == "fault_tolerance_order") {
-    for (int k = 0; k <= K; ++k) {
-      const std::string what = K == 0   ? "0: the nominal mechanism tolerated (no faults scanned)"
-                               : k == 0 ? "0: some single fault fails"
-                               : k == K ? std::to_string(k) + ": every set scanned (≤ K) tolerated"
-                               : k == 1 ? std::string("1: every single fault tolerated")
-                                        : std::to_string(k) + ": every set of ≤ " + std::to_string(k) + " faults tolerated";
-      swatch(OrderColour(k, K), what);
-    }
-    swatch(kNominalFails, "not tolerated even without faults");
-  } else {
-    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) swatch(UtilizationColour(t), Short(t));
-    swatch(kNotHeld, "not tolerated: > 1, unbounded, or a set of ≤ K faults fails");
-  }
-  swatch("#ffffff", "outside a strut's stroke (not scanned)", "#bbbbbb");
-  ly += 6;
-  svg.Circle(lx + 9, ly - 5, 6, Stroke("#000000", 2.2));
-  svg.Text(lx + 26, ly, "the file's pose", 12);
-  ly += 30;
-  int scanned = 0;
-  for (const MapCell& c : map.cells) scanned += c.within_stroke;
-  const int total = static_cast<int>(map.cells.size());
-  svg.Text(lx, ly, std::to_string(scanned) + " of " + std::to_string(total) + " poses within the stroke", 12);
-  if (figure != "fault_tolerance_order") {
-    double lo = 1e300, hi = -1e300;
-    for (const MapCell& c : map.cells)
-      if (c.within_stroke && std::isfinite(value(c))) {
-        lo = std::min(lo, value(c));
-        hi = std::max(hi, value(c));
-      }
-    if (lo <= hi) {
-      ly += 18;
-      svg.Text(lx, ly, "bounded values " + Short(lo, 3) + " to " + Short(hi, 3), 12);
-    }
-  }
-  ly += 18;
+  DrawSliceAxes(svg, kX0, kY0, kSize, {cx - span_x, cy - span_y}, {cx + span_x, cy + span_y}, {2 * span_x, 2 * span_y},
+                X, Y, PoseAxisLabel(ax, units), PoseAxisLabel(ay, units));
   const std::string unit_x = o.axes[0] < 3 ? units.angle : units.length;
   const std::string unit_y = o.axes[1] < 3 ? units.angle : units.length;
-  svg.Text(lx, ly, "slice: " + ax + " ± " + Short(span_x) + " " + unit_x + ", " + ay + " ± " + Short(span_y) + " " + unit_y,
-           12);
+  DrawMapLegend(svg, kX0 + kSize + 28, kY0 + 10, map, figure, K, value,
+                "slice: " + ax + " ± " + Short(span_x) + " " + unit_x + ", " + ay + " ± " + Short(span_y) + " " + unit_y);
   svg.Write(out);
 }
 

@@ -4,6 +4,7 @@
 // formats and tick steps. Internal to ocmb_io.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -182,6 +183,38 @@ inline void DrawAxes(Svg& svg, const Panel& p, double step, const std::string& x
 }
 
 inline std::string ClipOpen(const Panel& p) { return "<g clip-path=\"url(#clip" + std::to_string(p.id) + ")\">"; }
+
+/// The ticks of a square 2-D slice panel (left x0, top y0, `size` px) in the
+/// file's units, absolute coordinates from lo to hi along each axis (spaced for
+/// `extent`), placed by X and Y (coordinate → px), and the two axes' labels.
+template <class FX, class FY>
+void DrawSliceAxes(Svg& svg, double x0, double y0, double size, const std::array<double, 2>& lo,
+                   const std::array<double, 2>& hi, const std::array<double, 2>& extent, const FX& X, const FY& Y,
+                   const std::string& x_label, const std::string& y_label) {
+  const double tx = NiceStep(extent[0] / 1.6), ty = NiceStep(extent[1] / 1.6);
+  for (double v = std::ceil(lo[0] / tx) * tx; v <= hi[0] + 1e-9 * tx; v += tx) {
+    svg.Line(X(v), y0 + size, X(v), y0 + size + 5, Stroke("#333333", 1));
+    svg.Text(X(v), y0 + size + 18, TickLabel(v, tx), 11, "middle");
+  }
+  for (double v = std::ceil(lo[1] / ty) * ty; v <= hi[1] + 1e-9 * ty; v += ty) {
+    svg.Line(x0 - 5, Y(v), x0, Y(v), Stroke("#333333", 1));
+    svg.Text(x0 - 8, Y(v) + 4, TickLabel(v, ty), 11, "end");
+  }
+  svg.Text(x0 + size / 2, y0 + size + 40, x_label, 13, "middle");
+  const double yx = x0 - 66, yy = y0 + size / 2;
+  svg.Text(yx, yy, y_label, 13, "middle", "transform=\"rotate(-90 " + Px(yx) + " " + Px(yy) + ")\"");
+}
+
+/// A legend of colour swatches, one line of text each, from (x, y) down.
+struct SwatchLegend {
+  Svg& svg;
+  double x, y;
+  void Swatch(const std::string& colour, const std::string& text, const std::string& stroke = "none") {
+    svg.Rect(x, y - 12, 18, 14, "fill=\"" + colour + "\" stroke=\"" + stroke + "\"");
+    svg.Text(x + 26, y, text, 12);
+    y += 22;
+  }
+};
 
 /// `text` cut to `limit` characters, "..." marking the cut.
 inline std::string Clip(const std::string& text, size_t limit) {
