@@ -9,8 +9,8 @@
 #include "cli/scan_args.hpp"
 #include "ocmb/error.hpp"
 #include "ocmb/faults/scan.hpp"
-#include "ocmb/io/report/report.hpp"
 #include "ocmb/io/pictures/scan_svg.hpp"
+#include "ocmb/io/report/report.hpp"
 #include "ocmb/io/report/scan_report.hpp"
 #include "ocmb/workspace/workspace_map.hpp"
 

@@ -381,58 +381,42 @@ std::string FaultWords(const Mechanism& m, const FaultSet& faults) {
 
 }  // namespace
 
-void WriteMechanismSvg(const Mechanism& mechanism, const FaultSet& faults, std::ostream& out) {
-  const Scene scene = Place(mechanism, faults);
-  constexpr double kPanelW = 440, kPanelH = 360, kLeft = 62, kGap = 62, kTop = 78, kRowGap = 74;
-  constexpr double kWidth = kLeft + 2 * kPanelW + kGap + 20;
-  Svg svg(kWidth, 0);
-  svg.Text(kWidth / 2, 26, "The mechanism: " + mechanism.name, 17, "middle", "font-weight=\"bold\"");
-  const Vector3d rpy = RpyFromRotation(mechanism.R_BP) / kRadiansPerDegree;
-  char pose[200];
-  std::snprintf(pose, sizeof pose, "payload origin [%s, %s, %s] %s, rpy [%s, %s, %s]°", Short(mechanism.p_BO_B.x()).c_str(),
-                Short(mechanism.p_BO_B.y()).c_str(), Short(mechanism.p_BO_B.z()).c_str(), mechanism.length_unit.c_str(),
-                Short(rpy.x()).c_str(), Short(rpy.y()).c_str(), Short(rpy.z()).c_str());
-  svg.Text(kWidth / 2, 46, std::string(pose) + "; faults: " + FaultWords(mechanism, faults), 12, "middle");
+namespace {
 
-  // One scale for all four views, so that lengths compare between them.
-  const double inner_w = kPanelW - 50, inner_h = kPanelH - 50;
-  double scale = 1e300;
-  for (const DrawingView& v : DrawingViews()) {
-    const Box b = Bounds(scene, v);
-    const Vector2d extent = (b.hi - b.lo).cwiseMax(Vector2d::Constant(1e-9 * mechanism.characteristic_length));
-    scale = std::min({scale, inner_w / extent.x(), inner_h / extent.y()});
-  }
-  if (!std::isfinite(scale) || scale <= 0) scale = 1;
-  for (size_t i = 0; i < DrawingViews().size(); ++i) {
-    const DrawingView& v = DrawingViews()[i];
-    const double x0 = kLeft + static_cast<double>(i % 2) * (kPanelW + kGap);
-    const double y0 = kTop + static_cast<double>(i / 2) * (kPanelH + kRowGap);
-    const Box b = Bounds(scene, v);
-    const Projection pr{v, scale, Vector2d(x0 + kPanelW / 2, y0 + kPanelH / 2), 0.5 * (b.lo + b.hi)};
-    svg.Text(x0 + kPanelW / 2, y0 - 8, v.title, 13, "middle");
-    svg.Raw("<defs><clipPath id=\"view" + std::to_string(i) + "\"><rect x=\"" + Px(x0) + "\" y=\"" + Px(y0) +
-            "\" width=\"" + Px(kPanelW) + "\" height=\"" + Px(kPanelH) + "\"/></clipPath></defs>");
-    svg.Rect(x0, y0, kPanelW, kPanelH, "fill=\"#fbfbfb\" stroke=\"#333333\" stroke-width=\"1\"");
-    svg.Raw("<g clip-path=\"url(#view" + std::to_string(i) + ")\">");
-    if (scene.base.size() >= 2)
-      DrawPolygon(svg, pr, scene.base, Cls("base", v.name) + " " + Stroke(kBaseColour, 1.5, "", "#e6e6e6") +
-                                           " fill-opacity=\"0.7\"");
-    for (const PlacedChain& c : scene.chains)
-      if (c.lost) DrawChain(svg, pr, c);
-    if (scene.payload.size() >= 2)
-      DrawPolygon(svg, pr, scene.payload, Cls("payload", v.name) + " " + Stroke(kPayloadColour, 1.5, "", "#cfe0f5") +
-                                              " fill-opacity=\"0.55\"");
-    for (const PlacedChain& c : scene.chains)
-      if (!c.lost) DrawChain(svg, pr, c);
-    DrawFrame(svg, pr, scene);
-    if (v.horizontal < 0 || v.name == "top") LabelChains(svg, pr, scene, Vector2d(x0, y0), Vector2d(x0 + kPanelW, y0 + kPanelH));
-    svg.Raw("</g>");
-    if (v.horizontal >= 0) DrawTicks(svg, pr, x0, y0, kPanelW, kPanelH, mechanism.length_unit);
-    else DrawScaleBar(svg, pr, x0, y0, kPanelH, mechanism.length_unit);
-  }
+constexpr double kPanelW = 440, kPanelH = 360, kLeft = 62, kGap = 62, kTop = 78, kRowGap = 74;
+constexpr double kWidth = kLeft + 2 * kPanelW + kGap + 20;
 
-  // Legend: the joint types present, then the faults and the frame.
-  double y = kTop + 2 * kPanelH + kRowGap + 62;
+// View `i` of the drawing in its panel, on the common `scale`.
+void DrawView(Svg& svg, const Scene& scene, const Mechanism& mechanism, size_t i, double scale) {
+  const DrawingView& v = DrawingViews()[i];
+  const double x0 = kLeft + static_cast<double>(i % 2) * (kPanelW + kGap);
+  const double y0 = kTop + static_cast<double>(i / 2) * (kPanelH + kRowGap);
+  const Box b = Bounds(scene, v);
+  const Projection pr{v, scale, Vector2d(x0 + kPanelW / 2, y0 + kPanelH / 2), 0.5 * (b.lo + b.hi)};
+  svg.Text(x0 + kPanelW / 2, y0 - 8, v.title, 13, "middle");
+  svg.Raw("<defs><clipPath id=\"view" + std::to_string(i) + "\"><rect x=\"" + Px(x0) + "\" y=\"" + Px(y0) +
+          "\" width=\"" + Px(kPanelW) + "\" height=\"" + Px(kPanelH) + "\"/></clipPath></defs>");
+  svg.Rect(x0, y0, kPanelW, kPanelH, "fill=\"#fbfbfb\" stroke=\"#333333\" stroke-width=\"1\"");
+  svg.Raw("<g clip-path=\"url(#view" + std::to_string(i) + ")\">");
+  if (scene.base.size() >= 2)
+    DrawPolygon(svg, pr, scene.base, Cls("base", v.name) + " " + Stroke(kBaseColour, 1.5, "", "#e6e6e6") +
+                                         " fill-opacity=\"0.7\"");
+  for (const PlacedChain& c : scene.chains)
+    if (c.lost) DrawChain(svg, pr, c);
+  if (scene.payload.size() >= 2)
+    DrawPolygon(svg, pr, scene.payload, Cls("payload", v.name) + " " + Stroke(kPayloadColour, 1.5, "", "#cfe0f5") +
+                                            " fill-opacity=\"0.55\"");
+  for (const PlacedChain& c : scene.chains)
+    if (!c.lost) DrawChain(svg, pr, c);
+  DrawFrame(svg, pr, scene);
+  if (v.horizontal < 0 || v.name == "top") LabelChains(svg, pr, scene, Vector2d(x0, y0), Vector2d(x0 + kPanelW, y0 + kPanelH));
+  svg.Raw("</g>");
+  if (v.horizontal >= 0) DrawTicks(svg, pr, x0, y0, kPanelW, kPanelH, mechanism.length_unit);
+  else DrawScaleBar(svg, pr, x0, y0, kPanelH, mechanism.length_unit);
+}
+
+// The legend: the joint types present, then the faults, the base, the payload and its frame; from y down.
+double DrawLegend(Svg& svg, const Scene& scene, double y) {
   svg.Text(kLeft, y, "Legend", 13, "start", "font-weight=\"bold\"");
   std::set<JointType> types;
   for (const PlacedChain& c : scene.chains)
@@ -495,6 +479,33 @@ void WriteMechanismSvg(const Mechanism& mechanism, const FaultSet& faults, std::
     svg.Line(cx - 2, cy + 4, cx + 5, cy - 4, Stroke("#2ca02c", 2));
     svg.Line(cx + 4, cy + 4, cx + 11, cy - 4, Stroke("#1f77b4", 2));
   });
+  return y;
+}
+
+}  // namespace
+
+void WriteMechanismSvg(const Mechanism& mechanism, const FaultSet& faults, std::ostream& out) {
+  const Scene scene = Place(mechanism, faults);
+  Svg svg(kWidth, 0);
+  svg.Text(kWidth / 2, 26, "The mechanism: " + mechanism.name, 17, "middle", "font-weight=\"bold\"");
+  const Vector3d rpy = RpyFromRotation(mechanism.R_BP) / kRadiansPerDegree;
+  char pose[200];
+  std::snprintf(pose, sizeof pose, "payload origin [%s, %s, %s] %s, rpy [%s, %s, %s]°", Short(mechanism.p_BO_B.x()).c_str(),
+                Short(mechanism.p_BO_B.y()).c_str(), Short(mechanism.p_BO_B.z()).c_str(), mechanism.length_unit.c_str(),
+                Short(rpy.x()).c_str(), Short(rpy.y()).c_str(), Short(rpy.z()).c_str());
+  svg.Text(kWidth / 2, 46, std::string(pose) + "; faults: " + FaultWords(mechanism, faults), 12, "middle");
+
+  // One scale for all four views, so that lengths compare between them.
+  const double inner_w = kPanelW - 50, inner_h = kPanelH - 50;
+  double scale = 1e300;
+  for (const DrawingView& v : DrawingViews()) {
+    const Box b = Bounds(scene, v);
+    const Vector2d extent = (b.hi - b.lo).cwiseMax(Vector2d::Constant(1e-9 * mechanism.characteristic_length));
+    scale = std::min({scale, inner_w / extent.x(), inner_h / extent.y()});
+  }
+  if (!std::isfinite(scale) || scale <= 0) scale = 1;
+  for (size_t i = 0; i < DrawingViews().size(); ++i) DrawView(svg, scene, mechanism, i, scale);
+  const double y = DrawLegend(svg, scene, kTop + 2 * kPanelH + kRowGap + 62);
   svg.GrowTo(y + 18);
   svg.Write(out);
 }
