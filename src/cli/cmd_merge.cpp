@@ -3,7 +3,7 @@
 // report of the unsharded run.
 #include "cli/commands.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/load/read.hpp"
+#include "ocmb/io/load/file_text.hpp"
 #include "ocmb/io/report/reliability_report.hpp"
 #include "ocmb/io/report/report.hpp"
 #include "ocmb/io/report/scan_report.hpp"

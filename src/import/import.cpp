@@ -10,7 +10,7 @@
 #include "import/mjcf_reader.hpp"
 #include "import/model_graph.hpp"
 #include "import/sdf_reader.hpp"
-#include "ocmb/io/load/read.hpp"
+#include "ocmb/io/load/file_text.hpp"
 
 namespace ocmb::import {
 

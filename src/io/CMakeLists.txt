@@ -3,7 +3,7 @@
 #   report/    the reports (text, JSON, YAML, CSV), shard merging, ocmb diff
 #   pictures/  SVG pictures and the HTML report, each drawn from the core's results
 add_library(ocmb_io
-  load/read.cpp
+  load/file_text.cpp
   load/load_source.cpp
   load/yaml_node.cpp
   load/load.cpp

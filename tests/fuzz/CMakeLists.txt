@@ -14,7 +14,7 @@ add_library(ocmb_fuzz_lib OBJECT
   ${src}/core/error.cpp ${src}/core/numerics/linalg.cpp ${src}/core/numerics/small_svd.cpp ${src}/core/model/mechanism.cpp
   ${src}/core/model/hexapod.cpp ${src}/core/model/fault.cpp ${src}/core/kinematics/kinematics.cpp
   ${src}/io/load/yaml_node.cpp ${src}/io/load/load.cpp ${src}/io/load/load_chains.cpp ${src}/io/load/load_hexapod.cpp
-  ${src}/io/load/load_reliability.cpp ${src}/io/load/load_source.cpp ${src}/io/load/read.cpp)
+  ${src}/io/load/load_reliability.cpp ${src}/io/load/load_source.cpp ${src}/io/load/file_text.cpp)
 target_include_directories(ocmb_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${src})  # "common/names.hpp"
 target_link_libraries(ocmb_fuzz_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp ${OCMB_LAPACK_LIBRARY})
 target_compile_options(ocmb_fuzz_lib PUBLIC -fsanitize=fuzzer-no-link,address,undefined

@@ -15,7 +15,7 @@
 #include "io/load/load_source.hpp"
 #include "io/load/yaml_node.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/load/read.hpp"
+#include "ocmb/io/load/file_text.hpp"
 #include "ocmb/units.hpp"
 
 namespace ocmb::io::loader {

@@ -10,7 +10,7 @@
 
 #include "io/load/line_column.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/load/read.hpp"
+#include "ocmb/io/load/file_text.hpp"
 
 namespace ocmb::io::loader {
 

@@ -13,7 +13,7 @@
 #include "common/number_text.hpp"
 #include "io/load/line_column.hpp"
 #include "ocmb/error.hpp"
-#include "ocmb/io/load/read.hpp"
+#include "ocmb/io/load/file_text.hpp"
 #include "ocmb/numerics/exact_sum.hpp"
 #include "ocmb/numerics/linalg.hpp"
 

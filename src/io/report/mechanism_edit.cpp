@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "ocmb/error.hpp"
-#include "ocmb/io/load/read.hpp"
+#include "ocmb/io/load/file_text.hpp"
 #include "ocmb/io/report/report.hpp"
 
 namespace ocmb::io {

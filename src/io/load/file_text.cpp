@@ -1,5 +1,5 @@
-// Reading input files with located errors (include/ocmb/io/load/read.hpp).
-#include "ocmb/io/load/read.hpp"
+// Reading input files with located errors (include/ocmb/io/load/file_text.hpp).
+#include "ocmb/io/load/file_text.hpp"
 
 #include <filesystem>
 #include <fstream>
