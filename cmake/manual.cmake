@@ -21,10 +21,10 @@ add_custom_command(OUTPUT ${OCMB_MAN_PAGE} ${OCMB_COMPLETIONS}/ocmb.bash ${OCMB_
   COMMENT "Writing the man page and shell completion from ocmb's command line"
   VERBATIM)
 add_custom_target(ocmb_manual ALL DEPENDS ${OCMB_MAN_PAGE} ${OCMB_COMPLETIONS}/ocmb.bash)
-install(FILES ${OCMB_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES ${OCMB_COMPLETIONS}/ocmb.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+install(FILES ${OCMB_MAN_PAGE} OPTIONAL DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${OCMB_COMPLETIONS}/ocmb.bash OPTIONAL DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME ocmb)
-install(FILES ${OCMB_COMPLETIONS}/_ocmb DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
-install(FILES ${OCMB_COMPLETIONS}/ocmb.fish DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+install(FILES ${OCMB_COMPLETIONS}/_ocmb OPTIONAL DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+install(FILES ${OCMB_COMPLETIONS}/ocmb.fish OPTIONAL DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
 install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} PATTERN make-pictures EXCLUDE)
