@@ -28,13 +28,19 @@ def check(condition, what):
 
 
 def interrupted(args, wait=2.0, signals=1):
-    """Runs the scan, sends SIGINT `signals` times after `wait` s; (returncode, stdout, stderr)."""
-    p = subprocess.Popen(scan + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(wait)
-    for _ in range(signals):
-        p.send_signal(signal.SIGINT)
-        time.sleep(0.05)
-    out, err = p.communicate(timeout=120)
+    """Runs the scan, sends SIGINT `signals` times after `wait` s; (returncode, stdout, stderr).
+    With one signal, a process that it ends by its default action (-SIGINT) had not started
+    scanning yet (a loaded machine, a sanitized build): run it again, waiting twice as long."""
+    for _ in range(5 if signals == 1 else 1):
+        p = subprocess.Popen(scan + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(wait)
+        for _ in range(signals):
+            p.send_signal(signal.SIGINT)
+            time.sleep(0.05)
+        out, err = p.communicate(timeout=120)
+        if p.returncode != -signal.SIGINT:
+            break
+        wait *= 2
     return p.returncode, out, err
 
 
