@@ -38,8 +38,9 @@ set_target_properties(ocmb_core PROPERTIES EXPORT_NAME core OUTPUT_NAME ocmb_cor
 # The small files, whose compile time is mostly Eigen's headers, in one batch (a
 # unity build); the large ones, with the hot paths, alone.
 set_source_files_properties(error.cpp numerics/exact_sum.cpp model/mechanism.cpp model/hexapod.cpp model/fault.cpp
-  kinematics/manipulability.cpp kinematics/strut_basis.cpp capacity/capacity_slice.cpp capacity/statics.cpp
-  analysis/verdict.cpp analysis/task.cpp faults/scan.cpp faults/scan_merge.cpp workspace/workspace_map.cpp
+  kinematics/kinematics.cpp kinematics/manipulability.cpp kinematics/strut_basis.cpp capacity/capacity_slice.cpp
+  capacity/statics.cpp analysis/verdict.cpp analysis/task.cpp analysis/set_evaluator.cpp faults/scan.cpp
+  faults/scan_merge.cpp workspace/workspace_map.cpp
   PROPERTIES UNITY_GROUP core_small)
 set_target_properties(ocmb_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 # One analysis with its report's figures, and the tracking of a path, run once a
